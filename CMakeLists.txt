@@ -1,0 +1,62 @@
+cmake_minimum_required(VERSION 3.16)
+project(ompl_ext VERSION 0.1.0 LANGUAGES CXX)
+
+option(OMPL_EXT_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(OMPL_EXT_BUILD_BENCHMARKS "Build the benchmark and reproduction programs" ON)
+option(OMPL_EXT_WERROR "Treat warnings in project code as errors" OFF)
+option(OMPL_EXT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+include(cmake/FindOmplTarget.cmake)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+
+# Warnings (and sanitizers) apply to project code only.
+add_library(ompl_ext_warnings INTERFACE)
+target_compile_options(ompl_ext_warnings INTERFACE -Wall -Wextra -Wpedantic $<$<BOOL:${OMPL_EXT_WERROR}>:-Werror>)
+if(OMPL_EXT_SANITIZE)
+  target_compile_options(ompl_ext_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
+                                                     -fno-sanitize-recover=undefined)
+  target_link_options(ompl_ext_warnings INTERFACE -fsanitize=address,undefined)
+endif()
+
+add_library(ompl_ext
+  ompl_ext/LocalPursuit.cpp
+  ompl_ext/spaces/SphereStateSpace.cpp
+)
+add_library(ompl_ext::ompl_ext ALIAS ompl_ext)
+target_compile_features(ompl_ext PUBLIC cxx_std_17)
+target_include_directories(ompl_ext PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
+target_link_libraries(ompl_ext PUBLIC ompl::ompl Eigen3::Eigen PRIVATE $<BUILD_INTERFACE:ompl_ext_warnings>)
+set_target_properties(ompl_ext PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+if(OMPL_EXT_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(OMPL_EXT_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()
+
+# Installation and package config: find_package(ompl_ext) then link ompl_ext::ompl_ext.
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(TARGETS ompl_ext EXPORT ompl_extTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/ompl_ext DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT ompl_extTargets NAMESPACE ompl_ext:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ompl_ext)
+configure_package_config_file(cmake/ompl_extConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/ompl_extConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ompl_ext)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/ompl_extConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/ompl_extConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/ompl_extConfigVersion.cmake
+  cmake/FindOmplTarget.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ompl_ext)

@@ -1,0 +1,157 @@
+#ifndef OMPL_EXT_LOCAL_PURSUIT_
+#define OMPL_EXT_LOCAL_PURSUIT_
+
+#include <ompl/base/GenericParam.h>
+#include <ompl/base/PlannerTerminationCondition.h>
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/util/ClassForward.h>
+
+#include <string>
+#include <vector>
+
+namespace ompl_ext
+{
+    namespace ob = ompl::base;
+    namespace og = ompl::geometric;
+
+    OMPL_CLASS_FORWARD(LocalPursuit);
+
+    /** \brief Path optimiser by discrete local pursuit (Hristu-Varsakelis, "Robot formations: learning
+        minimum-length paths on uneven terrain"; Bruckstein, "Why the ant trails look so straight and nice").
+
+        One iteration replays the current path as the trail of a leader moving at unit speed. A follower departs
+        when the leader is \e separation (Δ) along the trail, and at every \e step (ε) the leader advances ε and
+        the follower moves ε along the space's own interpolation curve toward the leader's new position. If
+        that motion is invalid, the follower pursues the farthest point of the leader's trail that it can reach
+        by a valid motion. The follower's trail is the next path. By the triangle inequality the new path is
+        never longer (Theorem 1 of the paper); this holds for quasi-metrics too, so Dubins and Reeds-Shepp
+        spaces work through the same code. Only SpaceInformation is used: distance, interpolate, checkMotion,
+        state allocation.
+
+        Guarantees: the result starts and ends at the input's states, every segment passes checkMotion, and
+        it is never longer than the input. An iteration that would lengthen the path is rejected. Invalid input
+        leaves the path unchanged and is reported in the Summary (and by OMPL_ERROR). */
+    class LocalPursuit
+    {
+    public:
+        /** \brief Parameters of a run. Lengths are in the units of the space's distance(). */
+        struct Options
+        {
+            /** \brief Separation Δ between leader and follower at departure. 0 (default) selects the automatic
+                schedule: Δ starts at the input path's length, so where the goal is reachable by one valid motion
+                the follower heads straight for it, and Δ (with ε) is halved whenever an iteration stops
+                improving, down to minSeparationFraction of the initial length. A positive value is used for
+                every iteration (the paper's setting). Must be >= 0. */
+            double separation{0.0};
+
+            /** \brief Step ε of leader and follower. 0 (default) means ε = Δ. Must be >= 0. */
+            double step{0.0};
+
+            /** \brief Smallest Δ of the automatic schedule, as a fraction of the input length. In (0, 1]. */
+            double minSeparationFraction{1e-3};
+
+            /** \brief Maximum number of iterations (trips of a follower). Must be >= 1. */
+            unsigned int maxIterations{100};
+
+            /** \brief Stop when an iteration shortens the path by less than this fraction of its length (with
+                the automatic schedule: at the smallest Δ). In [0, 1). */
+            double relativeTolerance{1e-6};
+
+            /** \brief Shuttle: pursue the reversed path every other iteration, as the paper's robots drive back
+                and forth. Only for spaces with a symmetric distance. The result is returned in the input's
+                direction. */
+            bool alternateDirection{false};
+
+            /** \brief True if every field is in its documented range; otherwise false and, if \e why is not
+                null, a message naming the field, its value and the constraint. */
+            bool isValid(std::string *why) const;
+        };
+
+        /** \brief Why a run stopped. */
+        enum class Termination
+        {
+            CONVERGED,              ///< relative improvement below tolerance (or the path is one motion)
+            MAX_ITERATIONS,         ///< Options::maxIterations reached
+            TERMINATION_CONDITION,  ///< the PlannerTerminationCondition fired
+            INVALID_INPUT           ///< the path or the options were rejected; the path is unchanged
+        };
+
+        /** \brief One iteration's record. */
+        struct IterationSummary
+        {
+            unsigned int iteration{0};  ///< 1-based
+            double separation{0.0};     ///< Δ used
+            double step{0.0};           ///< ε used
+            double length{0.0};         ///< length of the follower's trail (whether accepted or not)
+            std::size_t states{0};      ///< states of the follower's trail
+            bool accepted{false};       ///< false if the trail was longer than its leader's or got stuck
+            double seconds{0.0};        ///< wall time of the iteration
+        };
+
+        /** \brief What a run did, in the spirit of ceres::Solver::Summary. */
+        struct Summary
+        {
+            Termination termination{Termination::INVALID_INPUT};
+            std::string message;  ///< human-readable reason for termination
+            double initialLength{0.0};
+            double finalLength{0.0};
+            std::size_t initialStates{0};
+            std::size_t finalStates{0};
+            std::vector<IterationSummary> iterations;
+            unsigned long motionChecks{0};  ///< calls to SpaceInformation::checkMotion
+            double totalSeconds{0.0};
+
+            /** \brief One paragraph: termination, lengths, iterations, checks, time. */
+            std::string briefReport() const;
+            /** \brief The brief report followed by a table of the iterations. */
+            std::string fullReport() const;
+            /** \brief True unless the input was rejected. The path is valid in every case. */
+            bool isSolutionUsable() const;
+        };
+
+        /** \brief Optimiser for paths of \e si with default Options. */
+        explicit LocalPursuit(const ob::SpaceInformationPtr &si);
+
+        /** \brief Optimiser for paths of \e si. Throws std::invalid_argument if \e options is not valid. */
+        LocalPursuit(const ob::SpaceInformationPtr &si, const Options &options);
+
+        /** \brief Shorten \e path in place until convergence, Options::maxIterations or \e ptc. */
+        Summary optimize(og::PathGeometric &path, const ob::PlannerTerminationCondition &ptc) const;
+
+        /** \brief Shorten \e path in place with no time limit. */
+        Summary optimize(og::PathGeometric &path) const;
+
+        const Options &options() const
+        {
+            return options_;
+        }
+
+        /** \brief Throws std::invalid_argument if \e options is not valid. */
+        void setOptions(const Options &options);
+
+        /** \brief The Options as named parameters ("separation", "step", "min_separation_fraction",
+            "max_iterations", "relative_tolerance", "alternate_direction"), as OMPL planners expose theirs. */
+        ob::ParamSet &params()
+        {
+            return params_;
+        }
+
+        const ob::SpaceInformationPtr &getSpaceInformation() const
+        {
+            return si_;
+        }
+
+    private:
+        void declareParams();
+
+        ob::SpaceInformationPtr si_;
+        Options options_;
+        ob::ParamSet params_;
+    };
+
+    /** \brief Name of a termination type, e.g. "CONVERGED". */
+    const char *toString(LocalPursuit::Termination termination);
+}  // namespace ompl_ext
+
+#endif

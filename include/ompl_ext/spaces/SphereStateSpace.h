@@ -1,0 +1,100 @@
+#ifndef OMPL_EXT_SPACES_SPHERE_STATE_SPACE_
+#define OMPL_EXT_SPACES_SPHERE_STATE_SPACE_
+
+#include <ompl/base/StateSampler.h>
+#include <ompl/base/StateSpace.h>
+#include <ompl/util/ClassForward.h>
+
+namespace ompl_ext
+{
+    namespace ob = ompl::base;
+
+    OMPL_CLASS_FORWARD(SphereStateSpace);
+
+    /** \brief Uniform sampler on the unit sphere: normalised Gaussian vectors (uniform), a uniform point of the
+        geodesic cap of the given radius (near), and the exponential map of a tangent Gaussian (gaussian). */
+    class SphereStateSampler : public ob::StateSampler
+    {
+    public:
+        explicit SphereStateSampler(const ob::StateSpace *space) : ob::StateSampler(space)
+        {
+        }
+
+        void sampleUniform(ob::State *state) override;
+        void sampleUniformNear(ob::State *state, const ob::State *near, double distance) override;
+        void sampleGaussian(ob::State *state, const ob::State *mean, double stdDev) override;
+    };
+
+    /** \brief The unit sphere S² with its round metric.
+
+        A state is a unit vector p = (x, y, z) ∈ R³, so there are no pole singularities; longitude λ ∈ [0, 2π)
+        and colatitude θ ∈ [0, π] are accessors: p = (sin θ cos λ, sin θ sin λ, cos θ).
+        - distance(a, b) = atan2(|a × b|, a · b), the great-circle angle, accurate for all angles (acos(a·b) is
+          not near 0 and π). Symmetric, satisfies the triangle inequality, at most π.
+        - interpolate(a, b, t) = cos(tφ) a + sin(tφ) u with φ = distance(a, b) and u the unit tangent at a toward
+          b: the minor great-circle arc traced at constant speed, so distance(a, interpolate(a, b, t)) = tφ.
+          t = 0 and t = 1 return a and b exactly; for antipodal a, b (no unique geodesic) u is a fixed tangent
+          determined by a alone, so the result is deterministic.
+        - bounds: a state satisfies them when |p| = 1 (within 1e-9); enforceBounds normalises p if it does not. */
+    class SphereStateSpace : public ob::StateSpace
+    {
+    public:
+        /** \brief A point of S², stored as a unit vector. */
+        class StateType : public ob::State
+        {
+        public:
+            double x() const
+            {
+                return values[0];
+            }
+            double y() const
+            {
+                return values[1];
+            }
+            double z() const
+            {
+                return values[2];
+            }
+
+            /** \brief Longitude λ in [0, 2π). */
+            double longitude() const;
+
+            /** \brief Colatitude θ in [0, π] (0 at the north pole). */
+            double colatitude() const;
+
+            /** \brief Set from longitude λ and colatitude θ (radians). */
+            void setLongitudeColatitude(double longitude, double colatitude);
+
+            /** \brief Set from a vector of R³; it is normalised (a zero vector gives the north pole). */
+            void setXYZ(double x, double y, double z);
+
+            double values[3];
+        };
+
+        SphereStateSpace();
+
+        unsigned int getDimension() const override;
+        double getMaximumExtent() const override;
+        double getMeasure() const override;
+        void enforceBounds(ob::State *state) const override;
+        bool satisfiesBounds(const ob::State *state) const override;
+        void copyState(ob::State *destination, const ob::State *source) const override;
+        unsigned int getSerializationLength() const override;
+        void serialize(void *serialization, const ob::State *state) const override;
+        void deserialize(ob::State *state, const void *serialization) const override;
+        double distance(const ob::State *state1, const ob::State *state2) const override;
+        bool equalStates(const ob::State *state1, const ob::State *state2) const override;
+        void interpolate(const ob::State *from, const ob::State *to, double t, ob::State *state) const override;
+        ob::StateSamplerPtr allocDefaultStateSampler() const override;
+        ob::State *allocState() const override;
+        void freeState(ob::State *state) const override;
+        double *getValueAddressAtIndex(ob::State *state, unsigned int index) const override;
+        void printState(const ob::State *state, std::ostream &out) const override;
+        void printSettings(std::ostream &out) const override;
+
+        /** \brief Registers the embedding (x, y, z) as the default projection. */
+        void registerProjections() override;
+    };
+}  // namespace ompl_ext
+
+#endif

@@ -1,0 +1,19 @@
+#!/usr/bin/env bash
+# Installs what ompl_ext needs on Debian 12 (idempotent: apt runs only if a package is missing). Run as root.
+set -euo pipefail
+packages=(
+  g++ cmake make git
+  libompl-dev ompl-demos libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
+  libeigen3-dev libgtest-dev libbenchmark-dev
+  python3-matplotlib python3-numpy
+)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "Installing: ${missing[*]}"
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get update
+  apt-get install -y --no-install-recommends "${missing[@]}"
+fi

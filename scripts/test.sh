@@ -1,0 +1,15 @@
+#!/usr/bin/env bash
+# Installs missing dependencies, builds with -Werror and runs every test, then again under ASan + UBSan.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/install-deps.sh
+jobs=${JOBS:-2}
+
+cmake -S . -B build/werror -DCMAKE_BUILD_TYPE=RelWithDebInfo -DOMPL_EXT_WERROR=ON
+cmake --build build/werror -j"$jobs"
+(cd build/werror && ctest --output-on-failure -j"$jobs")
+
+cmake -S . -B build/sanitize -DCMAKE_BUILD_TYPE=Debug -DOMPL_EXT_WERROR=ON -DOMPL_EXT_SANITIZE=ON \
+  -DOMPL_EXT_BUILD_BENCHMARKS=OFF
+cmake --build build/sanitize -j"$jobs"
+(cd build/sanitize && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 ctest --output-on-failure -j"$jobs")

@@ -1,0 +1,382 @@
+#include "StateSpaceInvariants.h"
+#include "TestSpaces.h"
+
+#include "ompl_ext/LocalPursuit.h"
+
+#include <gtest/gtest.h>
+#include <ompl/base/MotionValidator.h>
+#include <ompl/base/ScopedState.h>
+#include <ompl/util/Console.h>
+
+#include <cmath>
+#include <limits>
+#include <tuple>
+
+using namespace ompl_ext;
+using test::makeSpaceInformation;
+using test::randomPath;
+
+namespace
+{
+    /** Every segment passes checkMotion. */
+    bool allMotionsValid(const ob::SpaceInformationPtr &si, const og::PathGeometric &path)
+    {
+        for (std::size_t i = 0; i + 1 < path.getStateCount(); ++i)
+            if (!si->checkMotion(path.getState(i), path.getState(i + 1)))
+                return false;
+        return true;
+    }
+
+    bool sameStates(const ob::SpaceInformationPtr &si, const og::PathGeometric &a, const og::PathGeometric &b)
+    {
+        if (a.getStateCount() != b.getStateCount())
+            return false;
+        for (std::size_t i = 0; i < a.getStateCount(); ++i)
+            if (!si->equalStates(a.getState(i), b.getState(i)))
+                return false;
+        return true;
+    }
+
+    /** Checks the optimiser's guarantees on one run and Theorem 1 on every iteration. */
+    void expectGuarantees(const ob::SpaceInformationPtr &si, const og::PathGeometric &input,
+                          const og::PathGeometric &output, const LocalPursuit::Summary &summary)
+    {
+        ASSERT_TRUE(summary.isSolutionUsable()) << summary.message;
+        EXPECT_TRUE(si->equalStates(input.getState(0), output.getState(0)));
+        EXPECT_TRUE(si->equalStates(input.getState(input.getStateCount() - 1), output.getState(output.getStateCount() - 1)));
+        EXPECT_TRUE(allMotionsValid(si, output));
+        EXPECT_LE(output.length(), input.length());
+        EXPECT_NEAR(summary.finalLength, output.length(), 1e-12);
+        // Theorem 1, not the safety net: every follower's trail is no longer than its leader's.
+        double previous = summary.initialLength;
+        for (const auto &it : summary.iterations)
+        {
+            EXPECT_LE(it.length, previous * (1.0 + 1e-12)) << "iteration " << it.iteration;
+            EXPECT_TRUE(it.accepted) << "iteration " << it.iteration;
+            previous = std::min(previous, it.length);
+        }
+    }
+
+    class LocalPursuitSpaces : public ::testing::TestWithParam<std::tuple<std::string, std::uint_fast32_t>>
+    {
+    protected:
+        void SetUp() override
+        {
+            ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+            rng_.setLocalSeed(std::get<1>(GetParam()));
+            si_ = makeSpaceInformation(std::get<0>(GetParam()));
+        }
+
+        ob::SpaceInformationPtr si_;
+        ompl::RNG rng_;
+    };
+}  // namespace
+
+TEST_P(LocalPursuitSpaces, SpaceSatisfiesPursuitAssumptions)
+{
+    if (std::get<0>(GetParam()) == "reedsshepp")
+        GTEST_SKIP() << "OMPL 1.5.2's Reeds-Shepp solver is not always optimal: distance(a, interpolate(a, b, t)) "
+                        "exceeds t * distance(a, b) for some pairs (measured up to 80% on the curve-length check), "
+                        "so its distance is not the length of its own curves; pursuit on it relies on the "
+                        "rejection of lengthening iterations";
+    test::expectStateSpaceInvariants(si_, [&](ob::State *s) { test::randomState(si_, rng_, s); }, 300, 1e-6);
+}
+
+TEST_P(LocalPursuitSpaces, FixedSeparationNeverLengthensAndStaysValid)
+{
+    const og::PathGeometric input = randomPath(si_, rng_, 8);
+    LocalPursuit::Options options;
+    options.separation = input.length() / 8.0;
+    options.step = options.separation / 8.0;
+    options.maxIterations = 12;
+    og::PathGeometric path = input;
+    const auto summary = LocalPursuit(si_, options).optimize(path);
+    expectGuarantees(si_, input, path, summary);
+    EXPECT_GE(summary.iterations.size(), 3u) << summary.fullReport();
+    EXPECT_LT(path.length(), input.length());
+}
+
+TEST_P(LocalPursuitSpaces, DefaultScheduleNeverLengthensAndStaysValid)
+{
+    const og::PathGeometric input = randomPath(si_, rng_, 10);
+    og::PathGeometric path = input;
+    const auto summary = LocalPursuit(si_).optimize(path);
+    expectGuarantees(si_, input, path, summary);
+    EXPECT_EQ(summary.termination, LocalPursuit::Termination::CONVERGED);
+}
+
+TEST_P(LocalPursuitSpaces, ConvergesToTheDistanceInOpenSpace)
+{
+    // Without obstacles the shortest path has length distance(start, goal): the exact geodesic on R², S²
+    // and SE(2), the exact Dubins / Reeds-Shepp distance on those spaces.
+    const og::PathGeometric input = randomPath(si_, rng_, 10);
+    const double optimum = si_->distance(input.getState(0), input.getState(input.getStateCount() - 1));
+    og::PathGeometric path = input;
+    LocalPursuit(si_).optimize(path);
+    EXPECT_NEAR(path.length(), optimum, 1e-3 * optimum);
+}
+
+TEST_P(LocalPursuitSpaces, IsDeterministic)
+{
+    const og::PathGeometric input = randomPath(si_, rng_, 6);
+    LocalPursuit::Options options;
+    options.separation = input.length() / 5.0;
+    options.maxIterations = 5;
+    og::PathGeometric a = input, b = input;
+    LocalPursuit(si_, options).optimize(a);
+    LocalPursuit(si_, options).optimize(b);
+    EXPECT_TRUE(sameStates(si_, a, b));
+}
+
+INSTANTIATE_TEST_SUITE_P(SpacesAndSeeds, LocalPursuitSpaces,
+                         ::testing::Combine(::testing::ValuesIn(test::spaceNames()),
+                                            ::testing::Values(11u, 12u, 13u)),
+                         [](const auto &info) {
+                             return std::get<0>(info.param) + "_seed" + std::to_string(std::get<1>(info.param));
+                         });
+
+namespace
+{
+    class LocalPursuitPaper : public ::testing::TestWithParam<double>
+    {
+    };
+}  // namespace
+
+TEST_P(LocalPursuitPaper, ShuttlingWithTheExperimentsSeparationReachesTheStraightLine)
+{
+    // The paper's R² experiment (§3): separation 0.5, shuttling; the step is a parameter of the test.
+    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    auto si = makeSpaceInformation("r2");
+    og::PathGeometric path(si);
+    ob::ScopedState<> s(si->getStateSpace());
+    for (auto [x, y] : {std::pair{0.0, 0.0}, {0.5, 1.2}, {1.5, 1.6}, {2.5, 0.2}, {3.2, -0.4}, {3.75, 0.75}})
+    {
+        s[0] = x;
+        s[1] = y;
+        path.append(s.get());
+    }
+    EXPECT_NEAR(path.length(), 6.2942, 1e-4);
+    LocalPursuit::Options options;
+    options.separation = 0.5;
+    options.step = GetParam();
+    options.alternateDirection = true;
+    options.maxIterations = 400;
+    const og::PathGeometric input = path;
+    const auto summary = LocalPursuit(si, options).optimize(path);
+    expectGuarantees(si, input, path, summary);
+    const double optimum = std::hypot(3.75, 0.75);
+    EXPECT_NEAR(path.length(), optimum, 1e-3 * optimum) << summary.fullReport();
+}
+
+INSTANTIATE_TEST_SUITE_P(Steps, LocalPursuitPaper, ::testing::Values(0.05, 0.01));
+
+// ---- Bad input: the path is unchanged and the reason is reported. ----
+
+namespace
+{
+    class LocalPursuitBadInput : public ::testing::Test
+    {
+    protected:
+        void SetUp() override
+        {
+            ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+            si_ = makeSpaceInformation("r2");
+            ob::RealVectorBounds bounds(2);
+            bounds.setLow(0.0);
+            bounds.setHigh(10.0);
+            si_->getStateSpace()->as<ob::RealVectorStateSpace>()->setBounds(bounds);
+            // A wall x in [4, 6], y < 8.
+            si_->setStateValidityChecker([this](const ob::State *s) {
+                const double *v = s->as<ob::RealVectorStateSpace::StateType>()->values;
+                return si_->satisfiesBounds(s) && !(v[0] >= 4 && v[0] <= 6 && v[1] < 8);
+            });
+            si_->setup();
+        }
+
+        og::PathGeometric path(std::initializer_list<std::pair<double, double>> points) const
+        {
+            og::PathGeometric p(si_);
+            ob::ScopedState<> s(si_->getStateSpace());
+            for (auto [x, y] : points)
+            {
+                s[0] = x;
+                s[1] = y;
+                p.append(s.get());
+            }
+            return p;
+        }
+
+        void expectRejected(og::PathGeometric input, const std::string &reasonContains,
+                            const LocalPursuit::Options &options = LocalPursuit::Options())
+        {
+            og::PathGeometric p = input;
+            const auto summary = LocalPursuit(si_, options).optimize(p);
+            EXPECT_EQ(summary.termination, LocalPursuit::Termination::INVALID_INPUT);
+            EXPECT_FALSE(summary.isSolutionUsable());
+            EXPECT_NE(summary.message.find(reasonContains), std::string::npos) << summary.message;
+            EXPECT_NE(summary.briefReport().find(reasonContains), std::string::npos);
+            EXPECT_EQ(p.getStateCount(), input.getStateCount());
+            for (std::size_t i = 0; i < p.getStateCount(); ++i)
+                EXPECT_TRUE(si_->equalStates(p.getState(i), input.getState(i)) ||
+                            std::isnan(p.getState(i)->as<ob::RealVectorStateSpace::StateType>()->values[0]));
+        }
+
+        ob::SpaceInformationPtr si_;
+    };
+}  // namespace
+
+TEST_F(LocalPursuitBadInput, EmptyPath)
+{
+    expectRejected(og::PathGeometric(si_), "0 state");
+}
+
+TEST_F(LocalPursuitBadInput, OneStatePath)
+{
+    expectRejected(path({{1, 1}}), "1 state");
+}
+
+TEST_F(LocalPursuitBadInput, StatesOfAnotherSpace)
+{
+    auto other = makeSpaceInformation("r2");
+    og::PathGeometric p(other);
+    ob::ScopedState<> s(other->getStateSpace());
+    s[0] = 1;
+    s[1] = 1;
+    p.append(s.get());
+    s[0] = 2;
+    p.append(s.get());
+    expectRejected(p, "belong to space");
+}
+
+TEST_F(LocalPursuitBadInput, NaNAndInfinity)
+{
+    expectRejected(path({{1, 1}, {std::numeric_limits<double>::quiet_NaN(), 2}, {3, 3}}), "state 1 has a NaN");
+    expectRejected(path({{1, 1}, {2, std::numeric_limits<double>::infinity()}}), "state 1 has a NaN or infinite");
+}
+
+TEST_F(LocalPursuitBadInput, OutOfBounds)
+{
+    expectRejected(path({{1, 1}, {2, 12}, {3, 1}}), "state 1 is out of the space's bounds");
+}
+
+TEST_F(LocalPursuitBadInput, InvalidState)
+{
+    expectRejected(path({{1, 1}, {5, 5}, {9, 1}}), "state 1 is invalid");
+}
+
+TEST_F(LocalPursuitBadInput, InvalidSegment)
+{
+    expectRejected(path({{1, 1}, {9, 1}}), "motion from state 0 to state 1 is invalid");
+}
+
+TEST_F(LocalPursuitBadInput, InvalidOptions)
+{
+    LocalPursuit::Options options;
+    options.separation = -1.0;
+    EXPECT_THROW(LocalPursuit(si_, options), std::invalid_argument);
+    std::string why;
+    EXPECT_FALSE(options.isValid(&why));
+    EXPECT_NE(why.find("separation"), std::string::npos);
+    LocalPursuit lp(si_);
+    EXPECT_FALSE(lp.params().setParam("max_iterations", "0"));
+    EXPECT_FALSE(lp.params().setParam("relative_tolerance", "2"));
+    EXPECT_EQ(lp.options().maxIterations, LocalPursuit::Options().maxIterations);
+    EXPECT_TRUE(lp.params().setParam("separation", "0.25"));
+    EXPECT_DOUBLE_EQ(lp.options().separation, 0.25);
+}
+
+TEST(LocalPursuitOptions, ShuttlingNeedsASymmetricDistance)
+{
+    ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+    ompl::RNG rng(5);
+    auto si = makeSpaceInformation("dubins");
+    const og::PathGeometric input = randomPath(si, rng, 4);
+    og::PathGeometric p = input;
+    LocalPursuit::Options options;
+    options.alternateDirection = true;
+    const auto summary = LocalPursuit(si, options).optimize(p);
+    EXPECT_EQ(summary.termination, LocalPursuit::Termination::INVALID_INPUT);
+    EXPECT_NE(summary.message.find("symmetric"), std::string::npos);
+    EXPECT_TRUE(sameStates(si, p, input));
+}
+
+TEST_F(LocalPursuitBadInput, ExpiredTerminationConditionKeepsTheInput)
+{
+    const og::PathGeometric input = path({{1, 1}, {2, 9}, {8, 9}, {9, 1}});
+    og::PathGeometric p = input;
+    const auto summary = LocalPursuit(si_).optimize(p, ob::plannerAlwaysTerminatingCondition());
+    EXPECT_EQ(summary.termination, LocalPursuit::Termination::TERMINATION_CONDITION);
+    EXPECT_TRUE(sameStates(si_, p, input));
+}
+
+namespace
+{
+    /** Exact motion test for the wall of LocalPursuitBadInput (closed box [4, 6] x [0, 8]): Liang-Barsky
+        clipping of the segment against the box. */
+    class ExactWallMotionValidator : public ob::MotionValidator
+    {
+    public:
+        using ob::MotionValidator::MotionValidator;
+
+        bool checkMotion(const ob::State *s1, const ob::State *s2) const override
+        {
+            const double *a = s1->as<ob::RealVectorStateSpace::StateType>()->values;
+            const double *b = s2->as<ob::RealVectorStateSpace::StateType>()->values;
+            if (!si_->isValid(s2))
+                return false;
+            double t0 = 0.0, t1 = 1.0;
+            const double d[2] = {b[0] - a[0], b[1] - a[1]};
+            const double low[2] = {4.0, -1e9}, high[2] = {6.0, 8.0};
+            for (int k = 0; k < 2; ++k)
+            {
+                if (d[k] == 0.0)
+                {
+                    if (a[k] < low[k] || a[k] > high[k])
+                        return true;
+                    continue;
+                }
+                double ta = (low[k] - a[k]) / d[k], tb = (high[k] - a[k]) / d[k];
+                if (ta > tb)
+                    std::swap(ta, tb);
+                t0 = std::max(t0, ta);
+                t1 = std::min(t1, tb);
+                if (t0 > t1)
+                    return true;
+            }
+            return false;
+        }
+
+        bool checkMotion(const ob::State *s1, const ob::State *s2, std::pair<ob::State *, double> &) const override
+        {
+            return checkMotion(s1, s2);
+        }
+    };
+}  // namespace
+
+TEST_F(LocalPursuitBadInput, GoesAroundTheWallAndNeverThroughIt)
+{
+    si_->setMotionValidator(std::make_shared<ExactWallMotionValidator>(si_.get()));
+    // Not bad input: the pursuit around an obstacle keeps every motion valid and shortens the path.
+    const og::PathGeometric input = path({{1, 1}, {1, 9.5}, {9, 9.5}, {9, 1}});
+    og::PathGeometric p = input;
+    const auto summary = LocalPursuit(si_).optimize(p);
+    expectGuarantees(si_, input, p, summary);
+    // Taut path: (1,1) → (4,8) → (6,8) → (9,1).
+    const double taut = 2.0 * std::hypot(3.0, 7.0) + 2.0;
+    EXPECT_LT(p.length(), input.length());
+    EXPECT_NEAR(p.length(), taut, 1e-3 * taut) << summary.fullReport();
+}
+
+TEST_F(LocalPursuitBadInput, WithADiscreteMotionCheckStaysValidAndShortens)
+{
+    // OMPL's default discrete check lets motions graze the wall's corners, so some pursuit iterations get
+    // stuck and are rejected; the result must still be valid under that same check and shorter.
+    const og::PathGeometric input = path({{1, 1}, {1, 9.5}, {9, 9.5}, {9, 1}});
+    og::PathGeometric p = input;
+    const auto summary = LocalPursuit(si_).optimize(p);
+    ASSERT_TRUE(summary.isSolutionUsable());
+    EXPECT_TRUE(allMotionsValid(si_, p));
+    EXPECT_TRUE(si_->equalStates(p.getState(0), input.getState(0)));
+    EXPECT_TRUE(si_->equalStates(p.getState(p.getStateCount() - 1), input.getState(input.getStateCount() - 1)));
+    EXPECT_LT(p.length(), 0.7 * input.length());
+}
