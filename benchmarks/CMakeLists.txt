@@ -1,1 +1,11 @@
-# filled below
+find_package(CLI11 REQUIRED)
+
+add_library(ompl_ext_benchmark_problems STATIC Problems.cpp)
+target_include_directories(ompl_ext_benchmark_problems PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(ompl_ext_benchmark_problems PUBLIC ompl_ext::ompl_ext PRIVATE ompl_ext_warnings)
+
+add_executable(ompl_ext_paper PaperReproduction.cpp)
+target_link_libraries(ompl_ext_paper PRIVATE ompl_ext_benchmark_problems CLI11::CLI11 ompl_ext_warnings)
+
+add_executable(ompl_ext_compare OptimizerComparison.cpp)
+target_link_libraries(ompl_ext_compare PRIVATE ompl_ext_benchmark_problems CLI11::CLI11 ompl_ext_warnings)

@@ -322,7 +322,7 @@ namespace ompl_ext
                 << std::setprecision(4) << (initialLength > 0 ? 100.0 * (1.0 - finalLength / initialLength) : 0.0)
                 << "% shorter), states " << initialStates << " -> " << finalStates << ", " << iterations.size()
                 << " iterations (" << accepted << " accepted), " << motionChecks << " motion checks, "
-                << std::setprecision(3) << totalSeconds << " s.";
+                << std::setprecision(3) << totalSeconds << " s (" << inputCheckSeconds << " s validating the input).";
         }
         return out.str();
     }
@@ -427,6 +427,7 @@ namespace ompl_ext
             return finish(Termination::INVALID_INPUT, "alternateDirection needs a symmetric distance; space '" +
                                                           si_->getStateSpace()->getName() + "' has none");
         why = checkInput(si_, path, checkMotion);
+        summary.inputCheckSeconds = ompl::time::seconds(ompl::time::now() - start);
         if (!why.empty())
             return finish(Termination::INVALID_INPUT, why);
 

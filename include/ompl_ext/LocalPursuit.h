@@ -100,6 +100,7 @@ namespace ompl_ext
             std::size_t finalStates{0};
             std::vector<IterationSummary> iterations;
             unsigned long motionChecks{0};  ///< calls to SpaceInformation::checkMotion
+            double inputCheckSeconds{0.0};  ///< time spent validating the input (its states and motions)
             double totalSeconds{0.0};
 
             /** \brief One paragraph: termination, lengths, iterations, checks, time. */

@@ -1,0 +1,214 @@
+// Optimiser comparison v1 (DESIGN §5 (a)): the same raw RRTConnect paths on the obstacle-free problems, each
+// shortened by PathSimplifier's methods and by LocalPursuit, side by side in one run; plus the cost of each
+// optimiser against the input path's size. Writes optimizer_comparison.csv and scaling.csv.
+#include "Problems.h"
+
+#include "ompl_ext/LocalPursuit.h"
+
+#include <CLI/CLI.hpp>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/geometric/PathSimplifier.h>
+#include <ompl/geometric/SimpleSetup.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+#include <ompl/util/Time.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <iomanip>
+#include <iostream>
+
+using namespace ompl_ext;
+
+namespace
+{
+    /** Shortens a path in place; returns the seconds it spent validating its input (0 if it does not). */
+    using Optimizer = std::function<double(og::PathGeometric &)>;
+
+    struct Method
+    {
+        std::string name;
+        std::function<Optimizer(const ob::SpaceInformationPtr &)> make;
+    };
+
+    const std::vector<Method> &methods()
+    {
+        static const std::vector<Method> all{
+            {"shortcutPath",
+             [](const ob::SpaceInformationPtr &si) {
+                 auto ps = std::make_shared<og::PathSimplifier>(si);
+                 return Optimizer([ps](og::PathGeometric &p) {
+                     ps->shortcutPath(p);
+                     return 0.0;
+                 });
+             }},
+            {"reduceVertices",
+             [](const ob::SpaceInformationPtr &si) {
+                 auto ps = std::make_shared<og::PathSimplifier>(si);
+                 return Optimizer([ps](og::PathGeometric &p) {
+                     ps->reduceVertices(p);
+                     return 0.0;
+                 });
+             }},
+            {"simplifyMax",
+             [](const ob::SpaceInformationPtr &si) {
+                 auto ps = std::make_shared<og::PathSimplifier>(si);
+                 return Optimizer([ps](og::PathGeometric &p) {
+                     ps->simplifyMax(p);
+                     return 0.0;
+                 });
+             }},
+            {"LocalPursuit",
+             [](const ob::SpaceInformationPtr &si) {
+                 auto lp = std::make_shared<LocalPursuit>(si);
+                 return Optimizer([lp](og::PathGeometric &p) { return lp->optimize(p).inputCheckSeconds; });
+             }},
+            {"LocalPursuit(fixed)",
+             // The paper's regime: a fixed separation (a tenth of the input length), ε = Δ/10.
+             [](const ob::SpaceInformationPtr &si) {
+                 return Optimizer([si](og::PathGeometric &p) {
+                     LocalPursuit::Options options;
+                     options.separation = p.length() / 10.0;
+                     options.step = options.separation / 10.0;
+                     options.maxIterations = 1000;
+                     return LocalPursuit(si, options).optimize(p).inputCheckSeconds;
+                 });
+             }},
+        };
+        return all;
+    }
+
+    bool allMotionsValid(const ob::SpaceInformationPtr &si, const og::PathGeometric &path)
+    {
+        for (std::size_t i = 0; i + 1 < path.getStateCount(); ++i)
+            if (!si->checkMotion(path.getState(i), path.getState(i + 1)))
+                return false;
+        return true;
+    }
+
+    struct Timing
+    {
+        double seconds;            ///< median wall time
+        double inputCheckSeconds;  ///< median time the optimiser spent validating its input
+    };
+
+    double median(std::vector<double> values)
+    {
+        std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
+        return values[values.size() / 2];
+    }
+
+    /** Times \e repeats runs of \e optimize on copies of \e input; \e result gets the first run's path. */
+    Timing timeOptimizer(const Optimizer &optimize, const og::PathGeometric &input, unsigned int repeats,
+                         og::PathGeometric &result)
+    {
+        std::vector<double> seconds, checking;
+        for (unsigned int r = 0; r < repeats; ++r)
+        {
+            og::PathGeometric path = input;
+            const ompl::time::point start = ompl::time::now();
+            checking.push_back(optimize(path));
+            seconds.push_back(ompl::time::seconds(ompl::time::now() - start));
+            if (r == 0)
+                result = path;
+        }
+        return {median(seconds), median(checking)};
+    }
+
+    /** A raw (unsimplified) RRTConnect path for \e problem. */
+    bool planRaw(const bench::Problem &problem, og::PathGeometric &path)
+    {
+        og::SimpleSetup ss(problem.si);
+        ss.setStartAndGoalStates(problem.start, problem.goal);
+        ss.setPlanner(std::make_shared<og::RRTConnect>(problem.si));
+        if (ss.solve(5.0) != ob::PlannerStatus::EXACT_SOLUTION)
+            return false;
+        path = ss.getSolutionPath();
+        return true;
+    }
+
+    /** A zig-zag path of \e n states from (0, 0) to (3.75, 0.75) (paper_r2's ends), y random in [-1.5, 2.5]. */
+    og::PathGeometric zigzag(const ob::SpaceInformationPtr &si, unsigned int n, ompl::RNG &rng)
+    {
+        og::PathGeometric path(si);
+        ob::ScopedState<> s(si->getStateSpace());
+        for (unsigned int i = 0; i < n; ++i)
+        {
+            const double t = double(i) / (n - 1);
+            s[0] = 3.75 * t;
+            s[1] = (i == 0 || i + 1 == n) ? 0.75 * t : rng.uniformReal(-1.5, 2.5);
+            path.append(s.get());
+        }
+        return path;
+    }
+}  // namespace
+
+int main(int argc, char **argv)
+{
+    CLI::App app{"Compare LocalPursuit with PathSimplifier on the same raw RRTConnect paths"};
+    std::string outDir = "results";
+    unsigned int runs = 20;
+    unsigned int repeats = 5;
+    std::uint_fast32_t seed = 1;
+    app.add_option("--out", outDir, "directory for optimizer_comparison.csv and scaling.csv");
+    app.add_option("--runs", runs, "raw paths per problem")->check(CLI::PositiveNumber);
+    app.add_option("--repeats", repeats, "timed repetitions of each optimiser on each path (median kept)")
+        ->check(CLI::PositiveNumber);
+    app.add_option("--seed", seed, "seed of OMPL's random number generator");
+    CLI11_PARSE(app, argc, argv);
+    ompl::RNG::setSeed(seed);
+    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    std::filesystem::create_directories(outDir);
+
+    std::ofstream out(outDir + "/optimizer_comparison.csv");
+    out << std::setprecision(10)
+        << "problem,run,method,initial_length,initial_states,final_length,final_states,optimum,seconds,"
+           "input_check_seconds,valid\n";
+    for (const bench::Problem &problem : bench::openSpaceProblems())
+    {
+        std::vector<std::pair<std::string, Optimizer>> optimizers;
+        for (const Method &m : methods())
+            optimizers.emplace_back(m.name, m.make(problem.si));
+        for (unsigned int run = 0; run < runs; ++run)
+        {
+            og::PathGeometric raw(problem.si);
+            if (!planRaw(problem, raw))
+            {
+                std::cerr << problem.name << ": RRTConnect found no path in run " << run << std::endl;
+                return 1;
+            }
+            for (const auto &[name, optimize] : optimizers)
+            {
+                og::PathGeometric result(problem.si);
+                const Timing timing = timeOptimizer(optimize, raw, repeats, result);
+                out << problem.name << ',' << run << ',' << name << ',' << raw.length() << ','
+                    << raw.getStateCount() << ',' << result.length() << ',' << result.getStateCount() << ','
+                    << problem.optimum << ',' << timing.seconds << ',' << timing.inputCheckSeconds << ','
+                    << allMotionsValid(problem.si, result) << '\n';
+            }
+        }
+        std::cout << problem.name << ": " << runs << " raw paths compared" << std::endl;
+    }
+
+    // Cost against input size, on R² without obstacles.
+    std::ofstream scaling(outDir + "/scaling.csv");
+    scaling << std::setprecision(10) << "method,states,seconds,final_length,optimum\n";
+    const bench::Problem r2 = bench::paperR2();
+    ompl::RNG rng(seed);
+    for (unsigned int n : {10u, 30u, 100u, 300u, 1000u, 3000u, 10000u})
+    {
+        const og::PathGeometric input = zigzag(r2.si, n, rng);
+        const double optimum = r2.si->distance(input.getState(0), input.getState(n - 1));
+        for (const Method &m : methods())
+        {
+            og::PathGeometric result(r2.si);
+            const Timing timing = timeOptimizer(m.make(r2.si), input, n >= 3000 ? 1 : repeats, result);
+            scaling << m.name << ',' << n << ',' << timing.seconds << ',' << result.length() << ',' << optimum << '\n';
+        }
+    }
+    std::cout << "scaling written" << std::endl;
+    return 0;
+}

@@ -1,0 +1,212 @@
+#!/usr/bin/python3
+"""Writes results/REPORT.md and its PNG plots from the CSV files of ompl_ext_paper and ompl_ext_compare.
+
+Usage: make_report.py RESULTS_DIR "COMMAND THAT PRODUCED THEM"
+"""
+import collections
+import csv
+import os
+import platform
+import statistics
+import subprocess
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+
+def read(path):
+    with open(path, newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def machine():
+    cpu = platform.processor() or "unknown CPU"
+    try:
+        with open("/proc/cpuinfo") as f:
+            cpu = next(line.split(":", 1)[1].strip() for line in f if line.startswith("model name"))
+    except (OSError, StopIteration):
+        pass
+    return f"{cpu}, {os.cpu_count()} cores, {platform.system()} {platform.release()}"
+
+
+def commit():
+    try:
+        return subprocess.run(["git", "rev-parse", "--short", "HEAD"], capture_output=True, text=True,
+                              check=True).stdout.strip()
+    except (OSError, subprocess.CalledProcessError):
+        return "unknown"
+
+
+def trips_to_within(rows, tolerance):
+    for r in rows:
+        if float(r["ratio"]) <= 1.0 + tolerance:
+            return int(r["trip"])
+    return None
+
+
+def paper_section(results, out):
+    iterations = collections.defaultdict(list)
+    for r in read(os.path.join(results, "paper_iterations.csv")):
+        iterations[r["problem"]].append(r)
+    paths = collections.defaultdict(lambda: collections.defaultdict(list))
+    for r in read(os.path.join(results, "paper_paths.csv")):
+        paths[r["problem"]][int(r["trip"])].append((float(r["x"]), float(r["y"]), float(r["z"])))
+
+    out.append("## The paper's experiments\n")
+    out.append("Local pursuit from the paper's initial paths with its separations, step ε = Δ/50 "
+               "(a near-continuous pursuit). R²: the robots shuttle (even trips drive back); S²: successive "
+               "vehicles, no shuttling. Lengths L_k after trip k, ratio to the optimum.\n")
+    for name, title in (("paper_r2", "R² (§3), Δ = 0.5, optimum 3.824265"),
+                        ("paper_s2", "S² (§4), Δ = 0.57, optimum 2.331268")):
+        rows = iterations[name]
+        out.append(f"### {title}\n")
+        out.append("| trip | L_k | L_k / optimum | states |")
+        out.append("|---:|---:|---:|---:|")
+        for r in rows[:8]:
+            out.append(f"| {r['trip']} | {float(r['length']):.6f} | {float(r['ratio']):.6f} | {r['states']} |")
+        last = rows[-1]
+        w1, w01 = trips_to_within(rows, 1e-2), trips_to_within(rows, 1e-3)
+        out.append("")
+        out.append(f"After {last['trip']} trips: L = {float(last['length']):.6f} "
+                   f"(ratio {float(last['ratio']):.6f}). Trips to within 1% of the optimum: {w1}; "
+                   f"within 0.1%: {w01}.\n")
+        out.append(f"![{name}]({name}.png)\n")
+        plot_paper(results, name, title, rows, paths[name])
+
+
+def orthographic(points, centre):
+    """Orthographic projection of unit vectors onto the plane facing `centre`."""
+    c = centre / np.linalg.norm(centre)
+    east = np.cross([0.0, 0.0, 1.0], c)
+    east /= np.linalg.norm(east)
+    north = np.cross(c, east)
+    p = np.asarray(points)
+    return p @ east, p @ north, p @ c
+
+
+def plot_paper(results, name, title, rows, paths):
+    fig, (ax, bx) = plt.subplots(1, 2, figsize=(12, 4.8))
+    trips = sorted(paths)
+    shades = plt.cm.Blues(np.linspace(0.35, 1.0, len(trips)))
+    if name == "paper_s2":
+        start, goal = np.array(paths[0][0]), np.array(paths[0][-1])
+        centre = start + goal
+        t = np.linspace(0, 2 * np.pi, 200)
+        ax.plot(np.cos(t), np.sin(t), color="0.6", lw=0.8)
+        for trip, colour in zip(trips, shades):
+            u, v, w = orthographic(paths[trip], centre)
+            style = dict(marker="o", ms=3, lw=1.5) if trip == 0 else dict(lw=1.2)
+            ax.plot(u, v, color="tab:orange" if trip == 0 else colour, label=f"trip {trip}", **style)
+        ax.set_title("paths on S² (orthographic view)")
+    else:
+        for trip, colour in zip(trips, shades):
+            xy = np.asarray(paths[trip])
+            style = dict(marker="o", ms=3, lw=1.5) if trip == 0 else dict(lw=1.2)
+            ax.plot(xy[:, 0], xy[:, 1], color="tab:orange" if trip == 0 else colour, label=f"trip {trip}",
+                    **style)
+        ax.set_xlabel("x [m]")
+        ax.set_ylabel("y [m]")
+        ax.set_title("paths in the plane")
+    ax.set_aspect("equal")
+    ax.legend(fontsize=7)
+    k = [int(r["trip"]) for r in rows]
+    excess = [float(r["ratio"]) - 1.0 for r in rows]
+    bx.semilogy(k, excess, "o-", ms=3)
+    bx.axhline(1e-3, color="0.5", ls="--", lw=0.8)
+    bx.set_xlabel("trip k")
+    bx.set_ylabel("L_k / optimum − 1")
+    bx.set_title("excess length per trip")
+    fig.suptitle(title)
+    fig.tight_layout()
+    fig.savefig(os.path.join(results, f"{name}.png"), dpi=110)
+    plt.close(fig)
+
+
+def comparison_section(results, out):
+    rows = read(os.path.join(results, "optimizer_comparison.csv"))
+    groups = collections.defaultdict(list)
+    for r in rows:
+        groups[(r["problem"], r["method"])].append(r)
+    problems = list(dict.fromkeys(r["problem"] for r in rows))
+    methods = list(dict.fromkeys(r["method"] for r in rows))
+    runs = len({r["run"] for r in rows})
+    out.append("## Optimiser comparison v1 (obstacle-free)\n")
+    out.append(f"{runs} raw RRTConnect paths per problem; every optimiser gets copies of the same paths. "
+               "Length ratio = final length / optimum (the geodesic; for Dubins the exact Dubins distance). "
+               "Time = median wall time of 5 repetitions per path; 'time / simplifyMax' is the median over paths "
+               "of the per-path ratio. 'input check' is the share of LocalPursuit's time spent validating its "
+               "input, which PathSimplifier does not do. `LocalPursuit(fixed)` runs the paper's regime, a fixed "
+               "separation Δ = L₀/10 with ε = Δ/10.\n")
+    out.append("| problem | method | median ratio | max ratio | valid | median time [µs] | time / simplifyMax "
+               "| input check |")
+    out.append("|---|---|---:|---:|---:|---:|---:|---:|")
+    for p in problems:
+        reference = {r["run"]: float(r["seconds"]) for r in groups[(p, "simplifyMax")]}
+        for m in methods:
+            g = groups[(p, m)]
+            ratio = [float(r["final_length"]) / float(r["optimum"]) for r in g]
+            seconds = [float(r["seconds"]) for r in g]
+            relative = statistics.median(float(r["seconds"]) / reference[r["run"]] for r in g)
+            check = statistics.median(float(r["input_check_seconds"]) / float(r["seconds"]) for r in g)
+            check_text = f"{100 * check:.0f}%" if m.startswith("LocalPursuit") else "–"
+            out.append(f"| {p} | {m} | {statistics.median(ratio):.6f} | {max(ratio):.6f} | "
+                       f"{sum(int(r['valid']) for r in g)}/{len(g)} | {1e6 * statistics.median(seconds):.1f} | "
+                       f"{relative:.2f} | {check_text} |")
+    out.append("")
+
+
+def scaling_section(results, out):
+    rows = read(os.path.join(results, "scaling.csv"))
+    by_method = collections.defaultdict(list)
+    for r in rows:
+        by_method[r["method"]].append((int(r["states"]), float(r["seconds"]), float(r["final_length"]),
+                                       float(r["optimum"])))
+    sizes = sorted({int(r["states"]) for r in rows})
+    out.append("## Cost against input size\n")
+    out.append("R² without obstacles, a zig-zag path of n states between paper_r2's ends (optimum 3.824265). "
+               "Median wall time in ms (one repetition at n ≥ 3000); final length / optimum in brackets.\n")
+    out.append("| method | " + " | ".join(f"n = {n}" for n in sizes) + " |")
+    out.append("|---|" + "---:|" * len(sizes))
+    for m, v in by_method.items():
+        cells = {n: f"{1e3 * s:.3f} ({length / opt:.4f})" for n, s, length, opt in v}
+        out.append(f"| {m} | " + " | ".join(cells.get(n, "–") for n in sizes) + " |")
+    out.append("")
+    out.append("![scaling](scaling.png)\n")
+    fig, ax = plt.subplots(figsize=(6.4, 4.4))
+    for m, v in by_method.items():
+        n, s = zip(*[(a, b) for a, b, _, _ in v])
+        ax.loglog(n, s, "o-", ms=3, label=m)
+    ax.loglog(sizes, [1e-7 * n for n in sizes], color="0.6", ls="--", lw=0.8, label="∝ n")
+    ax.set_xlabel("states in the input path")
+    ax.set_ylabel("seconds")
+    ax.legend(fontsize=8)
+    ax.set_title("optimiser time vs input size (R², no obstacles)")
+    fig.tight_layout()
+    fig.savefig(os.path.join(results, "scaling.png"), dpi=110)
+    plt.close(fig)
+
+
+def main():
+    if len(sys.argv) != 3:
+        sys.exit(__doc__)
+    results, command = sys.argv[1], sys.argv[2]
+    out = ["# ompl_ext results\n",
+           f"- machine: {machine()}",
+           f"- commit: {commit()}",
+           f"- command: `{command}`\n",
+           "Figures below are measured by that command; times are wall-clock on that machine, so compare "
+           "ratios, not absolute values.\n"]
+    paper_section(results, out)
+    comparison_section(results, out)
+    scaling_section(results, out)
+    with open(os.path.join(results, "REPORT.md"), "w") as f:
+        f.write("\n".join(out) + "\n")
+    print(f"wrote {os.path.join(results, 'REPORT.md')}")
+
+
+if __name__ == "__main__":
+    main()
