@@ -88,20 +88,41 @@ def orthographic(points, centre):
     return p @ east, p @ north, p @ c
 
 
+def great_circle_polyline(points, pieces=24):
+    """The polyline through `points` with each segment drawn as its great-circle arc."""
+    p = np.asarray(points)
+    dense = [p[0]]
+    for a, b in zip(p[:-1], p[1:]):
+        angle = np.arctan2(np.linalg.norm(np.cross(a, b)), a @ b)
+        if angle < 1e-9:
+            dense.append(b)
+            continue
+        for t in np.linspace(0.0, 1.0, pieces + 1)[1:]:
+            dense.append((np.sin((1 - t) * angle) * a + np.sin(t * angle) * b) / np.sin(angle))
+    return np.asarray(dense)
+
+
 def plot_paper(results, name, title, rows, paths):
     fig, (ax, bx) = plt.subplots(1, 2, figsize=(12, 4.8))
     trips = sorted(paths)
     shades = plt.cm.Blues(np.linspace(0.35, 1.0, len(trips)))
     if name == "paper_s2":
         start, goal = np.array(paths[0][0]), np.array(paths[0][-1])
-        centre = start + goal
+        centre = great_circle_polyline(paths[0]).mean(axis=0)  # faces the initial path
+        u, v, w = orthographic(great_circle_polyline([start, goal]), centre)
+        ax.plot(np.where(w >= 0, u, np.nan), np.where(w >= 0, v, np.nan), "k--", lw=0.8, label="great circle")
         t = np.linspace(0, 2 * np.pi, 200)
         ax.plot(np.cos(t), np.sin(t), color="0.6", lw=0.8)
         for trip, colour in zip(trips, shades):
-            u, v, w = orthographic(paths[trip], centre)
-            style = dict(marker="o", ms=3, lw=1.5) if trip == 0 else dict(lw=1.2)
-            ax.plot(u, v, color="tab:orange" if trip == 0 else colour, label=f"trip {trip}", **style)
-        ax.set_title("paths on S² (orthographic view)")
+            u, v, w = orthographic(great_circle_polyline(paths[trip]), centre)
+            u, v = np.where(w >= 0, u, np.nan), np.where(w >= 0, v, np.nan)  # the visible hemisphere only
+            ax.plot(u, v, color="tab:orange" if trip == 0 else colour, label=f"trip {trip}",
+                    lw=1.5 if trip == 0 else 1.2)
+        for point, label in ((start, "start"), (goal, "goal")):
+            u, v, _ = orthographic([point], centre)
+            ax.annotate(label, (u[0], v[0]), textcoords="offset points", xytext=(4, 4), fontsize=8)
+            ax.plot(u, v, "k.", ms=6)
+        ax.set_title("paths on S² (orthographic view of the front hemisphere)")
     else:
         for trip, colour in zip(trips, shades):
             xy = np.asarray(paths[trip])
