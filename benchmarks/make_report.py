@@ -60,6 +60,8 @@ def paper_section(results, out):
     out.append("Local pursuit from the paper's initial paths with its separations, step ε = Δ/50 "
                "(a near-continuous pursuit). R²: the robots shuttle (even trips drive back); S²: successive "
                "vehicles, no shuttling. Lengths L_k after trip k, ratio to the optimum.\n")
+    paper_claim = {"paper_r2": "paths that \"approached a straight line\" (Fig. 6, no lengths given)",
+                   "paper_s2": "a path that \"practically becomes a great circle\" (Fig. 7, no lengths given)"}
     for name, title in (("paper_r2", "R² (§3), Δ = 0.5, optimum 3.824265"),
                         ("paper_s2", "S² (§4), Δ = 0.57, optimum 2.331268")):
         rows = iterations[name]
@@ -74,6 +76,11 @@ def paper_section(results, out):
         out.append(f"After {last['trip']} trips: L = {float(last['length']):.6f} "
                    f"(ratio {float(last['ratio']):.6f}). Trips to within 1% of the optimum: {w1}; "
                    f"within 0.1%: {w01}.\n")
+        trip7 = next(r for r in rows if r["trip"] == "7")
+        out.append(f"Against the paper: it reports {paper_claim[name]} after 7 trips; here trip 7 is still "
+                   f"{100 * (float(trip7['ratio']) - 1):.1f}% above the optimum, and reaching 1% takes "
+                   f"{w1} trips. The shape agrees (monotone, smooth straightening); the paper's "
+                   "\"seven\" is not reproduced quantitatively at its separation.\n")
         out.append(f"![{name}]({name}.png)\n")
         plot_paper(results, name, title, rows, paths[name])
 
