@@ -451,14 +451,17 @@ namespace ompl_ext
 
             const ompl::time::point iterationStart = ompl::time::now();
             const bool reversed = options_.alternateDirection && iteration % 2 == 0;
-            leader = path;
             if (reversed)
+            {
+                leader = path;
                 leader.reverse();
+            }
             IterationSummary record;
             record.iteration = iteration;
             record.separation = separation;
             record.step = stepFor(separation);
-            const PursuitOutcome outcome = pursue(si_, leader, separation, record.step, ptc, checkMotion, follower);
+            const PursuitOutcome outcome = pursue(si_, reversed ? leader : path, separation, record.step, ptc,
+                                                   checkMotion, follower);
             if (outcome == PursuitOutcome::INTERRUPTED)
                 return finish(Termination::TERMINATION_CONDITION,
                               "the termination condition fired during iteration " + std::to_string(iteration));
