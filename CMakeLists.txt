@@ -27,6 +27,7 @@ endif()
 
 add_library(ompl_ext
   ompl_ext/LocalPursuit.cpp
+  ompl_ext/spaces/DubinsStateSpace.cpp
   ompl_ext/spaces/SphereStateSpace.cpp
 )
 add_library(ompl_ext::ompl_ext ALIAS ompl_ext)

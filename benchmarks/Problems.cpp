@@ -1,5 +1,6 @@
 #include "Problems.h"
 
+#include "ompl_ext/spaces/DubinsStateSpace.h"
 #include "ompl_ext/spaces/SphereStateSpace.h"
 
 #include <ompl/base/spaces/DubinsStateSpace.h>
@@ -90,7 +91,7 @@ namespace ompl_ext::bench
 
     Problem dubinsOpen()
     {
-        return se2Like("dubins_open", std::make_shared<ob::DubinsStateSpace>(0.5));
+        return se2Like("dubins_open", std::make_shared<ompl_ext::DubinsStateSpace>(0.5));
     }
 
     std::vector<Problem> openSpaceProblems()

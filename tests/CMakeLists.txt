@@ -4,6 +4,7 @@ include(GoogleTest)
 add_executable(ompl_ext_tests
   main.cpp
   LocalPursuitTest.cpp
+  spaces/DubinsStateSpaceTest.cpp
   spaces/SphereStateSpaceTest.cpp
 )
 target_include_directories(ompl_ext_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

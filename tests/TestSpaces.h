@@ -1,6 +1,7 @@
 #ifndef OMPL_EXT_TESTS_TEST_SPACES_
 #define OMPL_EXT_TESTS_TEST_SPACES_
 
+#include "ompl_ext/spaces/DubinsStateSpace.h"
 #include "ompl_ext/spaces/SphereStateSpace.h"
 
 #include <ompl/base/SpaceInformation.h>
@@ -43,7 +44,7 @@ namespace ompl_ext::test
         if (name == "se2")
             space = std::make_shared<ob::SE2StateSpace>();
         else if (name == "dubins")
-            space = std::make_shared<ob::DubinsStateSpace>(1.0);
+            space = std::make_shared<DubinsStateSpace>(1.0);
         else if (name == "reedsshepp")
             space = std::make_shared<ob::ReedsSheppStateSpace>(1.0);
         else

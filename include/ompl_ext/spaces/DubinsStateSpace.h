@@ -1,0 +1,56 @@
+#ifndef OMPL_EXT_SPACES_DUBINS_STATE_SPACE_
+#define OMPL_EXT_SPACES_DUBINS_STATE_SPACE_
+
+#include <ompl/base/spaces/DubinsStateSpace.h>
+#include <ompl/util/ClassForward.h>
+
+namespace ompl_ext
+{
+    namespace ob = ompl::base;
+
+    OMPL_CLASS_FORWARD(DubinsStateSpace);
+
+    /** \brief OMPL's Dubins car space with a Dubins solver that never aborts.
+
+        Debian's OMPL 1.5.2 is built with assertions, and `ob::DubinsStateSpace` checks each candidate word
+        with `assert(residual < 1e-6)`; on near-degenerate inputs (rounding in atan2/acos) that assertion fails
+        and aborts the process. This class computes the same six words (LSL, RSR, RSL, LSR, RLR, LRL) with the
+        same formulas, so it returns the same lengths wherever OMPL's code does not abort, but it verifies each
+        word's end pose and discards a word whose end misses the goal by more than 1e-6 (in turning radii)
+        instead of aborting. distance(), both interpolate() overloads and dubins() use this solver, so OMPL's
+        `ob::DubinsMotionValidator` (which calls the virtual interpolate) is safe with this space too. */
+    class DubinsStateSpace : public ob::DubinsStateSpace
+    {
+    public:
+        /** \brief Turning radius \e turningRadius (> 0); \e isSymmetric as in OMPL (min of both directions). */
+        explicit DubinsStateSpace(double turningRadius = 1.0, bool isSymmetric = false);
+
+        double distance(const ob::State *state1, const ob::State *state2) const override;
+
+        void interpolate(const ob::State *from, const ob::State *to, double t, ob::State *state) const override;
+
+        void interpolate(const ob::State *from, const ob::State *to, double t, bool &firstTime, DubinsPath &path,
+                         ob::State *state) const override;
+
+        /** \brief Shortest Dubins path from \e state1 to \e state2 (lengths in turning radii). Hides the
+            non-virtual base version, which can abort. */
+        DubinsPath dubins(const ob::State *state1, const ob::State *state2) const;
+
+        /** \brief The turning radius. */
+        double getTurningRadius() const
+        {
+            return rho_;
+        }
+
+    protected:
+        using ob::DubinsStateSpace::interpolate;
+    };
+
+    /** \brief The robust solver on normalised input: distance \e d (in turning radii) between the positions and
+        the start/goal headings \e alpha, \e beta relative to the line joining them. \e rejectedWords, if not
+        null, receives how many of the six words failed their end-pose check (where OMPL 1.5.2 would abort). */
+    ob::DubinsStateSpace::DubinsPath dubinsShortestPath(double d, double alpha, double beta,
+                                                        unsigned int *rejectedWords = nullptr);
+}  // namespace ompl_ext
+
+#endif

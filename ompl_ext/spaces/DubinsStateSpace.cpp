@@ -1,0 +1,231 @@
+#include "ompl_ext/spaces/DubinsStateSpace.h"
+
+#include <ompl/util/Exception.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <optional>
+#include <string>
+
+namespace ompl_ext
+{
+    namespace
+    {
+        using Path = ob::DubinsStateSpace::DubinsPath;
+        using Segment = ob::DubinsStateSpace::DubinsPathSegmentType;
+
+        constexpr double kTwoPi = 2.0 * M_PI;
+        /** End-pose tolerance of a word, in turning radii (OMPL's DUBINS_EPS). */
+        constexpr double kEndTolerance = 1e-6;
+
+        /** Tolerance below zero under which a word's discriminant or angle still counts as zero. */
+        constexpr double kZero = -1e-7;
+
+        /** x mod 2π in [0, 2π), with values within rounding of 0 or 2π snapped to 0 (as OMPL 1.5.2). */
+        double mod2pi(double x)
+        {
+            if (x < 0 && x > kZero)
+                return 0;
+            const double xm = x - kTwoPi * std::floor(x / kTwoPi);
+            return kTwoPi - xm < .5 * kEndTolerance ? 0.0 : xm;
+        }
+
+        /** Where the word (\e type, \e t, \e p, \e q) started at (0, 0, alpha) ends, compared with (d, 0, beta). */
+        bool reachesGoal(const Segment *type, const double lengths[3], double d, double alpha, double beta)
+        {
+            double x = 0.0, y = 0.0, phi = alpha;
+            for (int i = 0; i < 3; ++i)
+            {
+                const double v = lengths[i];
+                switch (type[i])
+                {
+                    case ob::DubinsStateSpace::DUBINS_LEFT:
+                        x += std::sin(phi + v) - std::sin(phi);
+                        y += -std::cos(phi + v) + std::cos(phi);
+                        phi += v;
+                        break;
+                    case ob::DubinsStateSpace::DUBINS_RIGHT:
+                        x += -std::sin(phi - v) + std::sin(phi);
+                        y += std::cos(phi - v) - std::cos(phi);
+                        phi -= v;
+                        break;
+                    case ob::DubinsStateSpace::DUBINS_STRAIGHT:
+                        x += v * std::cos(phi);
+                        y += v * std::sin(phi);
+                        break;
+                }
+            }
+            const double headingError = std::abs(std::remainder(phi - beta, kTwoPi));
+            return std::abs(x - d) < kEndTolerance && std::abs(y) < kEndTolerance && headingError < kEndTolerance;
+        }
+
+        /** One word's segment lengths (t, p, q), or nothing where the word does not exist. Formulas of Shkel &
+            Lumelsky as in OMPL 1.5.2, so lengths agree with OMPL's bit for bit. */
+        std::optional<Path> word(int index, double d, double alpha, double beta)
+        {
+            const double ca = std::cos(alpha), sa = std::sin(alpha), cb = std::cos(beta), sb = std::sin(beta);
+            const Segment *type = ob::DubinsStateSpace::dubinsPathType[index];
+            double t = 0.0, p = 0.0, q = 0.0;
+            switch (index)
+            {
+                case 0:  // LSL
+                {
+                    const double tmp = 2. + d * d - 2. * (ca * cb + sa * sb - d * (sa - sb));
+                    if (!(tmp >= kZero))
+                        return std::nullopt;
+                    const double theta = std::atan2(cb - ca, d + sa - sb);
+                    t = mod2pi(-alpha + theta);
+                    p = std::sqrt(std::max(tmp, 0.));
+                    q = mod2pi(beta - theta);
+                    break;
+                }
+                case 1:  // RSR
+                {
+                    const double tmp = 2. + d * d - 2. * (ca * cb + sa * sb - d * (sb - sa));
+                    if (!(tmp >= kZero))
+                        return std::nullopt;
+                    const double theta = std::atan2(ca - cb, d - sa + sb);
+                    t = mod2pi(alpha - theta);
+                    p = std::sqrt(std::max(tmp, 0.));
+                    q = mod2pi(-beta + theta);
+                    break;
+                }
+                case 2:  // RSL
+                {
+                    const double tmp = d * d - 2. + 2. * (ca * cb + sa * sb - d * (sa + sb));
+                    if (!(tmp >= kZero))
+                        return std::nullopt;
+                    p = std::sqrt(std::max(tmp, 0.));
+                    const double theta = std::atan2(ca + cb, d - sa - sb) - std::atan2(2., p);
+                    t = mod2pi(alpha - theta);
+                    q = mod2pi(beta - theta);
+                    break;
+                }
+                case 3:  // LSR
+                {
+                    const double tmp = -2. + d * d + 2. * (ca * cb + sa * sb + d * (sa + sb));
+                    if (!(tmp >= kZero))
+                        return std::nullopt;
+                    p = std::sqrt(std::max(tmp, 0.));
+                    const double theta = std::atan2(-ca - cb, d + sa + sb) - std::atan2(-2., p);
+                    t = mod2pi(-alpha + theta);
+                    q = mod2pi(-beta + theta);
+                    break;
+                }
+                case 4:  // RLR
+                {
+                    const double tmp = .125 * (6. - d * d + 2. * (ca * cb + sa * sb + d * (sa - sb)));
+                    if (!(std::abs(tmp) < 1.))
+                        return std::nullopt;
+                    p = kTwoPi - std::acos(tmp);
+                    const double theta = std::atan2(ca - cb, d - sa + sb);
+                    t = mod2pi(alpha - theta + .5 * p);
+                    q = mod2pi(alpha - beta - t + p);
+                    break;
+                }
+                default:  // LRL
+                {
+                    const double tmp = .125 * (6. - d * d + 2. * (ca * cb + sa * sb - d * (sa - sb)));
+                    if (!(std::abs(tmp) < 1.))
+                        return std::nullopt;
+                    p = kTwoPi - std::acos(tmp);
+                    const double theta = std::atan2(-ca + cb, d + sa - sb);
+                    t = mod2pi(-alpha + theta + .5 * p);
+                    q = mod2pi(beta - alpha - t + p);
+                    break;
+                }
+            }
+            return Path(type, t, p, q);
+        }
+    }  // namespace
+
+    Path dubinsShortestPath(double d, double alpha, double beta, unsigned int *rejectedWords)
+    {
+        if (rejectedWords != nullptr)
+            *rejectedWords = 0;
+        if (d < kEndTolerance && std::abs(alpha - beta) < kEndTolerance)
+            return Path(ob::DubinsStateSpace::dubinsPathType[0], 0, d, 0);
+
+        Path best;
+        for (int index = 0; index < 6; ++index)
+        {
+            const std::optional<Path> candidate = word(index, d, alpha, beta);
+            if (!candidate)
+                continue;
+            if (!reachesGoal(candidate->type_, candidate->length_, d, alpha, beta))
+            {
+                if (rejectedWords != nullptr)
+                    ++*rejectedWords;
+                continue;
+            }
+            if (candidate->length() < best.length())
+                best = *candidate;
+        }
+        return best;
+    }
+
+    DubinsStateSpace::DubinsStateSpace(double turningRadius, bool isSymmetric)
+      : ob::DubinsStateSpace(turningRadius, isSymmetric)
+    {
+        if (!(turningRadius > 0.0) || !std::isfinite(turningRadius))
+            throw ompl::Exception("ompl_ext::DubinsStateSpace: turning radius must be positive and finite, got " +
+                                  std::to_string(turningRadius));
+        setName("OmplExtDubins" + getName());
+    }
+
+    DubinsStateSpace::DubinsPath DubinsStateSpace::dubins(const ob::State *state1, const ob::State *state2) const
+    {
+        const auto *s1 = state1->as<StateType>();
+        const auto *s2 = state2->as<StateType>();
+        const double dx = s2->getX() - s1->getX(), dy = s2->getY() - s1->getY();
+        const double d = std::sqrt(dx * dx + dy * dy) / rho_, th = std::atan2(dy, dx);
+        return dubinsShortestPath(d, mod2pi(s1->getYaw() - th), mod2pi(s2->getYaw() - th));
+    }
+
+    double DubinsStateSpace::distance(const ob::State *state1, const ob::State *state2) const
+    {
+        if (isSymmetric_)
+            return rho_ * std::min(dubins(state1, state2).length(), dubins(state2, state1).length());
+        return rho_ * dubins(state1, state2).length();
+    }
+
+    void DubinsStateSpace::interpolate(const ob::State *from, const ob::State *to, double t, ob::State *state) const
+    {
+        bool firstTime = true;
+        DubinsPath path;
+        interpolate(from, to, t, firstTime, path, state);
+    }
+
+    void DubinsStateSpace::interpolate(const ob::State *from, const ob::State *to, double t, bool &firstTime,
+                                       DubinsPath &path, ob::State *state) const
+    {
+        if (firstTime)
+        {
+            if (t >= 1.0)
+            {
+                if (to != state)
+                    copyState(state, to);
+                return;
+            }
+            if (t <= 0.0)
+            {
+                if (from != state)
+                    copyState(state, from);
+                return;
+            }
+            path = dubins(from, to);
+            if (isSymmetric_)
+            {
+                DubinsPath reverse = dubins(to, from);
+                if (reverse.length() < path.length())
+                {
+                    reverse.reverse_ = true;
+                    path = reverse;
+                }
+            }
+            firstTime = false;
+        }
+        interpolate(from, path, t, state);
+    }
+}  // namespace ompl_ext
