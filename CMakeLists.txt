@@ -15,6 +15,9 @@ endif()
 
 include(cmake/FindOmplTarget.cmake)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(fcl 0.7 REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(assimp REQUIRED)
 
 # Warnings (and sanitizers) apply to project code only.
 add_library(ompl_ext_warnings INTERFACE)
@@ -27,6 +30,17 @@ endif()
 
 add_library(ompl_ext
   ompl_ext/LocalPursuit.cpp
+  ompl_ext/collision/CertifiedMotionValidator.cpp
+  ompl_ext/collision/ExactPlanarMotionValidator.cpp
+  ompl_ext/collision/Geometry2D.cpp
+  ompl_ext/collision/MeshLoader.cpp
+  ompl_ext/collision/PlanarValidityChecker.cpp
+  ompl_ext/collision/PlanarWorld.cpp
+  ompl_ext/collision/Shapes.cpp
+  ompl_ext/collision/SphereCapValidityChecker.cpp
+  ompl_ext/collision/VisibilityGraph.cpp
+  ompl_ext/environment/Environment.cpp
+  ompl_ext/environment/EnvironmentLoader.cpp
   ompl_ext/spaces/DubinsStateSpace.cpp
   ompl_ext/spaces/SphereStateSpace.cpp
 )
@@ -35,7 +49,7 @@ target_compile_features(ompl_ext PUBLIC cxx_std_17)
 target_include_directories(ompl_ext PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
-target_link_libraries(ompl_ext PUBLIC ompl::ompl Eigen3::Eigen PRIVATE $<BUILD_INTERFACE:ompl_ext_warnings>)
+target_link_libraries(ompl_ext PUBLIC ompl::ompl Eigen3::Eigen fcl PRIVATE yaml-cpp assimp::assimp $<BUILD_INTERFACE:ompl_ext_warnings>)
 set_target_properties(ompl_ext PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 if(OMPL_EXT_BUILD_TESTS)

@@ -1,0 +1,284 @@
+// Writes the project's own environments (DESIGN §4, §5) into a directory: YAML problems, the car mesh, initial
+// paths, and a small OMPL.app-style .cfg with its meshes for testing the loader. Every world is seeded, so
+// running this again reproduces the same geometry (the Collada files also carry a time stamp). The boxes_r2
+// optimum comes from the visibility graph.
+#include "ompl_ext/collision/MeshLoader.h"
+#include "ompl_ext/collision/VisibilityGraph.h"
+#include "ompl_ext/environment/EnvironmentLoader.h"
+#include "ompl_ext/spaces/SphereStateSpace.h"
+
+#include <CLI/CLI.hpp>
+#include <ompl/base/ScopedState.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+namespace
+{
+    namespace fs = std::filesystem;
+    namespace oc = ompl_ext::collision;
+    namespace oe = ompl_ext::environment;
+    using Eigen::Vector2d;
+
+    oe::Environment planar(const std::string &name, const std::string &space, Vector2d high)
+    {
+        oe::Environment env;
+        env.name = name;
+        env.spaceType = space;
+        env.low = {0.0, 0.0};
+        env.high = high;
+        return env;
+    }
+
+    /** A car-like outline (a box with a tapered nose), 1.0 long and 0.5 wide, extruded ±0.25. */
+    oc::TriangleMesh carMesh(const std::string &file)
+    {
+        oc::Polygon outline{{{-0.5, -0.25}, {0.3, -0.25}, {0.5, -0.1}, {0.5, 0.1}, {0.3, 0.25}, {-0.5, 0.25}}};
+        oc::TriangleMesh mesh = oc::extrude(outline, -0.25, 0.25);
+        mesh.source = file;
+        return mesh;
+    }
+
+    oc::Box wall(Vector2d a, Vector2d b, double thickness)
+    {
+        const Vector2d d = b - a;
+        return {0.5 * (a + b), {d.norm() + thickness, thickness}, std::atan2(d.y(), d.x())};
+    }
+
+    /** Perfect maze on a cells × cells grid by randomised depth-first search; walls are boxes. */
+    std::vector<oc::PlanarObstacle> maze(int cells, double cell, double thickness, unsigned int seed)
+    {
+        ompl::RNG rng(seed);
+        // east[x][y]: wall between (x, y) and (x+1, y); north[x][y]: between (x, y) and (x, y+1).
+        std::vector<std::vector<bool>> east(cells, std::vector<bool>(cells, true)),
+            north(cells, std::vector<bool>(cells, true)), seen(cells, std::vector<bool>(cells, false));
+        std::vector<std::pair<int, int>> stack{{0, 0}};
+        seen[0][0] = true;
+        while (!stack.empty())
+        {
+            const auto [x, y] = stack.back();
+            std::vector<std::pair<int, int>> next;
+            for (const auto &[dx, dy] : {std::pair{1, 0}, {-1, 0}, {0, 1}, {0, -1}})
+                if (x + dx >= 0 && x + dx < cells && y + dy >= 0 && y + dy < cells && !seen[x + dx][y + dy])
+                    next.emplace_back(x + dx, y + dy);
+            if (next.empty())
+            {
+                stack.pop_back();
+                continue;
+            }
+            const auto [nx, ny] = next[rng.uniformInt(0, static_cast<int>(next.size()) - 1)];
+            if (nx != x)
+                east[std::min(x, nx)][y] = false;
+            else
+                north[x][std::min(y, ny)] = false;
+            seen[nx][ny] = true;
+            stack.emplace_back(nx, ny);
+        }
+        std::vector<oc::PlanarObstacle> walls;
+        for (int x = 0; x < cells; ++x)
+            for (int y = 0; y < cells; ++y)
+            {
+                if (x + 1 < cells && east[x][y])
+                    walls.emplace_back(wall({(x + 1) * cell, y * cell}, {(x + 1) * cell, (y + 1) * cell}, thickness));
+                if (y + 1 < cells && north[x][y])
+                    walls.emplace_back(wall({x * cell, (y + 1) * cell}, {(x + 1) * cell, (y + 1) * cell}, thickness));
+            }
+        return walls;
+    }
+
+    void writePath(const std::string &file, const std::vector<std::vector<double>> &rows)
+    {
+        std::ofstream out(file);
+        out.precision(17);
+        for (const auto &row : rows)
+        {
+            for (std::size_t i = 0; i < row.size(); ++i)
+                out << (i ? " " : "") << row[i];
+            out << "\n";
+        }
+    }
+
+    std::vector<double> sphere(double longitude, double colatitude)
+    {
+        return {std::cos(longitude) * std::sin(colatitude), std::sin(longitude) * std::sin(colatitude),
+                std::cos(colatitude)};
+    }
+
+    void save(const oe::Environment &env, const fs::path &dir)
+    {
+        const std::string file = (dir / (env.name + ".yaml")).string();
+        oe::saveYamlEnvironment(env, file);
+        oe::loadYamlEnvironment(file).makeSimpleSetup();  // round trip: start and goal valid
+        std::cout << "wrote " << file << "\n";
+    }
+}  // namespace
+
+int main(int argc, char **argv)
+{
+    CLI::App app{"Write the bundled environments of ompl_ext"};
+    std::string out = "environments", testData = "tests/data";
+    app.add_option("--out", out, "directory for the environments")->capture_default_str();
+    app.add_option("--test-data", testData, "directory for the loader's test fixtures")->capture_default_str();
+    CLI11_PARSE(app, argc, argv);
+    fs::create_directories(out);
+    fs::create_directories(testData);
+    const fs::path dir(out);
+
+    // The car mesh, written with Assimp (Collada).
+    const std::string carFile = (dir / "car.dae").string();
+    oc::saveMesh(carMesh(carFile), carFile);
+    const oc::PlanarRobot car = oc::PlanarRobot::fromMesh(oc::loadMesh(carFile));
+    const oc::PlanarRobot carBox = oc::PlanarRobot::box(1.0, 0.5);
+
+    // paper_r2 and paper_s2 (DESIGN §5), with the paper's initial paths.
+    {
+        oe::Environment env = planar("paper_r2", "r2", {5.0, 3.0});
+        env.low = {-1.0, -2.0};
+        env.start = {0.0, 0.0};
+        env.goal = {3.75, 0.75};
+        env.optimum = std::hypot(3.75, 0.75);
+        env.initialPath = (dir / "paper_r2.path").string();
+        writePath(env.initialPath, {{0, 0}, {0.5, 1.2}, {1.5, 1.6}, {2.5, 0.2}, {3.2, -0.4}, {3.75, 0.75}});
+        env.motionCheck = oe::MotionCheck::EXACT;
+        save(env, dir);
+    }
+    const double pi = M_PI;
+    {
+        oe::Environment env;
+        env.name = "paper_s2";
+        env.spaceType = "s2";
+        env.start = {pi, pi / 2};
+        env.goal = {0.55, 2.2};
+        auto space = std::make_shared<ompl_ext::SphereStateSpace>();
+        ompl::base::ScopedState<ompl_ext::SphereStateSpace> a(space), b(space);
+        a->setLongitudeColatitude(pi, pi / 2);
+        b->setLongitudeColatitude(0.55, 2.2);
+        env.optimum = space->distance(a.get(), b.get());
+        env.initialPath = (dir / "paper_s2.path").string();
+        writePath(env.initialPath, {sphere(pi, pi / 2), sphere(4.2, 1.1), sphere(0.55, 2.2)});
+        env.motionCheck = oe::MotionCheck::CERTIFIED;
+        save(env, dir);
+
+        // s2_caps: the paper's start and goal with four caps across the great circle between them.
+        env.name = "s2_caps";
+        env.optimum.reset();
+        env.initialPath.clear();
+        env.bodyRadius = 0.02;
+        for (const auto &[longitude, colatitude, radius] :
+             {std::tuple{0.1, 2.0, 0.35}, {-0.6, 1.8, 0.25}, {-1.3, 1.95, 0.3}, {-2.0, 1.6, 0.3}})
+            env.caps.push_back({Eigen::Vector3d(sphere(longitude, colatitude).data()), radius});
+        save(env, dir);
+    }
+
+    // boxes_r2: 12 seeded boxes, point robot; optimum by the visibility graph.
+    {
+        oe::Environment env = planar("boxes_r2", "r2", {10.0, 10.0});
+        env.start = {0.5, 0.5};
+        env.goal = {9.5, 9.5};
+        ompl::RNG rng(12);
+        while (env.obstacles.size() < 12)
+        {
+            const oc::Box box{{rng.uniformReal(1.0, 9.0), rng.uniformReal(1.0, 9.0)},
+                              {rng.uniformReal(0.5, 2.0), rng.uniformReal(0.5, 2.0)}, 0.0};
+            const bool clearOfEnds = (box.center - Vector2d(0.5, 0.5)).norm() > 1.8 &&
+                                     (box.center - Vector2d(9.5, 9.5)).norm() > 1.8;
+            if (clearOfEnds)
+                env.obstacles.emplace_back(box);
+        }
+        const oc::VisibilityGraph graph(env.obstacles, env.low, env.high, 1e-9);
+        env.optimum = oc::VisibilityGraph::length(graph.shortestPath({0.5, 0.5}, {9.5, 9.5}));
+        env.motionCheck = oe::MotionCheck::EXACT;
+        save(env, dir);
+    }
+
+    // maze_se2: a 6 × 6 seeded maze of 3 m cells, the car mesh.
+    {
+        oe::Environment env = planar("maze_se2", "se2", {18.0, 18.0});
+        env.obstacles = maze(6, 3.0, 0.3, 2026);
+        env.robot = car;
+        env.start = {1.5, 1.5, 0.0};
+        env.goal = {16.5, 16.5, 0.0};
+        env.motionCheck = oe::MotionCheck::CERTIFIED;
+        save(env, dir);
+    }
+
+    // bugtrap_se2: a C-shaped polygon around the start, opening away from the goal.
+    {
+        oe::Environment env = planar("bugtrap_se2", "se2", {20.0, 20.0});
+        env.obstacles.emplace_back(oc::Polygon{{{5, 5}, {12, 5}, {12, 6}, {6, 6}, {6, 14}, {12, 14}, {12, 15}, {5, 15}}});
+        env.obstacles.emplace_back(oc::Box{{13.5, 10.0}, {0.6, 8.0}, 0.0});
+        env.robot = carBox;
+        env.start = {9.0, 10.0, pi};
+        env.goal = {17.0, 10.0, 0.0};
+        env.motionCheck = oe::MotionCheck::CERTIFIED;
+        save(env, dir);
+    }
+
+    // random_polygons_se2: 16 seeded star-shaped polygons.
+    {
+        oe::Environment env = planar("random_polygons_se2", "se2", {20.0, 20.0});
+        ompl::RNG rng(16);
+        while (env.obstacles.size() < 16)
+        {
+            const Vector2d c(rng.uniformReal(2.0, 18.0), rng.uniformReal(2.0, 18.0));
+            if ((c - Vector2d(1.0, 1.0)).norm() < 3.5 || (c - Vector2d(19.0, 19.0)).norm() < 3.5)
+                continue;
+            const int n = rng.uniformInt(5, 8);
+            oc::Polygon polygon;
+            for (int k = 0; k < n; ++k)
+            {
+                const double angle = 2 * pi * (k + rng.uniformReal(0.1, 0.9)) / n, r = rng.uniformReal(0.6, 1.8);
+                polygon.vertices.push_back(c + r * Vector2d(std::cos(angle), std::sin(angle)));
+            }
+            env.obstacles.emplace_back(polygon);
+        }
+        env.robot = carBox;
+        env.start = {1.0, 1.0, 0.0};
+        env.goal = {19.0, 19.0, pi / 2};
+        env.motionCheck = oe::MotionCheck::CERTIFIED;
+        save(env, dir);
+    }
+
+    // barriers_se2 and dubins_barriers: four walls with gaps at alternating heights.
+    {
+        oe::Environment env = planar("barriers_se2", "se2", {20.0, 10.0});
+        for (int i = 0; i < 4; ++i)
+        {
+            const double x = 4.0 + 4.0 * i, gap = i % 2 == 0 ? 8.0 : 2.0;
+            env.obstacles.emplace_back(oc::Box{{x, 0.5 * (gap - 1.0)}, {0.4, gap - 1.0}, 0.0});
+            env.obstacles.emplace_back(oc::Box{{x, 0.5 * (gap + 1.0 + 10.0)}, {0.4, 10.0 - gap - 1.0}, 0.0});
+        }
+        env.robot = carBox;
+        env.start = {1.0, 5.0, 0.0};
+        env.goal = {19.0, 5.0, 0.0};
+        env.motionCheck = oe::MotionCheck::CERTIFIED;
+        save(env, dir);
+        env.name = "dubins_barriers";
+        env.spaceType = "dubins";
+        env.turningRadius = 0.75;
+        save(env, dir);
+    }
+
+    // Loader test fixtures in OMPL.app's format: a two-box world and a small robot, as Collada.
+    {
+        const fs::path data(testData);
+        oc::TriangleMesh world = oc::extrude(oc::Polygon{{{3, -4}, {4, -4}, {4, 4}, {3, 4}}}, -1, 1);
+        const oc::TriangleMesh second = oc::extrude(oc::Polygon{{{6, -10}, {7, -10}, {7, 1}, {6, 1}}}, -1, 1);
+        const int offset = static_cast<int>(world.vertices.size());
+        world.vertices.insert(world.vertices.end(), second.vertices.begin(), second.vertices.end());
+        for (const auto &t : second.triangles)
+            world.triangles.push_back({t[0] + offset, t[1] + offset, t[2] + offset});
+        oc::saveMesh(world, (data / "tiny_world.dae").string());
+        oc::saveMesh(oc::extrude(oc::Polygon{{{-0.4, -0.2}, {0.4, -0.2}, {0.4, 0.2}, {-0.4, 0.2}}}, -0.2, 0.2),
+                     (data / "tiny_robot.dae").string());
+        std::ofstream cfg(data / "tiny.cfg");
+        cfg << "[problem]\nworld = tiny_world.dae\nrobot = tiny_robot.dae\nstart.x = 0.0\nstart.y = 0.0\n"
+               "start.theta = 0.0\ngoal.x = 9.0\ngoal.y = 0.0\ngoal.theta = 0.0\nvolume.min.x = -1.0\n"
+               "volume.min.y = -6.0\nvolume.max.x = 10.0\nvolume.max.y = 6.0\n\n[benchmark]\ntime_limit = 1.0\n"
+               "mem_limit = 1000.0\nrun_count = 2\n\n[planner]\nrrtconnect =\n";
+        std::cout << "wrote " << (data / "tiny.cfg").string() << "\n";
+    }
+    return 0;
+}

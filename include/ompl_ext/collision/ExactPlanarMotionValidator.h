@@ -1,0 +1,37 @@
+#ifndef OMPL_EXT_COLLISION_EXACT_PLANAR_MOTION_VALIDATOR_
+#define OMPL_EXT_COLLISION_EXACT_PLANAR_MOTION_VALIDATOR_
+
+#include "ompl_ext/collision/PlanarValidityChecker.h"
+
+#include <ompl/base/MotionValidator.h>
+
+namespace ompl_ext::collision
+{
+    OMPL_CLASS_FORWARD(ExactPlanarMotionValidator);
+
+    /** \brief Exact motion test for a point or disc robot among boxes, circles and polygons, on R² or SE(2)
+        (whose interpolation moves the position along the straight segment; a disc's orientation does not
+        matter). A motion is valid iff its end state is valid and the segment keeps a distance greater than the
+        robot's radius from every obstacle — touching a corner is a collision. No resolution is involved, so
+        paths cannot cut corners. Throws ompl::Exception on other spaces, robots or mesh obstacles. */
+    class ExactPlanarMotionValidator : public ob::MotionValidator
+    {
+    public:
+        ExactPlanarMotionValidator(const ob::SpaceInformationPtr &si, PlanarValidityCheckerPtr checker);
+
+        bool checkMotion(const ob::State *s1, const ob::State *s2) const override;
+
+        /** \brief As above; on failure \e lastValid gets the last valid fraction (to 1e-9) and its state. */
+        bool checkMotion(const ob::State *s1, const ob::State *s2,
+                         std::pair<ob::State *, double> &lastValid) const override;
+
+    private:
+        /** True if the straight motion of the position from s1 to s2 keeps clear of every obstacle. */
+        bool segmentIsFree(const Eigen::Vector2d &a, const Eigen::Vector2d &b) const;
+
+        PlanarValidityCheckerPtr checker_;
+        double radius_;
+    };
+}  // namespace ompl_ext::collision
+
+#endif

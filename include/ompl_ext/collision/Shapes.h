@@ -1,0 +1,88 @@
+#ifndef OMPL_EXT_COLLISION_SHAPES_
+#define OMPL_EXT_COLLISION_SHAPES_
+
+#include <Eigen/Core>
+
+#include <array>
+#include <string>
+#include <variant>
+#include <vector>
+
+namespace ompl_ext::collision
+{
+    /** \brief A rectangle of side lengths \e size (along its own x, y), centred at \e center, rotated by \e yaw. */
+    struct Box
+    {
+        Eigen::Vector2d center{0.0, 0.0};
+        Eigen::Vector2d size{1.0, 1.0};
+        double yaw{0.0};
+    };
+
+    /** \brief A disc (in the plane) or a vertical cylinder (for FCL), centred at \e center. */
+    struct Circle
+    {
+        Eigen::Vector2d center{0.0, 0.0};
+        double radius{1.0};
+    };
+
+    /** \brief A simple polygon (not self-intersecting, either orientation), solid inside. */
+    struct Polygon
+    {
+        std::vector<Eigen::Vector2d> vertices;
+    };
+
+    /** \brief A triangle mesh (e.g. loaded with Assimp). FCL tests meshes by their surface: a robot entirely
+        inside a mesh is not in contact with it, as in OMPL.app. */
+    struct TriangleMesh
+    {
+        std::vector<Eigen::Vector3d> vertices;
+        std::vector<std::array<int, 3>> triangles;
+        std::string source;  ///< file it was loaded from, for messages
+    };
+
+    /** \brief An obstacle of a planar world (extruded vertically for 3D collision checking). */
+    using PlanarObstacle = std::variant<Box, Circle, Polygon, TriangleMesh>;
+
+    /** \brief The robot's body in its own frame (x forward), at the origin of SE(2) states. */
+    struct PlanarRobot
+    {
+        enum class Type
+        {
+            POINT,
+            DISC,
+            BOX,
+            MESH
+        };
+        Type type{Type::POINT};
+        double radius{0.0};                 ///< DISC
+        Eigen::Vector2d size{0.0, 0.0};     ///< BOX: length along x, width along y, centred at the origin
+        TriangleMesh mesh;                  ///< MESH
+
+        static PlanarRobot point();
+        static PlanarRobot disc(double radius);
+        static PlanarRobot box(double length, double width);
+        static PlanarRobot fromMesh(TriangleMesh mesh);
+
+        /** \brief Largest distance of a point of the body from the body origin (bounds how far any point moves
+            when the body rotates). */
+        double boundingRadius() const;
+    };
+
+    /** \brief The four corners of \e box, counter-clockwise. */
+    std::vector<Eigen::Vector2d> corners(const Box &box);
+
+    /** \brief \e polygon's vertices in counter-clockwise order. Throws std::invalid_argument if it has fewer
+        than three vertices, zero area or non-finite coordinates. */
+    std::vector<Eigen::Vector2d> counterClockwise(const Polygon &polygon);
+
+    /** \brief Ear-clipping triangulation of a simple polygon (indices into counterClockwise(polygon)). */
+    std::vector<std::array<int, 3>> triangulate(const Polygon &polygon);
+
+    /** \brief \e polygon extruded to a closed triangle mesh between heights \e zLow and \e zHigh. */
+    TriangleMesh extrude(const Polygon &polygon, double zLow, double zHigh);
+
+    /** \brief The obstacle's outline as a counter-clockwise polygon (boxes and polygons only). */
+    std::vector<Eigen::Vector2d> outline(const PlanarObstacle &obstacle);
+}  // namespace ompl_ext::collision
+
+#endif

@@ -1,0 +1,53 @@
+#ifndef OMPL_EXT_COLLISION_SPHERE_CAP_VALIDITY_CHECKER_
+#define OMPL_EXT_COLLISION_SPHERE_CAP_VALIDITY_CHECKER_
+
+#include <Eigen/Core>
+#include <fcl/narrowphase/collision_object.h>
+#include <ompl/base/StateValidityChecker.h>
+#include <ompl/util/ClassForward.h>
+
+#include <memory>
+#include <vector>
+
+namespace ompl_ext::collision
+{
+    namespace ob = ompl::base;
+
+    /** \brief The points of the unit sphere within angle \e angularRadius of the unit vector \e center. */
+    struct SphericalCap
+    {
+        Eigen::Vector3d center{0.0, 0.0, 1.0};
+        double angularRadius{0.1};
+    };
+
+    OMPL_CLASS_FORWARD(SphereCapValidityChecker);
+
+    /** \brief Validity on ompl_ext::SphereStateSpace: a small spherical body of geodesic radius \e bodyRadius
+        centred at the surface point must stay out of every spherical cap (exact, in closed form), and, if given,
+        out of arbitrary 3D FCL objects (the body is then an `fcl::Sphered` of chord radius 2 sin(r/2)).
+        clearance() is the geodesic gap in radians to the nearest cap (and, for FCL objects, the FCL distance,
+        which is a lower bound on the geodesic one), so CertifiedMotionValidator with sphereSweepBound works. */
+    class SphereCapValidityChecker : public ob::StateValidityChecker
+    {
+    public:
+        SphereCapValidityChecker(const ob::SpaceInformationPtr &si, std::vector<SphericalCap> caps,
+                                 double bodyRadius = 0.0,
+                                 std::vector<std::shared_ptr<fcl::CollisionObjectd>> fclObstacles = {});
+
+        bool isValid(const ob::State *state) const override;
+
+        double clearance(const ob::State *state) const override;
+
+        const std::vector<SphericalCap> &caps() const
+        {
+            return caps_;
+        }
+
+    private:
+        std::vector<SphericalCap> caps_;
+        double bodyRadius_;
+        std::vector<std::shared_ptr<fcl::CollisionObjectd>> fclObstacles_;
+    };
+}  // namespace ompl_ext::collision
+
+#endif

@@ -1,0 +1,37 @@
+#ifndef OMPL_EXT_COLLISION_VISIBILITY_GRAPH_
+#define OMPL_EXT_COLLISION_VISIBILITY_GRAPH_
+
+#include "ompl_ext/collision/Shapes.h"
+
+#include <vector>
+
+namespace ompl_ext::collision
+{
+    /** \brief Shortest path of a point robot in a rectangle among box and polygon obstacles, by Dijkstra on the
+        visibility graph of the obstacle corners. Each corner is pushed \e inflation outward along its bisector
+        and an edge is kept only if it is strictly clear of every obstacle (the exact segment test), so the path
+        is valid under ExactPlanarMotionValidator and its length exceeds the true optimum (which touches the
+        corners) by O(inflation). The optimum is the limit as inflation → 0. */
+    class VisibilityGraph
+    {
+    public:
+        /** \brief Throws std::invalid_argument for circle or mesh obstacles or a non-positive inflation. */
+        VisibilityGraph(std::vector<PlanarObstacle> obstacles, Eigen::Vector2d low, Eigen::Vector2d high,
+                        double inflation = 1e-7);
+
+        /** \brief The shortest path's vertices from \e start to \e goal; empty if none exists. */
+        std::vector<Eigen::Vector2d> shortestPath(const Eigen::Vector2d &start, const Eigen::Vector2d &goal) const;
+
+        /** \brief Length of a polyline. */
+        static double length(const std::vector<Eigen::Vector2d> &path);
+
+    private:
+        bool visible(const Eigen::Vector2d &a, const Eigen::Vector2d &b) const;
+
+        std::vector<PlanarObstacle> obstacles_;
+        Eigen::Vector2d low_, high_;
+        std::vector<Eigen::Vector2d> corners_;
+    };
+}  // namespace ompl_ext::collision
+
+#endif

@@ -1,0 +1,99 @@
+#ifndef OMPL_EXT_ENVIRONMENT_ENVIRONMENT_
+#define OMPL_EXT_ENVIRONMENT_ENVIRONMENT_
+
+#include "ompl_ext/collision/PlanarWorld.h"
+#include "ompl_ext/collision/SphereCapValidityChecker.h"
+
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/geometric/SimpleSetup.h>
+
+#include <map>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace ompl_ext::environment
+{
+    namespace ob = ompl::base;
+    namespace og = ompl::geometric;
+
+    /** \brief A problem file that cannot be used. what() reads "FILE:LINE: KEY: problem" (LINE 1-based, 0 if
+        unknown). */
+    class EnvironmentError : public std::runtime_error
+    {
+    public:
+        EnvironmentError(const std::string &file, int line, const std::string &key, const std::string &problem);
+
+        const std::string &file() const
+        {
+            return file_;
+        }
+        int line() const
+        {
+            return line_;
+        }
+        const std::string &key() const
+        {
+            return key_;
+        }
+
+    private:
+        std::string file_;
+        int line_;
+        std::string key_;
+    };
+
+    /** \brief How motions are checked. */
+    enum class MotionCheck
+    {
+        DISCRETE,   ///< OMPL's resolution-based check (the space's own validator: Discrete/Dubins/ReedsShepp)
+        EXACT,      ///< collision::ExactPlanarMotionValidator (point/disc robot, R²/SE(2), primitive obstacles)
+        CERTIFIED   ///< collision::CertifiedMotionValidator (conservative advancement with FCL clearance)
+    };
+
+    /** \brief A planning problem (DESIGN §4): space, robot, obstacles, start, goal and optional known lengths.
+        Loaded from YAML or an OMPL.app .cfg (see EnvironmentLoader.h) and turned into an og::SimpleSetup. */
+    struct Environment
+    {
+        std::string name;
+        std::string file;                ///< where it was loaded from (for messages)
+        std::string spaceType{"r2"};     ///< r2 | s2 | se2 | dubins | reedsshepp
+        Eigen::Vector2d low{0.0, 0.0};   ///< planar bounds
+        Eigen::Vector2d high{1.0, 1.0};
+        double turningRadius{1.0};       ///< dubins, reedsshepp
+        collision::PlanarRobot robot;    ///< planar spaces
+        double bodyRadius{0.0};          ///< s2: geodesic radius of the body
+        std::vector<collision::PlanarObstacle> obstacles;
+        std::vector<collision::SphericalCap> caps;
+        std::vector<double> start;       ///< r2 [x, y]; se2-like [x, y, yaw]; s2 [longitude, colatitude]
+        std::vector<double> goal;
+        std::optional<double> optimum;   ///< exact shortest length, if known
+        std::optional<double> bestKnown; ///< best length found so far, if recorded
+        std::string initialPath;         ///< optional path file (OMPL printAsMatrix), resolved to a full path
+        MotionCheck motionCheck{MotionCheck::DISCRETE};
+        double resolution{0.0};          ///< state validity checking resolution; 0 = automatic (see makeSimpleSetup)
+        std::map<std::string, int> lines; ///< line of each top-level key in the file, for messages
+
+        /** \brief Space, validity checker, motion validator, start and goal. The automatic resolution is the
+            smaller of OMPL's 1% and a step of a quarter of the thinnest obstacle (so thin walls are not tunnelled
+            through by discrete checks). Throws EnvironmentError (key "start"/"goal") if start or goal is out of
+            bounds or in collision. */
+        og::SimpleSetupPtr makeSimpleSetup() const;
+
+        /** \brief The initial path from initialPath, checked against \e si (every state valid, every motion
+            valid). Throws EnvironmentError naming the file and row. */
+        og::PathGeometric loadInitialPath(const ob::SpaceInformationPtr &si) const;
+
+        /** \brief The reference length for reports: optimum if known, else bestKnown, else NaN. */
+        double referenceLength() const;
+    };
+
+    /** \brief The world of a planar environment (its obstacles in FCL). */
+    collision::PlanarWorldPtr makeWorld(const Environment &environment);
+
+    /** \brief "discrete", "exact" or "certified". */
+    std::string toString(MotionCheck check);
+}  // namespace ompl_ext::environment
+
+#endif

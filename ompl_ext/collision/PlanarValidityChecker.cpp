@@ -1,0 +1,55 @@
+#include "ompl_ext/collision/PlanarValidityChecker.h"
+
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/base/spaces/SE2StateSpace.h>
+#include <ompl/util/Exception.h>
+
+namespace ompl_ext::collision
+{
+    PlanarValidityChecker::PlanarValidityChecker(const ob::SpaceInformationPtr &si, PlanarWorldPtr world,
+                                                 PlanarRobot robot)
+      : ob::StateValidityChecker(si)
+      , world_(std::move(world))
+      , robot_(std::move(robot))
+      , geometry_(PlanarWorld::robotGeometry(robot_))
+      , isSE2_(dynamic_cast<const ob::SE2StateSpace *>(si->getStateSpace().get()) != nullptr)
+    {
+        const ob::StateSpace *space = si->getStateSpace().get();
+        if (!isSE2_ && !(space->getType() == ob::STATE_SPACE_REAL_VECTOR && space->getDimension() == 2))
+            throw ompl::Exception("PlanarValidityChecker needs an R² or SE(2)-derived state space, got '" +
+                                  space->getName() + "'");
+        if (!world_)
+            throw ompl::Exception("PlanarValidityChecker: no world given");
+        specs_.clearanceComputationType = ob::StateValidityCheckerSpecs::EXACT;
+    }
+
+    Eigen::Vector3d PlanarValidityChecker::pose(const ob::State *state) const
+    {
+        if (isSE2_)
+        {
+            const auto *s = state->as<ob::SE2StateSpace::StateType>();
+            return {s->getX(), s->getY(), s->getYaw()};
+        }
+        const auto *s = state->as<ob::RealVectorStateSpace::StateType>();
+        return {s->values[0], s->values[1], 0.0};
+    }
+
+    bool PlanarValidityChecker::isValid(const ob::State *state) const
+    {
+        if (!si_->satisfiesBounds(state))
+            return false;
+        const Eigen::Vector3d p = pose(state);
+        if (!p.allFinite())
+            return false;
+        return !world_->collides(geometry_, p.x(), p.y(), p.z());
+    }
+
+    double PlanarValidityChecker::clearance(const ob::State *state) const
+    {
+        const Eigen::Vector3d p = pose(state);
+        if (!p.allFinite())
+            return 0.0;
+        return world_->clearance(geometry_, p.x(), p.y(), p.z());
+    }
+}  // namespace ompl_ext::collision

@@ -1,0 +1,182 @@
+#include "ompl_ext/collision/Shapes.h"
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace ompl_ext::collision
+{
+    namespace
+    {
+        double cross(const Eigen::Vector2d &a, const Eigen::Vector2d &b)
+        {
+            return a.x() * b.y() - a.y() * b.x();
+        }
+
+        double signedArea(const std::vector<Eigen::Vector2d> &v)
+        {
+            double area = 0.0;
+            for (std::size_t i = 0; i < v.size(); ++i)
+                area += cross(v[i], v[(i + 1) % v.size()]);
+            return 0.5 * area;
+        }
+
+        /** p strictly inside or on the triangle (a, b, c), counter-clockwise. */
+        bool inTriangle(const Eigen::Vector2d &p, const Eigen::Vector2d &a, const Eigen::Vector2d &b,
+                        const Eigen::Vector2d &c)
+        {
+            return cross(b - a, p - a) >= 0.0 && cross(c - b, p - b) >= 0.0 && cross(a - c, p - c) >= 0.0;
+        }
+    }  // namespace
+
+    PlanarRobot PlanarRobot::point()
+    {
+        return {};
+    }
+
+    PlanarRobot PlanarRobot::disc(double radius)
+    {
+        if (!(radius > 0.0) || !std::isfinite(radius))
+            throw std::invalid_argument("disc robot radius must be positive and finite");
+        PlanarRobot robot;
+        robot.type = Type::DISC;
+        robot.radius = radius;
+        return robot;
+    }
+
+    PlanarRobot PlanarRobot::box(double length, double width)
+    {
+        if (!(length > 0.0) || !(width > 0.0) || !std::isfinite(length) || !std::isfinite(width))
+            throw std::invalid_argument("box robot size must be positive and finite");
+        PlanarRobot robot;
+        robot.type = Type::BOX;
+        robot.size = {length, width};
+        return robot;
+    }
+
+    PlanarRobot PlanarRobot::fromMesh(TriangleMesh mesh)
+    {
+        if (mesh.triangles.empty())
+            throw std::invalid_argument("robot mesh '" + mesh.source + "' has no triangles");
+        PlanarRobot robot;
+        robot.type = Type::MESH;
+        robot.mesh = std::move(mesh);
+        return robot;
+    }
+
+    double PlanarRobot::boundingRadius() const
+    {
+        switch (type)
+        {
+            case Type::POINT:
+                return 0.0;
+            case Type::DISC:
+                return radius;
+            case Type::BOX:
+                return 0.5 * size.norm();
+            case Type::MESH:
+            {
+                double r = 0.0;
+                for (const Eigen::Vector3d &v : mesh.vertices)
+                    r = std::max(r, v.head<2>().norm());
+                return r;
+            }
+        }
+        return 0.0;
+    }
+
+    std::vector<Eigen::Vector2d> corners(const Box &box)
+    {
+        const Eigen::Rotation2Dd rotation(box.yaw);
+        const Eigen::Vector2d h = 0.5 * box.size;
+        std::vector<Eigen::Vector2d> result;
+        for (const Eigen::Vector2d &c :
+             {Eigen::Vector2d(-h.x(), -h.y()), Eigen::Vector2d(h.x(), -h.y()), Eigen::Vector2d(h.x(), h.y()),
+              Eigen::Vector2d(-h.x(), h.y())})
+            result.push_back(box.center + rotation * c);
+        return result;
+    }
+
+    std::vector<Eigen::Vector2d> counterClockwise(const Polygon &polygon)
+    {
+        if (polygon.vertices.size() < 3)
+            throw std::invalid_argument("polygon needs at least 3 vertices, has " +
+                                        std::to_string(polygon.vertices.size()));
+        for (const Eigen::Vector2d &v : polygon.vertices)
+            if (!v.allFinite())
+                throw std::invalid_argument("polygon vertex is not finite");
+        std::vector<Eigen::Vector2d> v = polygon.vertices;
+        const double area = signedArea(v);
+        if (!(std::abs(area) > 0.0))
+            throw std::invalid_argument("polygon has zero area");
+        if (area < 0.0)
+            std::reverse(v.begin(), v.end());
+        return v;
+    }
+
+    std::vector<std::array<int, 3>> triangulate(const Polygon &polygon)
+    {
+        const std::vector<Eigen::Vector2d> v = counterClockwise(polygon);
+        std::vector<int> remaining(v.size());
+        for (std::size_t i = 0; i < v.size(); ++i)
+            remaining[i] = static_cast<int>(i);
+        std::vector<std::array<int, 3>> triangles;
+        while (remaining.size() > 3)
+        {
+            bool clipped = false;
+            const std::size_t n = remaining.size();
+            for (std::size_t i = 0; i < n && !clipped; ++i)
+            {
+                const int a = remaining[(i + n - 1) % n], b = remaining[i], c = remaining[(i + 1) % n];
+                if (cross(v[b] - v[a], v[c] - v[b]) <= 0.0)
+                    continue;  // reflex or degenerate corner
+                bool empty = true;
+                for (int k : remaining)
+                    if (k != a && k != b && k != c && inTriangle(v[k], v[a], v[b], v[c]))
+                        empty = false;
+                if (!empty)
+                    continue;
+                triangles.push_back({a, b, c});
+                remaining.erase(remaining.begin() + static_cast<long>(i));
+                clipped = true;
+            }
+            if (!clipped)
+                throw std::invalid_argument("polygon is not simple (triangulation found no ear)");
+        }
+        triangles.push_back({remaining[0], remaining[1], remaining[2]});
+        return triangles;
+    }
+
+    TriangleMesh extrude(const Polygon &polygon, double zLow, double zHigh)
+    {
+        const std::vector<Eigen::Vector2d> v = counterClockwise(polygon);
+        const int n = static_cast<int>(v.size());
+        TriangleMesh mesh;
+        for (double z : {zLow, zHigh})
+            for (const Eigen::Vector2d &p : v)
+                mesh.vertices.emplace_back(p.x(), p.y(), z);
+        for (const auto &t : triangulate(polygon))
+        {
+            mesh.triangles.push_back({t[0], t[2], t[1]});          // bottom, facing down
+            mesh.triangles.push_back({n + t[0], n + t[1], n + t[2]});  // top, facing up
+        }
+        for (int i = 0; i < n; ++i)
+        {
+            const int j = (i + 1) % n;
+            mesh.triangles.push_back({i, j, n + j});
+            mesh.triangles.push_back({i, n + j, n + i});
+        }
+        return mesh;
+    }
+
+    std::vector<Eigen::Vector2d> outline(const PlanarObstacle &obstacle)
+    {
+        if (const auto *box = std::get_if<Box>(&obstacle))
+            return corners(*box);
+        if (const auto *polygon = std::get_if<Polygon>(&obstacle))
+            return counterClockwise(*polygon);
+        throw std::invalid_argument("outline: only boxes and polygons have a polygonal outline");
+    }
+}  // namespace ompl_ext::collision

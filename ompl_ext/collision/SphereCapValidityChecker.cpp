@@ -1,0 +1,69 @@
+#include "ompl_ext/collision/SphereCapValidityChecker.h"
+
+#include "ompl_ext/spaces/SphereStateSpace.h"
+
+#include <fcl/geometry/shape/sphere.h>
+#include <fcl/narrowphase/collision.h>
+#include <fcl/narrowphase/distance.h>
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/util/Exception.h>
+
+#include <cmath>
+#include <limits>
+
+namespace ompl_ext::collision
+{
+    SphereCapValidityChecker::SphereCapValidityChecker(const ob::SpaceInformationPtr &si,
+                                                       std::vector<SphericalCap> caps, double bodyRadius,
+                                                       std::vector<std::shared_ptr<fcl::CollisionObjectd>> fclObstacles)
+      : ob::StateValidityChecker(si), caps_(std::move(caps)), bodyRadius_(bodyRadius),
+        fclObstacles_(std::move(fclObstacles))
+    {
+        if (dynamic_cast<const SphereStateSpace *>(si->getStateSpace().get()) == nullptr)
+            throw ompl::Exception("SphereCapValidityChecker needs ompl_ext::SphereStateSpace");
+        if (!(bodyRadius_ >= 0.0) || !std::isfinite(bodyRadius_))
+            throw ompl::Exception("SphereCapValidityChecker: body radius must be finite and >= 0");
+        for (SphericalCap &cap : caps_)
+        {
+            if (!cap.center.allFinite() || cap.center.norm() == 0.0 || !(cap.angularRadius > 0.0) ||
+                !(cap.angularRadius < M_PI))
+                throw ompl::Exception("SphereCapValidityChecker: a cap needs a non-zero finite centre and an angular "
+                                      "radius in (0, π)");
+            cap.center.normalize();
+        }
+        specs_.clearanceComputationType = ob::StateValidityCheckerSpecs::EXACT;
+    }
+
+    double SphereCapValidityChecker::clearance(const ob::State *state) const
+    {
+        const auto *s = state->as<SphereStateSpace::StateType>();
+        const Eigen::Vector3d p(s->x(), s->y(), s->z());
+        if (!p.allFinite())
+            return 0.0;
+        double best = std::numeric_limits<double>::infinity();
+        for (const SphericalCap &cap : caps_)
+        {
+            const double angle = std::atan2(p.cross(cap.center).norm(), p.dot(cap.center));
+            best = std::min(best, angle - cap.angularRadius - bodyRadius_);
+        }
+        if (!fclObstacles_.empty())
+        {
+            auto body = std::make_shared<fcl::Sphered>(2.0 * std::sin(0.5 * bodyRadius_));
+            fcl::Transform3d tf = fcl::Transform3d::Identity();
+            tf.translation() = p;
+            fcl::CollisionObjectd object(body, tf);
+            for (const auto &obstacle : fclObstacles_)
+            {
+                fcl::DistanceRequestd request;
+                fcl::DistanceResultd result;
+                best = std::min(best, fcl::distance(&object, obstacle.get(), request, result));
+            }
+        }
+        return best;
+    }
+
+    bool SphereCapValidityChecker::isValid(const ob::State *state) const
+    {
+        return si_->satisfiesBounds(state) && clearance(state) > 0.0;
+    }
+}  // namespace ompl_ext::collision

@@ -1,0 +1,255 @@
+#include "ompl_ext/environment/Environment.h"
+
+#include "ompl_ext/collision/CertifiedMotionValidator.h"
+#include "ompl_ext/collision/ExactPlanarMotionValidator.h"
+#include "ompl_ext/collision/PlanarValidityChecker.h"
+#include "ompl_ext/spaces/DubinsStateSpace.h"
+#include "ompl_ext/spaces/SphereStateSpace.h"
+
+#include <ompl/base/ScopedState.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/base/spaces/ReedsSheppStateSpace.h>
+#include <ompl/base/spaces/SE2StateSpace.h>
+#include <ompl/util/Exception.h>
+
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <sstream>
+
+namespace ompl_ext::environment
+{
+    namespace
+    {
+        /** Width of the thinnest obstacle (for the automatic resolution); +inf if unknown (meshes). */
+        double thinnestFeature(const Environment &env)
+        {
+            double thinnest = std::numeric_limits<double>::infinity();
+            for (const collision::PlanarObstacle &o : env.obstacles)
+            {
+                if (const auto *box = std::get_if<collision::Box>(&o))
+                    thinnest = std::min({thinnest, box->size.x(), box->size.y()});
+                else if (const auto *circle = std::get_if<collision::Circle>(&o))
+                    thinnest = std::min(thinnest, 2.0 * circle->radius);
+                else if (const auto *polygon = std::get_if<collision::Polygon>(&o))
+                {
+                    const auto &v = polygon->vertices;
+                    for (std::size_t i = 0; i < v.size(); ++i)
+                    {
+                        const Eigen::Vector2d edge = (v[(i + 1) % v.size()] - v[i]).normalized();
+                        double width = 0.0;
+                        for (const Eigen::Vector2d &w : v)
+                            width = std::max(width, std::abs(edge.x() * (w - v[i]).y() - edge.y() * (w - v[i]).x()));
+                        thinnest = std::min(thinnest, width);
+                    }
+                }
+            }
+            for (const collision::SphericalCap &cap : env.caps)
+                thinnest = std::min(thinnest, 2.0 * cap.angularRadius);
+            return thinnest;
+        }
+
+        int lineOf(const Environment &env, const std::string &key)
+        {
+            const auto it = env.lines.find(key);
+            return it == env.lines.end() ? 0 : it->second;
+        }
+
+        void setState(const Environment &env, const std::vector<double> &values, ob::ScopedState<> &state)
+        {
+            const ob::StateSpacePtr &space = state.getSpace();
+            if (env.spaceType == "s2")
+                state->as<SphereStateSpace::StateType>()->setLongitudeColatitude(values.at(0), values.at(1));
+            else if (env.spaceType == "r2")
+            {
+                state[0] = values.at(0);
+                state[1] = values.at(1);
+            }
+            else
+            {
+                auto *se2 = state->as<ob::SE2StateSpace::StateType>();
+                se2->setXY(values.at(0), values.at(1));
+                se2->setYaw(values.at(2));
+                space->enforceBounds(state.get());  // normalises the yaw only: the position is checked below
+                se2->setXY(values.at(0), values.at(1));
+            }
+        }
+    }  // namespace
+
+    EnvironmentError::EnvironmentError(const std::string &file, int line, const std::string &key,
+                                       const std::string &problem)
+      : std::runtime_error(file + ":" + std::to_string(line) + ": " + key + ": " + problem)
+      , file_(file)
+      , line_(line)
+      , key_(key)
+    {
+    }
+
+    std::string toString(MotionCheck check)
+    {
+        switch (check)
+        {
+            case MotionCheck::DISCRETE:
+                return "discrete";
+            case MotionCheck::EXACT:
+                return "exact";
+            case MotionCheck::CERTIFIED:
+                return "certified";
+        }
+        return "?";
+    }
+
+    collision::PlanarWorldPtr makeWorld(const Environment &environment)
+    {
+        auto world = std::make_shared<collision::PlanarWorld>();
+        for (const collision::PlanarObstacle &o : environment.obstacles)
+            world->add(o);
+        return world;
+    }
+
+    double Environment::referenceLength() const
+    {
+        if (optimum)
+            return *optimum;
+        if (bestKnown)
+            return *bestKnown;
+        return std::numeric_limits<double>::quiet_NaN();
+    }
+
+    og::SimpleSetupPtr Environment::makeSimpleSetup() const
+    {
+        ob::StateSpacePtr space;
+        ob::RealVectorBounds bounds(2);
+        bounds.setLow(0, low.x());
+        bounds.setLow(1, low.y());
+        bounds.setHigh(0, high.x());
+        bounds.setHigh(1, high.y());
+        if (spaceType == "s2")
+            space = std::make_shared<SphereStateSpace>();
+        else if (spaceType == "r2")
+        {
+            auto r2 = std::make_shared<ob::RealVectorStateSpace>(2);
+            r2->setBounds(bounds);
+            space = r2;
+        }
+        else
+        {
+            std::shared_ptr<ob::SE2StateSpace> se2;
+            if (spaceType == "se2")
+                se2 = std::make_shared<ob::SE2StateSpace>();
+            else if (spaceType == "dubins")
+                se2 = std::make_shared<DubinsStateSpace>(turningRadius);
+            else if (spaceType == "reedsshepp")
+                se2 = std::make_shared<ob::ReedsSheppStateSpace>(turningRadius);
+            else
+                throw EnvironmentError(file, lineOf(*this, "space"), "space.type", "unknown space '" + spaceType + "'");
+            se2->setBounds(bounds);
+            space = se2;
+        }
+
+        auto setup = std::make_shared<og::SimpleSetup>(space);
+        const ob::SpaceInformationPtr &si = setup->getSpaceInformation();
+        if (spaceType == "s2")
+            si->setStateValidityChecker(std::make_shared<collision::SphereCapValidityChecker>(si, caps, bodyRadius));
+        else
+            si->setStateValidityChecker(std::make_shared<collision::PlanarValidityChecker>(si, makeWorld(*this), robot));
+
+        double fraction = resolution;
+        if (fraction <= 0.0)
+            fraction = std::min(0.01, 0.25 * thinnestFeature(*this) / space->getMaximumExtent());
+        space->setLongestValidSegmentFraction(fraction);
+
+        try
+        {
+            switch (motionCheck)
+            {
+                case MotionCheck::DISCRETE:
+                    if (spaceType == "dubins")
+                        si->setMotionValidator(std::make_shared<ob::DubinsMotionValidator>(si));
+                    else if (spaceType == "reedsshepp")
+                        si->setMotionValidator(std::make_shared<ob::ReedsSheppMotionValidator>(si));
+                    break;
+                case MotionCheck::EXACT:
+                    if (spaceType == "s2")
+                        throw ompl::Exception("no exact motion test on S²; use certified");
+                    si->setMotionValidator(std::make_shared<collision::ExactPlanarMotionValidator>(
+                        si, std::static_pointer_cast<collision::PlanarValidityChecker>(si->getStateValidityChecker())));
+                    break;
+                case MotionCheck::CERTIFIED:
+                    si->setMotionValidator(std::make_shared<collision::CertifiedMotionValidator>(
+                        si, spaceType == "s2" ? collision::CertifiedMotionValidator::sphereSweepBound(si) :
+                                                collision::CertifiedMotionValidator::planarSweepBound(
+                                                    si, robot.boundingRadius())));
+                    break;
+            }
+        }
+        catch (const ompl::Exception &e)
+        {
+            throw EnvironmentError(file, lineOf(*this, "motion_validation"), "motion_validation", e.what());
+        }
+        si->setup();
+
+        ob::ScopedState<> s(space), g(space);
+        setState(*this, start, s);
+        setState(*this, goal, g);
+        for (const auto &[key, state] : {std::pair<std::string, const ob::ScopedState<> *>{"start", &s}, {"goal", &g}})
+        {
+            if (!si->satisfiesBounds(state->get()))
+                throw EnvironmentError(file, lineOf(*this, key), key, "out of the space's bounds");
+            if (!si->isValid(state->get()))
+                throw EnvironmentError(file, lineOf(*this, key), key, "in collision");
+        }
+        setup->setStartAndGoalStates(s, g);
+        return setup;
+    }
+
+    og::PathGeometric Environment::loadInitialPath(const ob::SpaceInformationPtr &si) const
+    {
+        const int line = lineOf(*this, "initial_path");
+        std::ifstream in(initialPath);
+        if (!in)
+            throw EnvironmentError(file, line, "initial_path", "cannot open '" + initialPath + "'");
+        og::PathGeometric path(si);
+        const ob::StateSpacePtr &space = si->getStateSpace();
+        std::string row;
+        int rowNumber = 0;
+        ob::State *state = si->allocState();
+        std::vector<double> probe;
+        space->copyToReals(probe, state);
+        const std::size_t dimension = probe.size();
+        try
+        {
+            while (std::getline(in, row))
+            {
+                ++rowNumber;
+                std::istringstream values(row);
+                std::vector<double> reals;
+                double v;
+                while (values >> v)
+                    reals.push_back(v);
+                if (reals.empty())
+                    continue;
+                const std::string where = initialPath + " row " + std::to_string(rowNumber);
+                if (reals.size() != dimension)
+                    throw EnvironmentError(file, line, "initial_path",
+                                           where + " has " + std::to_string(reals.size()) + " numbers, expected " +
+                                               std::to_string(dimension));
+                space->copyFromReals(state, reals);
+                if (!si->isValid(state))
+                    throw EnvironmentError(file, line, "initial_path", where + " is out of bounds or in collision");
+                if (path.getStateCount() > 0 && !si->checkMotion(path.getStates().back(), state))
+                    throw EnvironmentError(file, line, "initial_path", where + ": motion to it is invalid");
+                path.append(state);
+            }
+        }
+        catch (...)
+        {
+            si->freeState(state);
+            throw;
+        }
+        si->freeState(state);
+        if (path.getStateCount() < 2)
+            throw EnvironmentError(file, line, "initial_path", "'" + initialPath + "' has fewer than two states");
+        return path;
+    }
+}  // namespace ompl_ext::environment
