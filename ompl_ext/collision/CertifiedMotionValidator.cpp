@@ -15,8 +15,6 @@ namespace ompl_ext::collision
 {
     namespace
     {
-        /** Steps after which a motion is given up as not certifiable (it grazes an obstacle). */
-        constexpr unsigned int kMaxSteps = 100000;
 
         /** Reads OMPL 1.5's protected turning radius (it has no accessor). */
         struct TurningRadius : ob::DubinsStateSpace
@@ -29,9 +27,11 @@ namespace ompl_ext::collision
     }  // namespace
 
     CertifiedMotionValidator::CertifiedMotionValidator(const ob::SpaceInformationPtr &si, SweepBound sweepBound,
-                                                       double margin)
-      : ob::MotionValidator(si), sweepBound_(std::move(sweepBound)), margin_(margin)
+                                                       double margin, unsigned int maxSteps)
+      : ob::MotionValidator(si), sweepBound_(std::move(sweepBound)), margin_(margin), maxSteps_(maxSteps)
     {
+        if (maxSteps_ == 0)
+            throw ompl::Exception("CertifiedMotionValidator: maxSteps must be positive");
         if (!sweepBound_)
             throw ompl::Exception("CertifiedMotionValidator: no sweep bound given");
         if (!(margin_ > 0.0) || !std::isfinite(margin_))
@@ -47,18 +47,19 @@ namespace ompl_ext::collision
             return 0.0;
         double t = 0.0;
         si_->copyState(work, s1);
-        for (unsigned int step = 0; step < kMaxSteps; ++step)
+        for (unsigned int step = 0; step < maxSteps_; ++step)
         {
             if (!si_->isValid(work))
                 return t;
-            const double c = checker->clearance(work) - margin_;
-            if (!(c > 0.0))
+            // Below 2·margin a step would be shorter than the margin itself: count it as contact.
+            const double clearance = checker->clearance(work);
+            if (!(clearance > 2.0 * margin_))
                 return t;
             if (bound <= 0.0)
                 return 1.0;
-            const double next = t + c / bound;
+            const double next = t + (clearance - margin_) / bound;
             if (next >= 1.0)
-                return si_->isValid(s2) && checker->clearance(s2) > margin_ ? 1.0 : t;
+                return si_->isValid(s2) && checker->clearance(s2) > 2.0 * margin_ ? 1.0 : t;
             t = next;
             si_->getStateSpace()->interpolate(s1, s2, t, work);
         }

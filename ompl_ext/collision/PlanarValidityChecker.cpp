@@ -5,6 +5,8 @@
 #include <ompl/base/spaces/SE2StateSpace.h>
 #include <ompl/util/Exception.h>
 
+#include <algorithm>
+
 namespace ompl_ext::collision
 {
     PlanarValidityChecker::PlanarValidityChecker(const ob::SpaceInformationPtr &si, PlanarWorldPtr world,
@@ -22,6 +24,7 @@ namespace ompl_ext::collision
         if (!world_)
             throw ompl::Exception("PlanarValidityChecker: no world given");
         specs_.clearanceComputationType = ob::StateValidityCheckerSpecs::EXACT;
+        bounds_ = isSE2_ ? space->as<ob::SE2StateSpace>()->getBounds() : space->as<ob::RealVectorStateSpace>()->getBounds();
     }
 
     Eigen::Vector3d PlanarValidityChecker::pose(const ob::State *state) const
@@ -48,8 +51,10 @@ namespace ompl_ext::collision
     double PlanarValidityChecker::clearance(const ob::State *state) const
     {
         const Eigen::Vector3d p = pose(state);
-        if (!p.allFinite())
+        if (!p.allFinite() || !si_->satisfiesBounds(state))
             return 0.0;
-        return world_->clearance(geometry_, p.x(), p.y(), p.z());
+        const double toBounds = std::min({p.x() - bounds_.low[0], bounds_.high[0] - p.x(), p.y() - bounds_.low[1],
+                                          bounds_.high[1] - p.y()});
+        return std::min(toBounds, world_->clearance(geometry_, p.x(), p.y(), p.z()));
     }
 }  // namespace ompl_ext::collision

@@ -16,8 +16,10 @@ namespace ompl_ext::collision
         checker's clearance c bounds how far the robot may move without contact; the sweep bound B (the most any
         point of the robot moves per unit of t over the motion) turns it into a safe step Δt = (c − margin) / B.
         A motion is reported valid only if every such step was certified, so it is collision-free (up to the
-        clearance computation's own accuracy, e.g. FCL's distance tolerance) whatever its resolution; a motion
-        that comes closer than \e margin to an obstacle counts as a collision.
+        clearance computation's own accuracy, e.g. FCL's distance tolerance) whatever its resolution. It is
+        conservative: a motion that comes within 2·\e margin of an obstacle counts as a collision, and so does
+        one not certified within \e maxSteps steps (sliding along a wall at a tiny angle needs ~log(1/margin)/angle
+        steps).
 
         The clearance comes from `si->getStateValidityChecker()->clearance(state)` and must be a lower bound on
         the distance to contact (PlanarValidityChecker and SphereCapValidityChecker give that). */
@@ -27,7 +29,8 @@ namespace ompl_ext::collision
         /** \brief Upper bound on how far any point of the robot moves per unit of t on the motion s1 → s2. */
         using SweepBound = std::function<double(const ob::State *s1, const ob::State *s2)>;
 
-        CertifiedMotionValidator(const ob::SpaceInformationPtr &si, SweepBound sweepBound, double margin = 1e-6);
+        CertifiedMotionValidator(const ob::SpaceInformationPtr &si, SweepBound sweepBound, double margin = 1e-6,
+                                 unsigned int maxSteps = 4096);
 
         bool checkMotion(const ob::State *s1, const ob::State *s2) const override;
 
@@ -49,6 +52,7 @@ namespace ompl_ext::collision
 
         SweepBound sweepBound_;
         double margin_;
+        unsigned int maxSteps_;
     };
 }  // namespace ompl_ext::collision
 

@@ -4,6 +4,7 @@
 #include "ompl_ext/collision/PlanarWorld.h"
 
 #include <ompl/base/StateValidityChecker.h>
+#include <ompl/base/spaces/RealVectorBounds.h>
 
 namespace ompl_ext::collision
 {
@@ -13,8 +14,10 @@ namespace ompl_ext::collision
 
     /** \brief A state is valid if it is inside the space's bounds and the robot does not touch an obstacle of the
         world (FCL). Works on R² (a RealVectorStateSpace of dimension 2; the robot keeps yaw 0) and on SE(2) and
-        the spaces derived from it (Dubins, Reeds-Shepp, ompl_ext::DubinsStateSpace). clearance() is the FCL
-        distance to the nearest obstacle, so OMPL's clearance-based objectives and tools work. */
+        the spaces derived from it (Dubins, Reeds-Shepp, ompl_ext::DubinsStateSpace). clearance() is the smaller
+        of the FCL distance to the nearest obstacle and the distance of the position to the edge of the bounds
+        (how far the state is from becoming invalid), so OMPL's clearance-based objectives and tools and the
+        CertifiedMotionValidator work. */
     class PlanarValidityChecker : public ob::StateValidityChecker
     {
     public:
@@ -43,6 +46,7 @@ namespace ompl_ext::collision
         PlanarRobot robot_;
         std::shared_ptr<fcl::CollisionGeometryd> geometry_;
         bool isSE2_;
+        ob::RealVectorBounds bounds_{2};
     };
 }  // namespace ompl_ext::collision
 
