@@ -5,6 +5,7 @@ add_executable(ompl_ext_tests
   main.cpp
   LocalPursuitTest.cpp
   collision/PlanarCheckerTest.cpp
+  environment/EnvironmentLoaderTest.cpp
   spaces/DubinsStateSpaceTest.cpp
   spaces/SphereStateSpaceTest.cpp
 )

@@ -509,15 +509,17 @@ namespace ompl_ext::environment
                 if (text.back() != ']')
                     throw EnvironmentError(file, line, text, "malformed section header");
                 section = text.substr(1, text.size() - 2);
+                if (section != "problem" && section != "benchmark" && section != "planner")
+                    throw EnvironmentError(file, line, section, "unknown section (problem, benchmark, planner)");
                 continue;
             }
             const auto eq = text.find('=');
             if (eq == std::string::npos)
                 throw EnvironmentError(file, line, text, "expected 'key = value'");
+            if (section.empty())
+                throw EnvironmentError(file, line, text, "key outside a section");
             if (section == "problem")
                 problem[trim(text.substr(0, eq))] = {trim(text.substr(eq + 1)), line};
-            else if (section != "benchmark" && section != "planner")
-                throw EnvironmentError(file, line, section, "unknown section (problem, benchmark, planner)");
         }
         const std::set<std::string> known{"world", "robot", "start.x", "start.y", "start.theta", "goal.x",
                                           "goal.y", "goal.theta", "volume.min.x", "volume.min.y",

@@ -1,0 +1,198 @@
+#include "ompl_ext/environment/EnvironmentLoader.h"
+
+#include <gtest/gtest.h>
+#include <ompl/base/ScopedState.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include <filesystem>
+#include <fstream>
+
+namespace
+{
+    namespace fs = std::filesystem;
+    namespace oe = ompl_ext::environment;
+
+    const fs::path kSource(OMPL_EXT_SOURCE_DIR);
+
+    /** Writes \e text to a fresh file in a per-test temporary directory and returns its path. */
+    std::string writeFile(const std::string &name, const std::string &text)
+    {
+        const fs::path dir = fs::temp_directory_path() / ("ompl_ext_env_test_" + std::to_string(::getpid()));
+        fs::create_directories(dir);
+        const fs::path file = dir / name;
+        std::ofstream(file) << text;
+        return file.string();
+    }
+
+    /** The message of the EnvironmentError that loading and setting up \e file throws ("" if none). */
+    std::string loadError(const std::string &file)
+    {
+        try
+        {
+            oe::loadEnvironment(file).makeSimpleSetup();
+        }
+        catch (const oe::EnvironmentError &e)
+        {
+            return e.what();
+        }
+        return "";
+    }
+
+    const std::string kValidHeader = "name: t\n"
+                                     "space: {type: r2, bounds: {low: [0, 0], high: [10, 10]}}\n"
+                                     "robot: {type: point}\n";
+
+    std::vector<fs::path> bundledEnvironments()
+    {
+        std::vector<fs::path> files;
+        for (const auto &entry : fs::directory_iterator(kSource / "environments"))
+            if (entry.path().extension() == ".yaml")
+                files.push_back(entry.path());
+        std::sort(files.begin(), files.end());
+        return files;
+    }
+}  // namespace
+
+TEST(EnvironmentLoader, EveryBundledEnvironmentLoadsAndRoundTrips)
+{
+    const auto files = bundledEnvironments();
+    ASSERT_GE(files.size(), 9u);
+    for (const fs::path &file : files)
+    {
+        SCOPED_TRACE(file.string());
+        const oe::Environment env = oe::loadEnvironment(file.string());
+        auto setup = env.makeSimpleSetup();
+        ASSERT_TRUE(setup->getSpaceInformation()->isValid(setup->getProblemDefinition()->getStartState(0)));
+        // Saved elsewhere, mesh and path files are written as absolute paths.
+        const std::string copy = writeFile(file.filename().string(), "");
+        oe::saveYamlEnvironment(env, copy);
+        const oe::Environment reloaded = oe::loadEnvironment(copy);
+        EXPECT_EQ(reloaded.spaceType, env.spaceType);
+        EXPECT_EQ(reloaded.obstacles.size(), env.obstacles.size());
+        EXPECT_EQ(reloaded.caps.size(), env.caps.size());
+        EXPECT_EQ(reloaded.start, env.start);
+        EXPECT_EQ(reloaded.goal, env.goal);
+        EXPECT_EQ(reloaded.motionCheck, env.motionCheck);
+        EXPECT_EQ(reloaded.optimum.has_value(), env.optimum.has_value());
+        if (!env.initialPath.empty())
+        {
+            EXPECT_GE(env.loadInitialPath(setup->getSpaceInformation()).getStateCount(), 2u);
+        }
+    }
+}
+
+TEST(EnvironmentLoader, PaperInitialPathHasThePapersLength)
+{
+    const oe::Environment env = oe::loadEnvironment((kSource / "environments/paper_r2.yaml").string());
+    auto setup = env.makeSimpleSetup();
+    const auto path = env.loadInitialPath(setup->getSpaceInformation());
+    EXPECT_EQ(path.getStateCount(), 6u);
+    EXPECT_NEAR(path.length(), 6.2942, 1e-4);
+    EXPECT_NEAR(*env.optimum, 3.824265, 1e-6);
+}
+
+TEST(EnvironmentLoader, OmplAppConfigWithMeshesLoadsAndSolves)
+{
+    const oe::Environment env = oe::loadEnvironment((kSource / "tests/data/tiny.cfg").string());
+    EXPECT_EQ(env.spaceType, "se2");
+    EXPECT_EQ(env.robot.type, ompl_ext::collision::PlanarRobot::Type::MESH);
+    ASSERT_EQ(env.obstacles.size(), 1u);
+    EXPECT_EQ(env.motionCheck, oe::MotionCheck::CERTIFIED);
+    auto setup = env.makeSimpleSetup();
+    setup->setPlanner(std::make_shared<ompl::geometric::RRTConnect>(setup->getSpaceInformation()));
+    ASSERT_TRUE(setup->solve(10.0));
+    EXPECT_TRUE(setup->getSolutionPath().check());
+    // The walls at x in [3, 4] (y < 4) and [6, 7] (y < 1) force a detour: longer than the straight 9 m.
+    EXPECT_GT(setup->getSolutionPath().length(), 9.5);
+}
+
+struct BadFile
+{
+    const char *name;
+    std::string text;
+    std::string expected;  ///< substring of the error: "file:line: key: ..."
+};
+
+void PrintTo(const BadFile &bad, std::ostream *out)
+{
+    *out << bad.name;
+}
+
+class EnvironmentLoaderErrors : public ::testing::TestWithParam<BadFile>
+{
+};
+
+TEST_P(EnvironmentLoaderErrors, NameFileLineAndKey)
+{
+    const std::string file = writeFile(std::string(GetParam().name) + (GetParam().text.rfind("[problem]", 0) == 0 ? ".cfg" : ".yaml"),
+                                       GetParam().text);
+    const std::string message = loadError(file);
+    ASSERT_FALSE(message.empty()) << "no error for " << GetParam().name;
+    EXPECT_NE(message.find(file + ":" + GetParam().expected), std::string::npos) << message;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, EnvironmentLoaderErrors,
+    ::testing::Values(
+        BadFile{"bad_yaml", "name: t\nspace: {type: r2\nstart: [1, 1]\n", "3: yaml:"},
+        BadFile{"unknown_key", kValidHeader + "colour: red\nstart: [1, 1]\ngoal: [2, 2]\n", "4: colour: unknown key"},
+        BadFile{"unknown_robot_key", "name: t\nspace: {type: r2, bounds: {low: [0, 0], high: [10, 10]}}\n"
+                                     "robot: {type: point, radius: 1}\nstart: [1, 1]\ngoal: [2, 2]\n",
+                "3: robot.radius: not a parameter"},
+        BadFile{"wrong_type", kValidHeader + "start: [1, one]\ngoal: [2, 2]\n", "4: start[1]: expected a number"},
+        BadFile{"wrong_size", kValidHeader + "start: [1, 1, 1]\ngoal: [2, 2]\n", "4: start: expected 2 numbers"},
+        BadFile{"missing_goal", kValidHeader + "start: [1, 1]\n", "1: goal: missing"},
+        BadFile{"missing_mesh", kValidHeader + "obstacles:\n  - {type: mesh, file: nowhere.dae}\nstart: [1, 1]\ngoal: [2, 2]\n",
+                "5: obstacles[0].file: file"},
+        BadFile{"unknown_obstacle", kValidHeader + "obstacles:\n  - {type: blob}\nstart: [1, 1]\ngoal: [2, 2]\n",
+                "5: obstacles[0].type: unknown obstacle"},
+        BadFile{"degenerate_polygon",
+                kValidHeader + "obstacles:\n  - {type: polygon, vertices: [[1, 1], [2, 2], [3, 3]]}\nstart: [5, 1]\ngoal: [2, 4]\n",
+                "5: obstacles[0].vertices: polygon has zero area"},
+        BadFile{"start_in_collision",
+                kValidHeader + "obstacles:\n  - {type: box, center: [1, 1], size: [1, 1]}\nstart: [1, 1]\ngoal: [5, 5]\n",
+                "6: start: in collision"},
+        BadFile{"goal_out_of_bounds", kValidHeader + "start: [1, 1]\ngoal: [12, 5]\n", "5: goal: out of the space's bounds"},
+        BadFile{"unknown_space", "name: t\nspace: {type: torus}\nstart: [1, 1]\ngoal: [2, 2]\n", "2: space.type: unknown space"},
+        BadFile{"bad_motion_validation", kValidHeader + "start: [1, 1]\ngoal: [2, 2]\nmotion_validation: magic\n",
+                "6: motion_validation: unknown value"},
+        BadFile{"exact_on_dubins",
+                "space: {type: dubins, bounds: {low: [0, 0], high: [10, 10]}, turning_radius: 1}\n"
+                "start: [1, 1, 0]\ngoal: [5, 5, 0]\nmotion_validation: exact\n",
+                "4: motion_validation: ExactPlanarMotionValidator needs R"},
+        BadFile{"cfg_unknown_key", "[problem]\nworld = w.dae\nrobot = r.dae\ncolour = red\n", "4: problem.colour: unknown key"},
+        BadFile{"cfg_3d", "[problem]\nworld = w.dae\nrobot = r.dae\nstart.z = 1\n", "4: problem.start.z: 3D problems"},
+        BadFile{"cfg_missing_mesh", "[problem]\nworld = nowhere.dae\nrobot = nowhere.dae\n", "3: problem.robot: cannot read mesh"},
+        BadFile{"cfg_bad_section", "[problem]\nworld = w.dae\n[extras]\nx = 1\n", "3: extras: unknown section"}),
+    [](const ::testing::TestParamInfo<BadFile> &info) { return std::string(info.param.name); });
+
+// With the automatic resolution, discrete motion checks cannot tunnel through a wall of 2% of the world's
+// width; at OMPL's default 1% they can (which is why the resolution follows the thinnest obstacle).
+TEST(EnvironmentLoader, ThinWallIsNotTunnelledThroughAtTheDefaultResolution)
+{
+    const std::string text = kValidHeader + "obstacles:\n  - {type: box, center: [5, 5], size: [0.02, 10]}\n"
+                                            "start: [1, 1]\ngoal: [9, 9]\nmotion_validation: discrete\n";
+    for (const auto &[resolution, expectTunnel] : {std::pair{std::string(), false}, {std::string("resolution: 0.01\n"), true}})
+    {
+        const oe::Environment env = oe::loadEnvironment(writeFile("thin_wall.yaml", text + resolution));
+        auto setup = env.makeSimpleSetup();
+        const auto si = setup->getSpaceInformation();
+        ompl::base::ScopedState<> a(si->getStateSpace()), b(si->getStateSpace());
+        unsigned int tunnels = 0;
+        for (unsigned int seed : {1u, 2u, 3u})
+        {
+            ompl::RNG rng(seed);
+            for (int i = 0; i < 1000; ++i)
+            {
+                a[0] = rng.uniformReal(0.0, 4.9), a[1] = rng.uniformReal(0.0, 10.0);
+                b[0] = rng.uniformReal(5.1, 10.0), b[1] = rng.uniformReal(0.0, 10.0);
+                tunnels += si->checkMotion(a.get(), b.get());
+            }
+        }
+        if (expectTunnel)
+            EXPECT_GT(tunnels, 0u) << "at 1% resolution some crossings should slip through";
+        else
+            EXPECT_EQ(tunnels, 0u);
+    }
+}
