@@ -193,23 +193,23 @@ int main(int argc, char **argv)
         save(env, dir);
     }
 
-    // maze_se2: a 6 × 6 seeded maze of 3 m cells, the car mesh.
+    // maze_se2: a 6 × 6 seeded maze of 3 m cells, a car-sized box.
     {
         oe::Environment env = planar("maze_se2", "se2", {18.0, 18.0});
         env.obstacles = maze(6, 3.0, 0.3, 2026);
-        env.robot = car;
+        env.robot = carBox;
         env.start = {1.5, 1.5, 0.0};
         env.goal = {16.5, 16.5, 0.0};
         env.motionCheck = oe::MotionCheck::CERTIFIED;
         save(env, dir);
     }
 
-    // bugtrap_se2: a C-shaped polygon around the start, opening away from the goal.
+    // bugtrap_se2: a C-shaped polygon around the start, opening away from the goal; the car mesh.
     {
         oe::Environment env = planar("bugtrap_se2", "se2", {20.0, 20.0});
         env.obstacles.emplace_back(oc::Polygon{{{5, 5}, {12, 5}, {12, 6}, {6, 6}, {6, 14}, {12, 14}, {12, 15}, {5, 15}}});
         env.obstacles.emplace_back(oc::Box{{13.5, 10.0}, {0.6, 8.0}, 0.0});
-        env.robot = carBox;
+        env.robot = car;
         env.start = {9.0, 10.0, pi};
         env.goal = {17.0, 10.0, 0.0};
         env.motionCheck = oe::MotionCheck::CERTIFIED;

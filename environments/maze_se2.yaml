@@ -1,6 +1,6 @@
 name: maze_se2
 space: {type: se2, bounds: {low: [0, 0], high: [18, 18]}}
-robot: {type: mesh, file: car.dae}
+robot: {type: box, size: [1, 0.5]}
 obstacles:
   - {type: box, center: [3, 1.5], size: [3.3, 0.3], yaw: 1.57079632679}
   - {type: box, center: [3, 4.5], size: [3.3, 0.3], yaw: 1.57079632679}

@@ -207,10 +207,12 @@ namespace ompl_ext
             }
         }
 
-        /** Drops vertices that lie on the motion between their neighbours (the follower's repeated steps
-            toward one target), when that motion is valid. By the triangle inequality this never lengthens. */
-        void dropCollinearStates(const ob::SpaceInformationPtr &si, og::PathGeometric &path,
-                                 MotionChecker &checkMotion)
+        /** Drops vertices made redundant by a valid motion between their neighbours: with \e anyDetour only
+            those on (within 1e-12 of) that motion — the follower's repeated steps toward one target — otherwise
+            every vertex whose neighbours are joined by a valid motion (a greedy shortcut pass). By the triangle
+            inequality neither lengthens the path. */
+        void dropRedundantStates(const ob::SpaceInformationPtr &si, og::PathGeometric &path,
+                                 MotionChecker &checkMotion, bool anyDetour)
         {
             std::vector<ob::State *> &states = path.getStates();
             if (states.size() < 3)
@@ -220,7 +222,8 @@ namespace ompl_ext
             {
                 const double viaState = si->distance(kept.back(), states[i]) + si->distance(states[i], states[i + 1]);
                 const double direct = si->distance(kept.back(), states[i + 1]);
-                if (viaState - direct <= 1e-12 * viaState && checkMotion(kept.back(), states[i + 1]))
+                const bool redundant = anyDetour ? direct <= viaState : viaState - direct <= 1e-12 * viaState;
+                if (redundant && checkMotion(kept.back(), states[i + 1]))
                     si->freeState(states[i]);
                 else
                     kept.push_back(states[i]);
@@ -467,7 +470,7 @@ namespace ompl_ext
                               "the termination condition fired during iteration " + std::to_string(iteration));
             if (outcome == PursuitOutcome::REACHED_GOAL)
             {
-                dropCollinearStates(si_, follower, checkMotion);
+                dropRedundantStates(si_, follower, checkMotion, automatic);
                 if (reversed)
                     follower.reverse();
                 record.length = follower.length();

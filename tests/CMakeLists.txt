@@ -3,6 +3,7 @@ include(GoogleTest)
 
 add_executable(ompl_ext_tests
   main.cpp
+  LocalPursuitObstacleTest.cpp
   LocalPursuitTest.cpp
   collision/PlanarCheckerTest.cpp
   environment/EnvironmentLoaderTest.cpp

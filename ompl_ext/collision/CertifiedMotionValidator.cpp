@@ -49,9 +49,7 @@ namespace ompl_ext::collision
         si_->copyState(work, s1);
         for (unsigned int step = 0; step < maxSteps_; ++step)
         {
-            if (!si_->isValid(work))
-                return t;
-            // Below 2·margin a step would be shorter than the margin itself: count it as contact.
+            // The clearance is 0 in collision or out of bounds. Below 2·margin a step would be shorter than the margin itself: count it as contact.
             const double clearance = checker->clearance(work);
             if (!(clearance > 2.0 * margin_))
                 return t;
@@ -69,7 +67,16 @@ namespace ompl_ext::collision
     bool CertifiedMotionValidator::checkMotion(const ob::State *s1, const ob::State *s2) const
     {
         ob::State *work = si_->allocState();
-        const bool valid = certifiedFraction(s1, s2, work) >= 1.0;
+        // Most invalid motions are caught by a cheap collision test at the space's resolution, before the
+        // distance queries of the certification.
+        bool valid = si_->isValid(s2);
+        const unsigned int samples = si_->getStateSpace()->validSegmentCount(s1, s2);
+        for (unsigned int j = 1; valid && j < samples; ++j)
+        {
+            si_->getStateSpace()->interpolate(s1, s2, static_cast<double>(j) / samples, work);
+            valid = si_->isValid(work);
+        }
+        valid = valid && certifiedFraction(s1, s2, work) >= 1.0;
         si_->freeState(work);
         if (valid)
             ++valid_;

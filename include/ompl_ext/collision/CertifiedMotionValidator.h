@@ -30,7 +30,7 @@ namespace ompl_ext::collision
         using SweepBound = std::function<double(const ob::State *s1, const ob::State *s2)>;
 
         CertifiedMotionValidator(const ob::SpaceInformationPtr &si, SweepBound sweepBound, double margin = 1e-6,
-                                 unsigned int maxSteps = 4096);
+                                 unsigned int maxSteps = 64);
 
         bool checkMotion(const ob::State *s1, const ob::State *s2) const override;
 

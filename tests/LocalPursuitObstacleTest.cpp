@@ -1,0 +1,159 @@
+#include "ompl_ext/LocalPursuit.h"
+#include "ompl_ext/collision/VisibilityGraph.h"
+#include "ompl_ext/environment/EnvironmentLoader.h"
+
+#include <gtest/gtest.h>
+#include <ompl/base/ScopedState.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include <filesystem>
+
+namespace
+{
+    namespace ob = ompl::base;
+    namespace og = ompl::geometric;
+    namespace oc = ompl_ext::collision;
+    namespace oe = ompl_ext::environment;
+    using ompl_ext::LocalPursuit;
+
+    oe::Environment bundled(const std::string &name)
+    {
+        return oe::loadEnvironment((std::filesystem::path(OMPL_EXT_SOURCE_DIR) / "environments" / (name + ".yaml")).string());
+    }
+
+    /** A raw (unsimplified) RRTConnect solution. */
+    og::PathGeometric rawPath(const og::SimpleSetupPtr &setup)
+    {
+        auto planner = std::make_shared<og::RRTConnect>(setup->getSpaceInformation());
+        planner->setProblemDefinition(setup->getProblemDefinition());
+        planner->setup();
+        setup->getProblemDefinition()->clearSolutionPaths();
+        EXPECT_TRUE(planner->solve(ob::timedPlannerTerminationCondition(30.0)));
+        return *setup->getProblemDefinition()->getSolutionPath()->as<og::PathGeometric>();
+    }
+
+    void expectValid(const ob::SpaceInformationPtr &si, const og::PathGeometric &path)
+    {
+        for (std::size_t i = 0; i < path.getStateCount(); ++i)
+            ASSERT_TRUE(si->isValid(path.getState(i))) << "state " << i;
+        for (std::size_t i = 1; i < path.getStateCount(); ++i)
+            ASSERT_TRUE(si->checkMotion(path.getState(i - 1), path.getState(i))) << "motion " << i;
+    }
+}  // namespace
+
+class LocalPursuitAmongObstacles : public ::testing::TestWithParam<const char *>
+{
+};
+
+// On the bundled worlds (exact validation on boxes_r2, certified on the SE(2) and Dubins worlds), from raw
+// RRTConnect paths of two runs (at most 5 s of pursuit each): never longer, every iteration's accepted length non-increasing, endpoints kept,
+// every state and motion valid.
+TEST_P(LocalPursuitAmongObstacles, MonotoneValidAndKeepsEndpoints)
+{
+    const oe::Environment env = bundled(GetParam());
+    auto setup = env.makeSimpleSetup();
+    const ob::SpaceInformationPtr &si = setup->getSpaceInformation();
+    LocalPursuit pursuit(si);
+    for (int run = 0; run < 2; ++run)
+    {
+        og::PathGeometric path = rawPath(setup);
+        const og::PathGeometric input = path;
+        const LocalPursuit::Summary summary = pursuit.optimize(path, ob::timedPlannerTerminationCondition(5.0));
+        ASSERT_TRUE(summary.isSolutionUsable()) << summary.message;
+        EXPECT_LE(path.length(), input.length() + 1e-9);
+        EXPECT_NEAR(summary.finalLength, path.length(), 1e-9);
+        double previous = summary.initialLength;
+        for (const auto &iteration : summary.iterations)
+            if (iteration.accepted)
+            {
+                EXPECT_LE(iteration.length, previous + 1e-9);
+                previous = iteration.length;
+            }
+        EXPECT_EQ(si->distance(path.getState(0), input.getState(0)), 0.0);
+        EXPECT_EQ(si->distance(path.getStates().back(), input.getState(input.getStateCount() - 1)), 0.0);
+        expectValid(si, path);
+        EXPECT_LT(path.length(), 0.999 * input.length()) << "a raw RRTConnect path is never taut";
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(Worlds, LocalPursuitAmongObstacles,
+                         ::testing::Values("boxes_r2", "maze_se2", "bugtrap_se2", "random_polygons_se2",
+                                           "dubins_barriers", "s2_caps"),
+                         [](const auto &info) { return std::string(info.param); });
+
+namespace
+{
+    /** A path in the optimal homotopy class: the visibility-graph path around corners inflated by 0.02, with
+        every segment split at a point pushed sideways where that stays valid. */
+    og::PathGeometric perturbedOptimalClassPath(const ob::SpaceInformationPtr &si,
+                                                const std::vector<oc::PlanarObstacle> &obstacles,
+                                                const Eigen::Vector2d &low, const Eigen::Vector2d &high,
+                                                const Eigen::Vector2d &start, const Eigen::Vector2d &goal, ompl::RNG &rng)
+    {
+        const oc::VisibilityGraph loose(obstacles, low, high, 0.02);
+        const auto corners = loose.shortestPath(start, goal);
+        og::PathGeometric path(si);
+        ob::ScopedState<> s(si->getStateSpace());
+        for (std::size_t i = 0; i < corners.size(); ++i)
+        {
+            if (i > 0)
+            {
+                const Eigen::Vector2d a = corners[i - 1], b = corners[i];
+                const Eigen::Vector2d normal = Eigen::Vector2d(a.y() - b.y(), b.x() - a.x()).normalized();
+                const Eigen::Vector2d mid = 0.5 * (a + b) + rng.uniformReal(-0.3, 0.3) * normal;
+                s[0] = mid.x(), s[1] = mid.y();
+                if (si->isValid(s.get()) && si->checkMotion(path.getStates().back(), s.get()))
+                {
+                    ob::ScopedState<> end(si->getStateSpace());
+                    end[0] = b.x(), end[1] = b.y();
+                    if (si->checkMotion(s.get(), end.get()))
+                        path.append(s.get());
+                }
+            }
+            s[0] = corners[i].x(), s[1] = corners[i].y();
+            path.append(s.get());
+        }
+        return path;
+    }
+}  // namespace
+
+// boxes_r2 and random box worlds: from a path in the optimal homotopy class, pursuit ends within 0.5% of the
+// exact visibility-graph optimum.
+TEST(LocalPursuitAmongObstacles, ReachesTheVisibilityGraphOptimumOnBoxWorlds)
+{
+    const oe::Environment base = bundled("boxes_r2");
+    for (unsigned int seed : {0u, 1u, 2u, 3u})
+    {
+        oe::Environment env = base;
+        ompl::RNG rng(100 + seed);
+        if (seed > 0)  // a fresh random box world
+        {
+            env.obstacles.clear();
+            while (env.obstacles.size() < 12)
+            {
+                const oc::Box box{{rng.uniformReal(1.0, 9.0), rng.uniformReal(1.0, 9.0)},
+                                  {rng.uniformReal(0.5, 2.0), rng.uniformReal(0.5, 2.0)}, 0.0};
+                if ((box.center - Eigen::Vector2d(0.5, 0.5)).norm() > 1.8 && (box.center - Eigen::Vector2d(9.5, 9.5)).norm() > 1.8)
+                    env.obstacles.emplace_back(box);
+            }
+        }
+        const Eigen::Vector2d start(env.start[0], env.start[1]), goal(env.goal[0], env.goal[1]);
+        const double optimum =
+            oc::VisibilityGraph::length(oc::VisibilityGraph(env.obstacles, env.low, env.high, 1e-9).shortestPath(start, goal));
+        if (seed == 0)
+        {
+            EXPECT_NEAR(optimum, *env.optimum, 1e-6);
+        }
+        auto setup = env.makeSimpleSetup();
+        const ob::SpaceInformationPtr &si = setup->getSpaceInformation();
+        og::PathGeometric path = perturbedOptimalClassPath(si, env.obstacles, env.low, env.high, start, goal, rng);
+        ASSERT_GE(path.getStateCount(), 2u);
+        expectValid(si, path);
+        const LocalPursuit::Summary summary = LocalPursuit(si).optimize(path, ob::timedPlannerTerminationCondition(20.0));
+        ASSERT_TRUE(summary.isSolutionUsable()) << summary.message;
+        EXPECT_GE(path.length(), optimum * (1 - 1e-9)) << "a valid path cannot beat the exact optimum";
+        EXPECT_LT(path.length(), 1.005 * optimum) << "seed " << seed << ": " << summary.briefReport();
+        expectValid(si, path);
+    }
+}
