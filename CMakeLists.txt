@@ -52,6 +52,11 @@ target_include_directories(ompl_ext PUBLIC
 target_link_libraries(ompl_ext PUBLIC ompl::ompl Eigen3::Eigen fcl PRIVATE yaml-cpp assimp::assimp $<BUILD_INTERFACE:ompl_ext_warnings>)
 set_target_properties(ompl_ext PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
+# The command-line tool a user tries first.
+find_package(CLI11 REQUIRED)
+add_executable(ompl_ext_optimize ompl_ext/tools/OptimizeTool.cpp)
+target_link_libraries(ompl_ext_optimize PRIVATE ompl_ext CLI11::CLI11 ompl_ext_warnings)
+
 if(OMPL_EXT_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
@@ -63,6 +68,7 @@ endif()
 # Installation and package config: find_package(ompl_ext) then link ompl_ext::ompl_ext.
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
+install(TARGETS ompl_ext_optimize RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS ompl_ext EXPORT ompl_extTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})

@@ -161,14 +161,19 @@ int main(int argc, char **argv)
         env.motionCheck = oe::MotionCheck::CERTIFIED;
         save(env, dir);
 
-        // s2_caps: the paper's start and goal with four caps across the great circle between them.
+        // s2_caps: the paper's start and goal with three caps on and beside the great circle between them.
         env.name = "s2_caps";
         env.optimum.reset();
         env.initialPath.clear();
         env.bodyRadius = 0.02;
-        for (const auto &[longitude, colatitude, radius] :
-             {std::tuple{0.1, 2.0, 0.35}, {-0.6, 1.8, 0.25}, {-1.3, 1.95, 0.3}, {-2.0, 1.6, 0.3}})
-            env.caps.push_back({Eigen::Vector3d(sphere(longitude, colatitude).data()), radius});
+        ompl::base::ScopedState<ompl_ext::SphereStateSpace> on(space);
+        for (const auto &[t, sideways, radius] : {std::tuple{0.5, 0.05, 0.35}, {0.2, -0.25, 0.2}, {0.8, 0.3, 0.25}})
+        {
+            space->interpolate(a.get(), b.get(), t, on.get());
+            const Eigen::Vector3d p(on->x(), on->y(), on->z());
+            const Eigen::Vector3d normal = Eigen::Vector3d(a->x(), a->y(), a->z()).cross(Eigen::Vector3d(b->x(), b->y(), b->z())).normalized();
+            env.caps.push_back({(std::cos(sideways) * p + std::sin(sideways) * normal).normalized(), radius});
+        }
         save(env, dir);
     }
 
@@ -200,7 +205,7 @@ int main(int argc, char **argv)
         env.robot = carBox;
         env.start = {1.5, 1.5, 0.0};
         env.goal = {16.5, 16.5, 0.0};
-        env.motionCheck = oe::MotionCheck::CERTIFIED;
+        env.motionCheck = oe::MotionCheck::DISCRETE;
         save(env, dir);
     }
 
@@ -212,7 +217,7 @@ int main(int argc, char **argv)
         env.robot = car;
         env.start = {9.0, 10.0, pi};
         env.goal = {17.0, 10.0, 0.0};
-        env.motionCheck = oe::MotionCheck::CERTIFIED;
+        env.motionCheck = oe::MotionCheck::DISCRETE;
         save(env, dir);
     }
 
@@ -237,7 +242,7 @@ int main(int argc, char **argv)
         env.robot = carBox;
         env.start = {1.0, 1.0, 0.0};
         env.goal = {19.0, 19.0, pi / 2};
-        env.motionCheck = oe::MotionCheck::CERTIFIED;
+        env.motionCheck = oe::MotionCheck::DISCRETE;
         save(env, dir);
     }
 
@@ -253,10 +258,11 @@ int main(int argc, char **argv)
         env.robot = carBox;
         env.start = {1.0, 5.0, 0.0};
         env.goal = {19.0, 5.0, 0.0};
-        env.motionCheck = oe::MotionCheck::CERTIFIED;
+        env.motionCheck = oe::MotionCheck::DISCRETE;
         save(env, dir);
         env.name = "dubins_barriers";
         env.spaceType = "dubins";
+        env.motionCheck = oe::MotionCheck::CERTIFIED;
         env.turningRadius = 0.75;
         save(env, dir);
     }

@@ -12,4 +12,4 @@ obstacles:
   - {type: box, center: [16, 6.5], size: [0.4, 7], yaw: 0}
 start: [1, 5, 0]
 goal: [19, 5, 0]
-motion_validation: certified
+motion_validation: discrete

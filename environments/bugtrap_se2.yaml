@@ -6,4 +6,4 @@ obstacles:
   - {type: box, center: [13.5, 10], size: [0.6, 8], yaw: 0}
 start: [9, 10, 3.14159265359]
 goal: [17, 10, 0]
-motion_validation: certified
+motion_validation: discrete

@@ -29,4 +29,4 @@ obstacles:
   - {type: box, center: [16.5, 6], size: [3.3, 0.3], yaw: 0}
 start: [1.5, 1.5, 0]
 goal: [16.5, 16.5, 0]
-motion_validation: certified
+motion_validation: discrete

@@ -107,6 +107,7 @@ namespace ompl_ext
             double targetArc = 0.0;
             bool targetIsCheckedFromQ = false;  // checkMotion(q, target) already passed
             bool followerAtTarget = true;
+            bool targetBehindCorner = false;  // target is the farthest trail point in sight, the leader is not
             for (std::size_t stepCount = 0;; ++stepCount)
             {
                 if (stepCount > maxSteps)
@@ -127,6 +128,7 @@ namespace ompl_ext
                 if (stepCount == 0 || leaderMoved || targetArc < leaderArc)
                 {
                     trail.pointAt(leaderArc, leader);
+                    targetBehindCorner = false;
                     if (checkMotion(q, leader))
                     {
                         si->copyState(target, leader);
@@ -162,24 +164,57 @@ namespace ompl_ext
                             trail.pointAt(reachable, target);
                             targetArc = reachable;
                             targetIsCheckedFromQ = true;
+                            targetBehindCorner = true;
                         }
                     }
                 }
 
                 // Move at most one step toward the target.
                 const double d = si->distance(q, target);
+                // When the target is the farthest trail point in sight, the motion toward it grazes the obstacle
+                // that hides the rest of the trail. Stop where the trail beyond the target comes into view (the
+                // corner), so the next motion bends there: a shorter step keeps the length bound (each step
+                // lowers D by its own length). Returns the fraction of q→target to move: at most maxFraction and
+                // at least a quarter of it, so a follower whose view widens gradually (a rotating body) does not
+                // crawl.
+                const auto cornerFraction = [&](double maxFraction) {
+                    if (!targetBehindCorner || targetArc >= length)
+                        return maxFraction;
+                    trail.pointAt(std::min(length, targetArc + 0.01 * step), leader);
+                    si->getStateSpace()->interpolate(q, target, maxFraction, probe);
+                    if (!checkMotion(probe, leader))
+                        return maxFraction;  // nothing more in sight within this step
+                    double hidden = 0.0, visible = maxFraction;
+                    while ((visible - hidden) * d > searchTolerance)
+                    {
+                        const double mid = 0.5 * (hidden + visible);
+                        si->getStateSpace()->interpolate(q, target, mid, probe);
+                        if (checkMotion(probe, leader))
+                            visible = mid;
+                        else
+                            hidden = mid;
+                    }
+                    return std::max(visible, 0.25 * maxFraction);
+                };
                 ob::State *next = si->allocState();
                 follower.getStates().push_back(next);
                 bool valid = true;
-                if (d <= step)
+                const double fraction = d <= step ? cornerFraction(1.0) : 1.0;
+                if (d <= step && fraction >= 1.0)
                 {
                     si->copyState(next, target);
                     valid = targetIsCheckedFromQ || checkMotion(q, next);
                     followerAtTarget = true;
                 }
+                else if (d <= step)
+                {
+                    si->getStateSpace()->interpolate(q, target, fraction, next);
+                    valid = checkMotion(q, next);
+                    followerAtTarget = false;
+                }
                 else
                 {
-                    si->getStateSpace()->interpolate(q, target, step / d, next);
+                    si->getStateSpace()->interpolate(q, target, cornerFraction(step / d), next);
                     valid = checkMotion(q, next);
                     followerAtTarget = false;
                     if (!valid && (targetIsCheckedFromQ || checkMotion(q, target)))
@@ -487,13 +522,15 @@ namespace ompl_ext
                 path = follower;
                 length = record.length;
             }
-            // The automatic schedule keeps a separation only while it pays; a fixed one runs to tolerance.
+            // The automatic schedule keeps a separation while it pays (0.1% per iteration), halves it while
+            // iterations still improve, and stops once one improves by less than the tolerance or Δ reaches its
+            // floor; a fixed separation runs to tolerance.
             const double keepSeparationAbove =
                 automatic && separation > minSeparation ? std::max(options_.relativeTolerance, 1e-3)
                                                         : options_.relativeTolerance;
             if (record.accepted && improvement >= keepSeparationAbove)
                 continue;
-            if (automatic && separation > minSeparation)
+            if (automatic && separation > minSeparation && !(record.accepted && improvement < options_.relativeTolerance))
             {
                 separation = std::max(0.5 * separation, minSeparation);
                 continue;

@@ -1,0 +1,145 @@
+// Optimiser comparison among obstacles (DESIGN §5 (a)): on each environment, the same raw RRTConnect paths are
+// shortened by PathSimplifier::simplifyMax, LocalPursuit and shortcut-then-pursuit (shortcutPath, then
+// LocalPursuit), side by side in one run, under the environment's own motion check. Every output is then
+// re-checked under the strictest check the problem has (exact for point/disc robots among primitives, else
+// certified), since discrete checks let paths cut corners. Writes obstacle_comparison.csv.
+#include "ompl_ext/LocalPursuit.h"
+#include "ompl_ext/environment/EnvironmentLoader.h"
+
+#include <CLI/CLI.hpp>
+#include <ompl/geometric/PathSimplifier.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+#include <ompl/util/Time.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+
+using namespace ompl_ext;
+
+namespace
+{
+    namespace oe = ompl_ext::environment;
+
+    /** Counts the motion checks an optimiser makes (PathSimplifier does not report them). */
+    class CountingMotionValidator : public ob::MotionValidator
+    {
+    public:
+        CountingMotionValidator(const ob::SpaceInformationPtr &si, ob::MotionValidatorPtr inner)
+          : ob::MotionValidator(si), inner_(std::move(inner))
+        {
+        }
+        bool checkMotion(const ob::State *s1, const ob::State *s2) const override
+        {
+            ++count;
+            return inner_->checkMotion(s1, s2);
+        }
+        bool checkMotion(const ob::State *s1, const ob::State *s2, std::pair<ob::State *, double> &last) const override
+        {
+            ++count;
+            return inner_->checkMotion(s1, s2, last);
+        }
+        mutable unsigned long count{0};
+
+    private:
+        ob::MotionValidatorPtr inner_;
+    };
+
+    using Optimizer = std::function<void(og::PathGeometric &)>;
+
+    bool allMotionsValid(const ob::SpaceInformationPtr &si, const og::PathGeometric &path)
+    {
+        for (std::size_t i = 0; i + 1 < path.getStateCount(); ++i)
+            if (!si->checkMotion(path.getState(i), path.getState(i + 1)))
+                return false;
+        return true;
+    }
+}  // namespace
+
+int main(int argc, char **argv)
+{
+    CLI::App app{"Compare LocalPursuit with PathSimplifier among obstacles, on the same raw RRTConnect paths"};
+    std::vector<std::string> files;
+    std::string out = "results/obstacle_comparison.csv";
+    unsigned int runs = 20;
+    std::uint_fast32_t seed = 1;
+    double timeLimit = 10.0;
+    app.add_option("environments", files, "environment files")->required()->check(CLI::ExistingFile);
+    app.add_option("--out", out, "CSV file to write")->capture_default_str();
+    app.add_option("--runs", runs, "raw paths per environment")->check(CLI::PositiveNumber)->capture_default_str();
+    app.add_option("--seed", seed, "seed of OMPL's random numbers")->capture_default_str();
+    app.add_option("--time", timeLimit, "seconds allowed per optimisation")->check(CLI::PositiveNumber)->capture_default_str();
+    CLI11_PARSE(app, argc, argv);
+    ompl::RNG::setSeed(seed);
+    ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+    if (std::filesystem::path(out).has_parent_path())
+        std::filesystem::create_directories(std::filesystem::path(out).parent_path());
+
+    std::ofstream csv(out);
+    csv << std::setprecision(10)
+        << "problem,run,method,motion_check,strict_check,initial_length,final_length,final_states,optimum,seconds,"
+           "motion_checks,valid,valid_strict\n";
+    for (const std::string &file : files)
+    {
+        const oe::Environment env = oe::loadEnvironment(file);
+        const og::SimpleSetupPtr setup = env.makeSimpleSetup();
+        const ob::SpaceInformationPtr &si = setup->getSpaceInformation();
+        auto counter = std::make_shared<CountingMotionValidator>(si, si->getMotionValidator());
+        si->setMotionValidator(counter);
+
+        // The strictest check this problem has, on its own SpaceInformation (same state layout).
+        oe::Environment strictEnv = env;
+        const bool round = env.robot.type == collision::PlanarRobot::Type::POINT ||
+                           env.robot.type == collision::PlanarRobot::Type::DISC;
+        strictEnv.motionCheck = (env.spaceType == "r2" || env.spaceType == "se2") && round &&
+                                        makeWorld(env)->hasOnlyPrimitiveObstacles()
+                                    ? oe::MotionCheck::EXACT
+                                    : oe::MotionCheck::CERTIFIED;
+        const ob::SpaceInformationPtr strict = strictEnv.makeSimpleSetup()->getSpaceInformation();
+
+        og::PathSimplifier simplifier(si);
+        const LocalPursuit pursuit(si);
+        const auto ptc = [&] { return ob::timedPlannerTerminationCondition(timeLimit); };
+        const std::vector<std::pair<std::string, Optimizer>> methods{
+            {"simplifyMax", [&](og::PathGeometric &p) { simplifier.simplifyMax(p); }},
+            {"LocalPursuit", [&](og::PathGeometric &p) { pursuit.optimize(p, ptc()); }},
+            {"shortcut+LocalPursuit",
+             [&](og::PathGeometric &p) {
+                 simplifier.shortcutPath(p);
+                 pursuit.optimize(p, ptc());
+             }},
+        };
+        for (unsigned int run = 0; run < runs; ++run)
+        {
+            auto planner = std::make_shared<og::RRTConnect>(si);
+            planner->setProblemDefinition(setup->getProblemDefinition());
+            planner->setup();
+            setup->getProblemDefinition()->clearSolutionPaths();
+            if (planner->solve(ob::timedPlannerTerminationCondition(10.0)) != ob::PlannerStatus::EXACT_SOLUTION)
+            {
+                std::cerr << env.name << ": RRTConnect found no path in run " << run << std::endl;
+                return 1;
+            }
+            const og::PathGeometric raw = *setup->getProblemDefinition()->getSolutionPath()->as<og::PathGeometric>();
+            for (const auto &[name, optimize] : methods)
+            {
+                og::PathGeometric path = raw;
+                counter->count = 0;
+                const ompl::time::point start = ompl::time::now();
+                optimize(path);
+                const double seconds = ompl::time::seconds(ompl::time::now() - start);
+                const unsigned long checks = counter->count;
+                csv << env.name << ',' << run << ',' << name << ',' << oe::toString(env.motionCheck) << ','
+                    << oe::toString(strictEnv.motionCheck) << ',' << raw.length() << ',' << path.length() << ','
+                    << path.getStateCount() << ',' << (env.optimum ? *env.optimum : std::nan("")) << ',' << seconds
+                    << ',' << checks << ',' << allMotionsValid(si, path) << ',' << allMotionsValid(strict, path)
+                    << '\n';
+            }
+        }
+        std::cout << env.name << ": " << runs << " raw paths compared" << std::endl;
+    }
+    return 0;
+}

@@ -1,0 +1,119 @@
+// ompl_ext_optimize ENV [--initial PATH] [--planner NAME] [--seed N] [--out FILE]: plan (or read) an initial path
+// in an environment file, shorten it by local pursuit, print the Summary and write the path (printAsMatrix).
+#include "ompl_ext/LocalPursuit.h"
+#include "ompl_ext/environment/EnvironmentLoader.h"
+
+#include <CLI/CLI.hpp>
+#include <ompl/geometric/planners/informedtrees/BITstar.h>
+#include <ompl/geometric/planners/prm/PRM.h>
+#include <ompl/geometric/planners/rrt/InformedRRTstar.h>
+#include <ompl/geometric/planners/rrt/RRT.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
+#include <ompl/geometric/planners/rrt/RRTstar.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include <fstream>
+#include <functional>
+#include <iostream>
+#include <map>
+
+namespace
+{
+    namespace ob = ompl::base;
+    namespace og = ompl::geometric;
+    namespace oe = ompl_ext::environment;
+
+    using PlannerFactory = std::function<ob::PlannerPtr(const ob::SpaceInformationPtr &)>;
+
+    const std::map<std::string, PlannerFactory> &planners()
+    {
+        static const std::map<std::string, PlannerFactory> factories{
+            {"rrtconnect", [](const auto &si) { return std::make_shared<og::RRTConnect>(si); }},
+            {"rrt", [](const auto &si) { return std::make_shared<og::RRT>(si); }},
+            {"rrtstar", [](const auto &si) { return std::make_shared<og::RRTstar>(si); }},
+            {"informedrrtstar", [](const auto &si) { return std::make_shared<og::InformedRRTstar>(si); }},
+            {"bitstar", [](const auto &si) { return std::make_shared<og::BITstar>(si); }},
+            {"prm", [](const auto &si) { return std::make_shared<og::PRM>(si); }}};
+        return factories;
+    }
+}  // namespace
+
+int main(int argc, char **argv)
+{
+    CLI::App app{"Shorten a path by local pursuit in an environment (YAML or OMPL.app .cfg)"};
+    std::string environmentFile, initialFile, plannerName = "rrtconnect", outFile;
+    unsigned int seed = 1;
+    double planTime = 5.0, optimizeTime = 10.0;
+    bool verbose = false;
+    app.add_option("environment", environmentFile, "environment file (.yaml, .yml or .cfg)")->required();
+    app.add_option("--initial", initialFile,
+                   "initial path (printAsMatrix rows); default: the file's initial_path, else plan one");
+    std::vector<std::string> names;
+    for (const auto &entry : planners())
+        names.push_back(entry.first);
+    app.add_option("--planner", plannerName, "planner for the initial path")
+        ->check(CLI::IsMember(names))
+        ->capture_default_str();
+    app.add_option("--seed", seed, "seed of OMPL's random numbers")->capture_default_str();
+    app.add_option("--plan-time", planTime, "seconds to plan the initial path")->check(CLI::PositiveNumber)->capture_default_str();
+    app.add_option("--time", optimizeTime, "seconds allowed for the optimisation")->check(CLI::PositiveNumber)->capture_default_str();
+    app.add_option("--out", outFile, "write the optimised path here (default: standard output)");
+    app.add_flag("--verbose", verbose, "show OMPL's log messages");
+    CLI11_PARSE(app, argc, argv);
+
+    ompl::msg::setLogLevel(verbose ? ompl::msg::LOG_INFO : ompl::msg::LOG_WARN);
+    ompl::RNG::setSeed(seed);
+    try
+    {
+        oe::Environment env = oe::loadEnvironment(environmentFile);
+        if (!initialFile.empty())
+            env.initialPath = initialFile;
+        og::SimpleSetupPtr setup = env.makeSimpleSetup();
+        const ob::SpaceInformationPtr &si = setup->getSpaceInformation();
+
+        og::PathGeometric path(si);
+        if (!env.initialPath.empty())
+            path = env.loadInitialPath(si);
+        else
+        {
+            ob::PlannerPtr planner = planners().at(plannerName)(si);
+            planner->setProblemDefinition(setup->getProblemDefinition());
+            planner->setup();
+            const ob::PlannerStatus status = planner->solve(ob::timedPlannerTerminationCondition(planTime));
+            if (status != ob::PlannerStatus::EXACT_SOLUTION)
+            {
+                std::cerr << "ompl_ext_optimize: " << plannerName << " found no exact solution in " << planTime
+                          << " s (" << status.asString() << ")\n";
+                return 2;
+            }
+            path = *setup->getProblemDefinition()->getSolutionPath()->as<og::PathGeometric>();
+        }
+
+        const ompl_ext::LocalPursuit pursuit(si);
+        const ompl_ext::LocalPursuit::Summary summary =
+            pursuit.optimize(path, ob::timedPlannerTerminationCondition(optimizeTime));
+        std::cerr << summary.fullReport() << "\n";
+        if (!std::isnan(env.referenceLength()))
+            std::cerr << "length / reference (" << (env.optimum ? "optimum" : "best known")
+                      << "): " << path.length() / env.referenceLength() << "\n";
+        if (outFile.empty())
+            path.printAsMatrix(std::cout);
+        else
+        {
+            std::ofstream out(outFile);
+            if (!out)
+            {
+                std::cerr << "ompl_ext_optimize: cannot write '" << outFile << "'\n";
+                return 1;
+            }
+            path.printAsMatrix(out);
+        }
+        return summary.isSolutionUsable() ? 0 : 3;
+    }
+    catch (const std::exception &e)
+    {
+        std::cerr << "ompl_ext_optimize: " << e.what() << "\n";
+        return 1;
+    }
+}
