@@ -67,11 +67,15 @@ int main(int argc, char **argv)
     unsigned int runs = 20;
     std::uint_fast32_t seed = 1;
     double timeLimit = 10.0;
+    std::string check = "file";
     app.add_option("environments", files, "environment files")->required()->check(CLI::ExistingFile);
     app.add_option("--out", out, "CSV file to write")->capture_default_str();
     app.add_option("--runs", runs, "raw paths per environment")->check(CLI::PositiveNumber)->capture_default_str();
     app.add_option("--seed", seed, "seed of OMPL's random numbers")->capture_default_str();
     app.add_option("--time", timeLimit, "seconds allowed per optimisation")->check(CLI::PositiveNumber)->capture_default_str();
+    app.add_option("--motion-check", check, "motion check for the optimisers: the file's own, or one for all")
+        ->check(CLI::IsMember({"file", "discrete", "exact", "certified"}))
+        ->capture_default_str();
     CLI11_PARSE(app, argc, argv);
     ompl::RNG::setSeed(seed);
     ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
@@ -84,7 +88,13 @@ int main(int argc, char **argv)
            "motion_checks,valid,valid_strict\n";
     for (const std::string &file : files)
     {
-        const oe::Environment env = oe::loadEnvironment(file);
+        oe::Environment env = oe::loadEnvironment(file);
+        if (check == "discrete")
+            env.motionCheck = oe::MotionCheck::DISCRETE;
+        else if (check == "exact")
+            env.motionCheck = oe::MotionCheck::EXACT;
+        else if (check == "certified")
+            env.motionCheck = oe::MotionCheck::CERTIFIED;
         const og::SimpleSetupPtr setup = env.makeSimpleSetup();
         const ob::SpaceInformationPtr &si = setup->getSpaceInformation();
         auto counter = std::make_shared<CountingMotionValidator>(si, si->getMotionValidator());

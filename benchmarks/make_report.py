@@ -1,5 +1,6 @@
 #!/usr/bin/python3
-"""Writes results/REPORT.md and its PNG plots from the CSV files of ompl_ext_paper and ompl_ext_compare.
+"""Writes results/REPORT.md and its PNG plots from the CSV files of ompl_ext_paper, ompl_ext_compare and
+ompl_ext_compare_obstacles.
 
 Usage: make_report.py RESULTS_DIR "COMMAND THAT PRODUCED THEM"
 """
@@ -187,6 +188,74 @@ def comparison_section(results, out):
     out.append("")
 
 
+def obstacle_section(results, out):
+    rows = []
+    for name in sorted(os.listdir(results)):
+        if name.startswith("obstacle_comparison") and name.endswith(".csv"):
+            rows += read(os.path.join(results, name))
+    if not rows:
+        return
+    for r in rows:  # one table row group per environment and motion check
+        r["problem"] = f"{r['problem']} [{r['motion_check']}]"
+    groups = collections.defaultdict(list)
+    for r in rows:
+        groups[(r["problem"], r["method"])].append(r)
+    problems = list(dict.fromkeys(r["problem"] for r in rows))
+    methods = list(dict.fromkeys(r["method"] for r in rows))
+    runs = len({r["run"] for r in rows})
+    out.append("## Optimiser comparison among obstacles\n")
+    out.append(f"Up to {runs} raw RRTConnect paths per environment (environments/*.yaml; fewer where the row says so) "
+               "and motion check; every optimiser gets copies of "
+               "the same paths and runs under the environment's own motion check ('check'). Every output is then "
+               "re-checked under the strictest check the problem has ('strict': exact segment tests for point "
+               "and disc robots among primitives, else certified conservative advancement), because discrete "
+               "checks let paths clip corners. Reference = the exact optimum where known (boxes_r2: visibility "
+               "graph), else the best known: the shortest output of any method that passes the strict check. "
+               "The reference is the global optimum; a raw path in another homotopy class cannot reach it, so "
+               "ratios above 1 mix homotopy class and optimiser quality. 'time / simplifyMax' is the median over "
+               "paths of the per-path ratio; 'checks' the median number of motion checks per optimisation, which "
+               "dominate the time.\n")
+    out.append("| problem [check] | strict | method | median length / ref | max | valid (check) | valid (strict) "
+               "| median time [ms] | time / simplifyMax | median checks |")
+    out.append("|---|---|---|---:|---:|---:|---:|---:|---:|---:|")
+    references = {}
+    for p in problems:
+        g_all = [r for r in rows if r["problem"] == p]
+        optimum = float(g_all[0]["optimum"])
+        base_name = p.split(" [")[0]
+        strict_valid = [float(r["final_length"]) for r in rows if r["problem"].split(" [")[0] == base_name
+                        and int(r["valid_strict"])]
+        if optimum == optimum:  # not NaN
+            references[p] = (optimum, "optimum")
+        else:
+            references[p] = (min(strict_valid or [float(r["final_length"]) for r in g_all]), "best known")
+        reference, _ = references[p]
+        base = {r["run"]: float(r["seconds"]) for r in groups[(p, "simplifyMax")]}
+        for m in methods:
+            g = groups[(p, m)]
+            ratio = [float(r["final_length"]) / reference for r in g]
+            relative = statistics.median(float(r["seconds"]) / base[r["run"]] for r in g)
+            out.append(f"| {p} | {g[0]['strict_check']} | {m} | "
+                       f"{statistics.median(ratio):.4f} | {max(ratio):.4f} | "
+                       f"{sum(int(r['valid']) for r in g)}/{len(g)} | {sum(int(r['valid_strict']) for r in g)}/{len(g)} | "
+                       f"{1e3 * statistics.median(float(r['seconds']) for r in g):.2f} | {relative:.2f} | "
+                       f"{statistics.median(int(r['motion_checks']) for r in g):.0f} |")
+    out.append("")
+    out.append("References: " + ", ".join(f"{p} {v:.4f} ({kind})" for p, (v, kind) in references.items()) + ".\n")
+    out.append("![obstacle comparison](obstacle_comparison.png)\n")
+    fig, axes = plt.subplots(1, len(problems), figsize=(2.3 * len(problems), 3.6), squeeze=False)
+    for ax, p in zip(axes[0], problems):
+        data = [[float(r["final_length"]) / references[p][0] for r in groups[(p, m)]] for m in methods]
+        ax.boxplot(data, labels=[m.replace("shortcut+LocalPursuit", "sc+LP").replace("LocalPursuit", "LP")
+                                 .replace("simplifyMax", "sMax") for m in methods])
+        ax.set_title(p, fontsize=8)
+        ax.tick_params(labelsize=7)
+    axes[0][0].set_ylabel("final length / reference")
+    fig.tight_layout()
+    fig.savefig(os.path.join(results, "obstacle_comparison.png"), dpi=110)
+    plt.close(fig)
+
+
 def scaling_section(results, out):
     rows = read(os.path.join(results, "scaling.csv"))
     by_method = collections.defaultdict(list)
@@ -230,6 +299,7 @@ def main():
            "ratios, not absolute values.\n"]
     paper_section(results, out)
     comparison_section(results, out)
+    obstacle_section(results, out)
     scaling_section(results, out)
     with open(os.path.join(results, "REPORT.md"), "w") as f:
         f.write("\n".join(out) + "\n")

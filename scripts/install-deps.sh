@@ -4,7 +4,8 @@ set -euo pipefail
 packages=(
   g++ cmake make git
   libompl-dev ompl-demos libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
-  libeigen3-dev libgtest-dev libbenchmark-dev
+  libeigen3-dev libgtest-dev libbenchmark-dev libcli11-dev
+  libfcl-dev libccd-dev liboctomap-dev libyaml-cpp-dev libassimp-dev
   python3-matplotlib python3-numpy
 )
 missing=()

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Installs missing dependencies, builds, runs the paper reproductions and the optimiser comparison, and
+# Installs missing dependencies, builds, runs the paper reproductions and the optimiser comparisons (open space
+# and among obstacles), and
 # writes results/ (CSV, REPORT.md, PNG plots).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -10,4 +11,12 @@ cmake --build build/release -j"$jobs"
 mkdir -p results
 ./build/release/benchmarks/ompl_ext_paper --out results
 ./build/release/benchmarks/ompl_ext_compare --out results --runs 20 --seed 1
+./build/release/benchmarks/ompl_ext_compare_obstacles --out results/obstacle_comparison.csv --runs 20 --seed 1 \
+  environments/boxes_r2.yaml environments/maze_se2.yaml environments/bugtrap_se2.yaml \
+  environments/random_polygons_se2.yaml environments/barriers_se2.yaml environments/dubins_barriers.yaml \
+  environments/s2_caps.yaml
+# The rigid-body SE(2) worlds again with certified motion checks for every optimiser (slower: fewer paths).
+./build/release/benchmarks/ompl_ext_compare_obstacles --out results/obstacle_comparison_certified.csv --runs 5 \
+  --seed 1 --time 5 --motion-check certified environments/maze_se2.yaml environments/bugtrap_se2.yaml \
+  environments/random_polygons_se2.yaml environments/barriers_se2.yaml
 /usr/bin/python3 benchmarks/make_report.py results "bash scripts/main.sh"

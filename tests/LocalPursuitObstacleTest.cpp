@@ -46,12 +46,15 @@ class LocalPursuitAmongObstacles : public ::testing::TestWithParam<const char *>
 {
 };
 
-// On the bundled worlds (exact validation on boxes_r2, certified on the SE(2) and Dubins worlds), from raw
-// RRTConnect paths of two runs (at most 5 s of pursuit each): never longer, every iteration's accepted length non-increasing, endpoints kept,
+// On the bundled worlds, under the strict motion checks (exact on boxes_r2, certified on the SE(2), Dubins and
+// S² worlds, whose files default to faster discrete checks), from raw RRTConnect paths of two runs (at most
+// 5 s of pursuit each): never longer, every iteration's accepted length non-increasing, endpoints kept,
 // every state and motion valid.
 TEST_P(LocalPursuitAmongObstacles, MonotoneValidAndKeepsEndpoints)
 {
-    const oe::Environment env = bundled(GetParam());
+    oe::Environment env = bundled(GetParam());
+    if (env.motionCheck == oe::MotionCheck::DISCRETE)
+        env.motionCheck = oe::MotionCheck::CERTIFIED;
     auto setup = env.makeSimpleSetup();
     const ob::SpaceInformationPtr &si = setup->getSpaceInformation();
     LocalPursuit pursuit(si);
