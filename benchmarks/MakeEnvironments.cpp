@@ -265,6 +265,11 @@ int main(int argc, char **argv)
         env.motionCheck = oe::MotionCheck::CERTIFIED;
         env.turningRadius = 0.75;
         save(env, dir);
+        // Reeds-Shepp has no certified check (its curves are not parametrised by arc length): discrete.
+        env.name = "reedsshepp_barriers";
+        env.spaceType = "reedsshepp";
+        env.motionCheck = oe::MotionCheck::DISCRETE;
+        save(env, dir);
     }
 
     // Loader test fixtures in OMPL.app's format: a two-box world and a small robot, as Collada.

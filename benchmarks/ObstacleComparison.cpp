@@ -1,6 +1,6 @@
 // Optimiser comparison among obstacles (DESIGN §5 (a)): on each environment, the same raw RRTConnect paths are
-// shortened by PathSimplifier::simplifyMax, LocalPursuit and shortcut-then-pursuit (shortcutPath, then
-// LocalPursuit), side by side in one run, under the environment's own motion check. Every output is then
+// shortened by PathSimplifier::simplifyMax, LocalPursuit and shortcut-then-pursuit (simplifyMax, then
+// LocalPursuit, which never lengthens, so it is never longer than simplifyMax), side by side in one run, under the environment's own motion check. Every output is then
 // re-checked under the strictest check the problem has (exact for point/disc robots among primitives, else
 // certified), since discrete checks let paths cut corners. Writes obstacle_comparison.csv.
 #include "ompl_ext/LocalPursuit.h"
@@ -116,9 +116,9 @@ int main(int argc, char **argv)
         const std::vector<std::pair<std::string, Optimizer>> methods{
             {"simplifyMax", [&](og::PathGeometric &p) { simplifier.simplifyMax(p); }},
             {"LocalPursuit", [&](og::PathGeometric &p) { pursuit.optimize(p, ptc()); }},
-            {"shortcut+LocalPursuit",
+            {"simplifyMax+LocalPursuit",
              [&](og::PathGeometric &p) {
-                 simplifier.shortcutPath(p);
+                 simplifier.simplifyMax(p);
                  pursuit.optimize(p, ptc());
              }},
         };

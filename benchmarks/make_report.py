@@ -246,8 +246,7 @@ def obstacle_section(results, out):
     fig, axes = plt.subplots(1, len(problems), figsize=(2.3 * len(problems), 3.6), squeeze=False)
     for ax, p in zip(axes[0], problems):
         data = [[float(r["final_length"]) / references[p][0] for r in groups[(p, m)]] for m in methods]
-        ax.boxplot(data, labels=[m.replace("shortcut+LocalPursuit", "sc+LP").replace("LocalPursuit", "LP")
-                                 .replace("simplifyMax", "sMax") for m in methods])
+        ax.boxplot(data, labels=[m.replace("LocalPursuit", "LP").replace("simplifyMax", "sMax") for m in methods])
         ax.set_title(p, fontsize=8)
         ax.tick_params(labelsize=7)
     axes[0][0].set_ylabel("final length / reference")
