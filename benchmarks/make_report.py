@@ -155,14 +155,19 @@ def plot_paper(results, name, title, rows, paths):
     plt.close(fig)
 
 
-def comparison_section(results, out):
-    rows = read(os.path.join(results, "optimizer_comparison.csv"))
+def by_problem_and_method(rows):
+    """Rows grouped by (problem, method), the problems and methods in order of appearance, and the run count."""
     groups = collections.defaultdict(list)
     for r in rows:
         groups[(r["problem"], r["method"])].append(r)
     problems = list(dict.fromkeys(r["problem"] for r in rows))
     methods = list(dict.fromkeys(r["method"] for r in rows))
-    runs = len({r["run"] for r in rows})
+    return groups, problems, methods, len({r["run"] for r in rows})
+
+
+def comparison_section(results, out):
+    rows = read(os.path.join(results, "optimizer_comparison.csv"))
+    groups, problems, methods, runs = by_problem_and_method(rows)
     out.append("## Optimiser comparison v1 (obstacle-free)\n")
     out.append(f"{runs} raw RRTConnect paths per problem; every optimiser gets copies of the same paths. "
                "Length ratio = final length / optimum (the geodesic; for Dubins the exact Dubins distance). "
@@ -197,12 +202,7 @@ def obstacle_section(results, out):
         return
     for r in rows:  # one table row group per environment and motion check
         r["problem"] = f"{r['problem']} [{r['motion_check']}]"
-    groups = collections.defaultdict(list)
-    for r in rows:
-        groups[(r["problem"], r["method"])].append(r)
-    problems = list(dict.fromkeys(r["problem"] for r in rows))
-    methods = list(dict.fromkeys(r["method"] for r in rows))
-    runs = len({r["run"] for r in rows})
+    groups, problems, methods, runs = by_problem_and_method(rows)
     out.append("## Optimiser comparison among obstacles\n")
     out.append(f"Up to {runs} raw RRTConnect paths per environment (environments/*.yaml; fewer where the row says so) "
                "and motion check; every optimiser gets copies of "
