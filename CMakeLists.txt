@@ -30,6 +30,7 @@ endif()
 
 add_library(ompl_ext
   ompl_ext/LocalPursuit.cpp
+  ompl_ext/LocalPursuitPlanner.cpp
   ompl_ext/collision/CertifiedMotionValidator.cpp
   ompl_ext/collision/ExactPlanarMotionValidator.cpp
   ompl_ext/collision/Geometry2D.cpp

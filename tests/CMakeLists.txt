@@ -4,6 +4,7 @@ include(GoogleTest)
 add_executable(ompl_ext_tests
   main.cpp
   LocalPursuitObstacleTest.cpp
+  LocalPursuitPlannerTest.cpp
   LocalPursuitTest.cpp
   collision/PlanarCheckerTest.cpp
   environment/EnvironmentLoaderTest.cpp

@@ -1,0 +1,143 @@
+#include "ompl_ext/LocalPursuitPlanner.h"
+
+#include <ompl/base/PlannerData.h>
+#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
+#include <ompl/geometric/PathSimplifier.h>
+#include <ompl/geometric/planners/est/EST.h>
+#include <ompl/geometric/planners/kpiece/KPIECE1.h>
+#include <ompl/geometric/planners/prm/LazyPRM.h>
+#include <ompl/geometric/planners/prm/PRM.h>
+#include <ompl/geometric/planners/rrt/RRT.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
+
+#include <algorithm>
+#include <limits>
+#include <stdexcept>
+
+namespace ompl_ext
+{
+    namespace
+    {
+        const std::vector<std::string> kSeedPlanners{"rrtconnect", "rrt", "prm", "lazyprm", "est", "kpiece"};
+    }
+
+    LocalPursuitPlanner::LocalPursuitPlanner(const ob::SpaceInformationPtr &si)
+      : ob::Planner(si, "LocalPursuitPlanner"), pursuit_(si), bestCost_(std::numeric_limits<double>::infinity())
+    {
+        specs_.approximateSolutions = false;
+        specs_.optimizingPaths = true;
+        specs_.multithreaded = false;
+        specs_.canReportIntermediateSolutions = true;
+        specs_.directed = !si->getStateSpace()->hasSymmetricDistance();
+
+        params_.declareParam<std::string>(
+            "seed_planner", [this](const std::string &name) { setSeedPlanner(name); },
+            [this] { return seedPlanner_; });
+        params_.declareParam<bool>("simplify_seed", [this](bool v) { setSimplifySeed(v); },
+                                   [this] { return simplifySeed_; });
+        for (const auto &[name, param] : pursuit_.params().getParams())
+            if (name != "alternate_direction")
+                params_.add(param);
+
+        addPlannerProgressProperty("best cost REAL", [this] { return std::to_string(bestCost_.load()); });
+        addPlannerProgressProperty("iterations INTEGER", [this] { return std::to_string(iterations_.load()); });
+    }
+
+    LocalPursuitPlanner::~LocalPursuitPlanner() = default;
+
+    void LocalPursuitPlanner::setSeedPlanner(const std::string &name)
+    {
+        if (std::find(kSeedPlanners.begin(), kSeedPlanners.end(), name) == kSeedPlanners.end())
+            throw std::invalid_argument("LocalPursuitPlanner: unknown seed planner '" + name +
+                                        "' (rrtconnect, rrt, prm, lazyprm, est, kpiece)");
+        seedPlanner_ = name;
+    }
+
+    ob::PlannerPtr LocalPursuitPlanner::allocateSeedPlanner() const
+    {
+        if (seedPlanner_ == "rrt")
+            return std::make_shared<og::RRT>(si_);
+        if (seedPlanner_ == "prm")
+            return std::make_shared<og::PRM>(si_);
+        if (seedPlanner_ == "lazyprm")
+            return std::make_shared<og::LazyPRM>(si_);
+        if (seedPlanner_ == "est")
+            return std::make_shared<og::EST>(si_);
+        if (seedPlanner_ == "kpiece")
+            return std::make_shared<og::KPIECE1>(si_);
+        return std::make_shared<og::RRTConnect>(si_);
+    }
+
+    void LocalPursuitPlanner::setup()
+    {
+        ob::Planner::setup();
+    }
+
+    void LocalPursuitPlanner::clear()
+    {
+        ob::Planner::clear();
+        best_.reset();
+        bestCost_ = std::numeric_limits<double>::infinity();
+        iterations_ = 0;
+    }
+
+    ob::PlannerStatus LocalPursuitPlanner::solve(const ob::PlannerTerminationCondition &ptc)
+    {
+        checkValidity();
+        const ob::OptimizationObjectivePtr objective =
+            pdef_->hasOptimizationObjective() ? pdef_->getOptimizationObjective()
+                                              : std::make_shared<ob::PathLengthOptimizationObjective>(si_);
+        // The seed planners get a problem of their own, so only pursued paths reach pdef_.
+        auto seedProblem = std::make_shared<ob::ProblemDefinition>(si_);
+        for (unsigned int i = 0; i < pdef_->getStartStateCount(); ++i)
+            seedProblem->addStartState(pdef_->getStartState(i));
+        seedProblem->setGoal(pdef_->getGoal());
+        og::PathSimplifier simplifier(si_, pdef_->getGoal());
+
+        while (!ptc)
+        {
+            ob::PlannerPtr seed = allocateSeedPlanner();
+            seed->setProblemDefinition(seedProblem);
+            seed->setup();
+            seedProblem->clearSolutionPaths();
+            if (seed->solve(ptc) != ob::PlannerStatus::EXACT_SOLUTION)
+                break;
+            og::PathGeometric path = *seedProblem->getSolutionPath()->as<og::PathGeometric>();
+            if (simplifySeed_)
+                simplifier.simplifyMax(path);
+            pursuit_.optimize(path, ptc);
+            ++iterations_;
+            const ob::Cost cost = path.cost(objective);
+            if (!best_ || objective->isCostBetterThan(cost, ob::Cost(bestCost_)))
+            {
+                best_ = std::make_shared<og::PathGeometric>(path);
+                bestCost_ = cost.value();
+                ob::PlannerSolution solution(best_);
+                solution.setPlannerName(getName());
+                solution.setOptimized(objective, cost, objective->isSatisfied(cost));
+                pdef_->addSolutionPath(solution);
+                if (const auto &callback = pdef_->getIntermediateSolutionCallback())
+                {
+                    const std::vector<const ob::State *> states(best_->getStates().begin(), best_->getStates().end());
+                    callback(this, states, cost);
+                }
+                OMPL_DEBUG("%s: seed %u pursued to cost %f", getName().c_str(), iterations_.load(), cost.value());
+                if (objective->isSatisfied(cost))
+                    break;
+            }
+        }
+        if (!best_)
+            return ob::PlannerStatus::TIMEOUT;
+        OMPL_INFORM("%s: best cost %f after %u seed paths", getName().c_str(), bestCost_.load(), iterations_.load());
+        return ob::PlannerStatus::EXACT_SOLUTION;
+    }
+
+    void LocalPursuitPlanner::getPlannerData(ob::PlannerData &data) const
+    {
+        ob::Planner::getPlannerData(data);
+        if (!best_)
+            return;
+        for (std::size_t i = 0; i + 1 < best_->getStateCount(); ++i)
+            data.addEdge(ob::PlannerDataVertex(best_->getState(i)), ob::PlannerDataVertex(best_->getState(i + 1)));
+    }
+}  // namespace ompl_ext

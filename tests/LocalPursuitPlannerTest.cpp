@@ -1,0 +1,118 @@
+#include "ompl_ext/LocalPursuitPlanner.h"
+#include "ompl_ext/environment/EnvironmentLoader.h"
+
+#include <gtest/gtest.h>
+#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
+#include <ompl/tools/benchmark/Benchmark.h>
+#include <ompl/util/Time.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace
+{
+    namespace ob = ompl::base;
+    namespace og = ompl::geometric;
+    namespace oe = ompl_ext::environment;
+    using ompl_ext::LocalPursuitPlanner;
+
+    og::SimpleSetupPtr boxes()
+    {
+        return oe::loadEnvironment((std::filesystem::path(OMPL_EXT_SOURCE_DIR) / "environments/boxes_r2.yaml").string())
+            .makeSimpleSetup();
+    }
+
+    bool pathValid(const ob::SpaceInformationPtr &si, const og::PathGeometric &path)
+    {
+        for (std::size_t i = 0; i + 1 < path.getStateCount(); ++i)
+            if (!si->checkMotion(path.getState(i), path.getState(i + 1)))
+                return false;
+        return path.getStateCount() >= 2;
+    }
+}  // namespace
+
+// Solves with a time limit (respected to 10%), reports a valid path whose cost is the best cost, improves on
+// its first seed, and solves again after clear(). Three seeds of OMPL's generator (three solves).
+TEST(LocalPursuitPlanner, SolvesWithinTheTimeLimitAndImprovesOnItsSeeds)
+{
+    auto setup = boxes();
+    auto planner = std::make_shared<LocalPursuitPlanner>(setup->getSpaceInformation());
+    setup->setPlanner(planner);
+    setup->setup();
+    for (int round = 0; round < 3; ++round)
+    {
+        const ompl::time::point start = ompl::time::now();
+        ASSERT_EQ(setup->solve(ob::timedPlannerTerminationCondition(1.0)), ob::PlannerStatus::EXACT_SOLUTION);
+        EXPECT_LE(ompl::time::seconds(ompl::time::now() - start), 1.1);
+        const og::PathGeometric &path = setup->getSolutionPath();
+        EXPECT_TRUE(pathValid(setup->getSpaceInformation(), path));
+        EXPECT_NEAR(path.length(), planner->bestCost(), 1e-9);
+        EXPECT_GT(planner->iterations(), 1u) << "an anytime planner keeps seeding until the time limit";
+        // The best of many pursued seeds is close to the optimum (12.884545) on this world.
+        EXPECT_LT(path.length(), 1.02 * 12.884545);
+        EXPECT_GE(path.length(), 12.884545 * (1 - 1e-9));
+        setup->clear();
+        EXPECT_EQ(planner->iterations(), 0u);
+    }
+}
+
+TEST(LocalPursuitPlanner, StopsWhenTheObjectiveIsSatisfied)
+{
+    auto setup = boxes();
+    auto objective = std::make_shared<ob::PathLengthOptimizationObjective>(setup->getSpaceInformation());
+    objective->setCostThreshold(ob::Cost(1e9));  // any path satisfies it
+    setup->setOptimizationObjective(objective);
+    auto planner = std::make_shared<LocalPursuitPlanner>(setup->getSpaceInformation());
+    setup->setPlanner(planner);
+    ASSERT_EQ(setup->solve(ob::timedPlannerTerminationCondition(5.0)), ob::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_EQ(planner->iterations(), 1u);
+}
+
+TEST(LocalPursuitPlanner, ParametersAndProgressProperties)
+{
+    auto setup = boxes();
+    LocalPursuitPlanner planner(setup->getSpaceInformation());
+    const auto &properties = planner.getPlannerProgressProperties();
+    EXPECT_EQ(properties.count("best cost REAL"), 1u);
+    EXPECT_EQ(properties.count("iterations INTEGER"), 1u);
+    EXPECT_TRUE(planner.params().setParam("seed_planner", "prm"));
+    EXPECT_EQ(planner.getSeedPlanner(), "prm");
+    EXPECT_FALSE(planner.params().setParam("seed_planner", "astar"));
+    EXPECT_TRUE(planner.params().setParam("simplify_seed", "1"));
+    EXPECT_TRUE(planner.getSimplifySeed());
+    EXPECT_TRUE(planner.params().setParam("separation", "0.5"));
+    EXPECT_DOUBLE_EQ(planner.pursuit().options().separation, 0.5);
+    EXPECT_FALSE(planner.params().setParam("separation", "-1"));
+    EXPECT_TRUE(planner.getSpecs().optimizingPaths);
+    EXPECT_FALSE(planner.getSpecs().approximateSolutions);
+}
+
+// Runs in ompl::tools::Benchmark beside RRTConnect, and its .log holds its runs and progress properties.
+TEST(LocalPursuitPlanner, WorksInOmplBenchmark)
+{
+    auto setup = boxes();
+    ompl::tools::Benchmark benchmark(*setup, "boxes_r2");
+    benchmark.addPlanner(std::make_shared<LocalPursuitPlanner>(setup->getSpaceInformation()));
+    benchmark.addPlanner(std::make_shared<og::RRTConnect>(setup->getSpaceInformation()));
+    ompl::tools::Benchmark::Request request(0.3, 1000.0, 2, 0.05, false, false, true);
+    benchmark.benchmark(request);
+    const std::string file = (std::filesystem::temp_directory_path() / "ompl_ext_planner_test.log").string();
+    ASSERT_TRUE(benchmark.saveResultsToFile(file.c_str()));
+    std::ifstream in(file);
+    std::stringstream text;
+    text << in.rdbuf();
+    const std::string log = text.str();
+    EXPECT_NE(log.find("geometric_LocalPursuitPlanner"), std::string::npos);
+    EXPECT_NE(log.find("best cost REAL"), std::string::npos);
+    EXPECT_NE(log.find("2 runs"), std::string::npos);
+    const auto &experiment = benchmark.getRecordedExperimentData();
+    ASSERT_EQ(experiment.planners.size(), 2u);
+    for (const auto &run : experiment.planners[0].runs)
+    {
+        EXPECT_EQ(run.at("solved BOOLEAN"), "1");
+        EXPECT_LT(std::stod(run.at("solution length REAL")), 1.05 * 12.884545);
+    }
+    EXPECT_FALSE(experiment.planners[0].runsProgressData.empty());
+}
