@@ -15,3 +15,12 @@ target_link_libraries(ompl_ext_make_environments PRIVATE ompl_ext::ompl_ext CLI1
 
 add_executable(ompl_ext_compare_obstacles ObstacleComparison.cpp)
 target_link_libraries(ompl_ext_compare_obstacles PRIVATE ompl_ext::ompl_ext CLI11::CLI11 ompl_ext_warnings)
+
+add_executable(ompl_ext_benchmark BenchmarkHarness.cpp)
+target_link_libraries(ompl_ext_benchmark PRIVATE ompl_ext::ompl_ext CLI11::CLI11 ompl_ext_warnings)
+
+if(OMPL_EXT_BUILD_TESTS)
+  add_test(NAME BenchmarkHarness.ArgumentsShardsAndSeeds
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_harness.py $<TARGET_FILE:ompl_ext_benchmark>
+                   ${PROJECT_SOURCE_DIR}/environments/boxes_r2.yaml)
+endif()

@@ -6,6 +6,7 @@ Usage: make_report.py RESULTS_DIR "COMMAND THAT PRODUCED THEM"
 """
 import collections
 import csv
+import math
 import os
 import platform
 import statistics
@@ -255,6 +256,125 @@ def obstacle_section(results, out):
     plt.close(fig)
 
 
+def optimum_from_environment(name):
+    """The 'optimum:' of environments/NAME.yaml, if the file records one (a plain line, no YAML parser needed)."""
+    path = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "environments", name + ".yaml")
+    try:
+        with open(path) as f:
+            for line in f:
+                if line.startswith("optimum:"):
+                    return float(line.split(":", 1)[1])
+    except OSError:
+        pass
+    return None
+
+
+def cost_curves(db):
+    """{problem: {planner: [per-run list of (time, cost)]}} from an ompl_benchmark_statistics database. Planners
+    without a 'best cost' progress property (RRTConnect) get one point: their (simplified) solution at the time
+    it was ready."""
+    import sqlite3
+    con = sqlite3.connect(db)
+    cur = con.cursor()
+    cols = {row[1] for row in cur.execute("PRAGMA table_info(runs)")}
+    progress_cols = {row[1] for row in cur.execute("PRAGMA table_info(progress)")}
+    curves = collections.defaultdict(lambda: collections.defaultdict(list))
+    limits = {}
+    for run_id, problem, planner, limit, solved, t, length, simp_t, simp_len in cur.execute(
+            "SELECT runs.id, experiments.name, plannerConfigs.name, experiments.timelimit, runs.solved, runs.time, "
+            "runs.solution_length, " + ("runs.simplification_time, runs.simplified_solution_length "
+                                        if "simplified_solution_length" in cols else "NULL, NULL ") +
+            "FROM runs JOIN experiments ON runs.experimentid = experiments.id "
+            "JOIN plannerConfigs ON runs.plannerid = plannerConfigs.id").fetchall():
+        planner = planner.replace("geometric_", "")
+        limits[problem] = limit
+        points = []
+        if "best_cost" in progress_cols:
+            points = [(pt, pc) for pt, pc in con.execute(
+                "SELECT time, best_cost FROM progress WHERE runid = ? AND best_cost IS NOT NULL ORDER BY time",
+                (run_id,)) if pc is not None and pc == pc and pc < 1e300]
+        if not points and solved:
+            if simp_len is not None and simp_t is not None:
+                points = [((t or 0) + simp_t, simp_len)]
+            elif length is not None:
+                points = [(t or 0, length)]
+        curves[problem][planner].append(points)
+    return curves, limits
+
+
+def cost_at(points, t):
+    best = math.inf
+    for pt, pc in points:
+        if pt <= t:
+            best = min(best, pc)
+    return best
+
+
+def planner_section(results, out):
+    db = os.path.join(results, "benchmark.db")
+    if not os.path.exists(db):
+        return
+    curves, limits = cost_curves(db)
+    out.append("## Planners at equal time budgets\n")
+    out.append("`ompl_ext_benchmark` runs every planner in its own process per run under `ompl::tools::Benchmark`, "
+               "on each environment's own motion check; `ompl_benchmark_statistics` turns the logs into "
+               "`results/benchmark.db` (opens in Planner Arena). Cost at budget t = the best cost the planner had "
+               "reported by t (its 'best cost' progress property, sampled every 0.05 s; RRTConnect: its solution "
+               "after OMPL's default simplification, when that was ready). Reference = the environment's exact "
+               "optimum where known, else the best cost any planner reached. Entries: median cost / reference over "
+               "runs (unsolved runs count as infinite), and the share of runs solved by t. `LocalPursuitPlanner_simplify` "
+               "is RRTConnect + simplifyMax + pursuit.\n")
+    figure_problems = sorted(curves)
+    fig, axes = plt.subplots(1, len(figure_problems), figsize=(3.0 * len(figure_problems), 3.4), squeeze=False)
+    within = []
+    for ax, problem in zip(axes[0], figure_problems):
+        planners = curves[problem]
+        finals = [min((c for _, c in run), default=math.inf) for runs in planners.values() for run in runs]
+        reference = optimum_from_environment(problem) or min(finals)
+        limit = limits[problem]
+        budgets = [b for b in (0.1, 0.5, 1.0, 2.0, 5.0, 10.0) if b <= limit + 1e-9]
+        out.append(f"### {problem} (reference {reference:.4f}, {len(next(iter(planners.values())))} runs, "
+                   f"{limit:g} s per run)\n")
+        out.append("| planner | " + " | ".join(f"t = {b:g} s" for b in budgets) + " |")
+        out.append("|---|" + "---:|" * len(budgets))
+        grid = np.linspace(0.0, limit, 101)
+        for planner, runs in planners.items():
+            cells = []
+            for b in budgets:
+                costs = [cost_at(run, b) / reference for run in runs]
+                solved = sum(c < math.inf for c in costs)
+                median = statistics.median(costs)
+                cells.append(f"{median:.4f} ({solved}/{len(runs)})" if median < math.inf else f"– ({solved}/{len(runs)})")
+            out.append(f"| {planner} | " + " | ".join(cells) + " |")
+            ratios = np.array([[cost_at(run, t) / reference for t in grid] for run in runs])
+            median = np.median(ratios, axis=0)
+            ax.plot(grid, np.where(np.isfinite(median), median, np.nan), label=planner, lw=1.2)
+            low, high = np.percentile(ratios, 25, axis=0), np.percentile(ratios, 75, axis=0)
+            ax.fill_between(grid, np.where(np.isfinite(low), low, np.nan), np.where(np.isfinite(high), high, np.nan),
+                            alpha=0.15)
+            first = [next((pt for pt, pc in run if pc <= 1.01 * reference), math.inf) for run in runs]
+            within.append((problem, planner, statistics.median(first), sum(f < math.inf for f in first), len(first)))
+        out.append("")
+        ax.set_title(problem, fontsize=8)
+        ax.set_xlabel("time [s]", fontsize=8)
+        ax.set_ylim(0.99, 1.4)
+        ax.tick_params(labelsize=7)
+    axes[0][0].set_ylabel("best cost / reference (median, quartiles)", fontsize=8)
+    axes[0][-1].legend(fontsize=6)
+    fig.tight_layout()
+    fig.savefig(os.path.join(results, "planners_cost_vs_time.png"), dpi=110)
+    plt.close(fig)
+    out.append("![cost vs time](planners_cost_vs_time.png)\n")
+    out.append("Time to reach within 1% of the reference (median over runs; runs that never get there count as "
+               "infinite):\n")
+    out.append("| problem | planner | median time [s] | runs within 1% |")
+    out.append("|---|---|---:|---:|")
+    for problem, planner, t, count, total in within:
+        out.append(f"| {problem} | {planner} | {t:.2f} | {count}/{total} |" if t < math.inf
+                   else f"| {problem} | {planner} | – | {count}/{total} |")
+    out.append("")
+
+
 def scaling_section(results, out):
     rows = read(os.path.join(results, "scaling.csv"))
     by_method = collections.defaultdict(list)
@@ -299,6 +419,7 @@ def main():
     paper_section(results, out)
     comparison_section(results, out)
     obstacle_section(results, out)
+    planner_section(results, out)
     scaling_section(results, out)
     with open(os.path.join(results, "REPORT.md"), "w") as f:
         f.write("\n".join(out) + "\n")
