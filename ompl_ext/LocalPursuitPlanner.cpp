@@ -103,33 +103,39 @@ namespace ompl_ext
             if (seed->solve(ptc) != ob::PlannerStatus::EXACT_SOLUTION)
                 break;
             og::PathGeometric path = *seedProblem->getSolutionPath()->as<og::PathGeometric>();
+            // The seed is a solution already: report it at once, then the pursued path when it is better.
+            if (offer(path, objective))
+                break;
             if (simplifySeed_)
                 simplifier.simplifyMax(path);
             pursuit_.optimize(path, ptc);
             ++iterations_;
-            const ob::Cost cost = path.cost(objective);
-            if (!best_ || objective->isCostBetterThan(cost, ob::Cost(bestCost_)))
-            {
-                best_ = std::make_shared<og::PathGeometric>(path);
-                bestCost_ = cost.value();
-                ob::PlannerSolution solution(best_);
-                solution.setPlannerName(getName());
-                solution.setOptimized(objective, cost, objective->isSatisfied(cost));
-                pdef_->addSolutionPath(solution);
-                if (const auto &callback = pdef_->getIntermediateSolutionCallback())
-                {
-                    const std::vector<const ob::State *> states(best_->getStates().begin(), best_->getStates().end());
-                    callback(this, states, cost);
-                }
-                OMPL_DEBUG("%s: seed %u pursued to cost %f", getName().c_str(), iterations_.load(), cost.value());
-                if (objective->isSatisfied(cost))
-                    break;
-            }
+            if (offer(path, objective))
+                break;
         }
         if (!best_)
             return ob::PlannerStatus::TIMEOUT;
         OMPL_INFORM("%s: best cost %f after %u seed paths", getName().c_str(), bestCost_.load(), iterations_.load());
         return ob::PlannerStatus::EXACT_SOLUTION;
+    }
+
+    bool LocalPursuitPlanner::offer(const og::PathGeometric &path, const ob::OptimizationObjectivePtr &objective)
+    {
+        const ob::Cost cost = path.cost(objective);
+        if (best_ && !objective->isCostBetterThan(cost, ob::Cost(bestCost_)))
+            return false;
+        best_ = std::make_shared<og::PathGeometric>(path);
+        bestCost_ = cost.value();
+        ob::PlannerSolution solution(best_);
+        solution.setPlannerName(getName());
+        solution.setOptimized(objective, cost, objective->isSatisfied(cost));
+        pdef_->addSolutionPath(solution);
+        if (const auto &callback = pdef_->getIntermediateSolutionCallback())
+        {
+            const std::vector<const ob::State *> states(best_->getStates().begin(), best_->getStates().end());
+            callback(this, states, cost);
+        }
+        return objective->isSatisfied(cost);
     }
 
     void LocalPursuitPlanner::getPlannerData(ob::PlannerData &data) const

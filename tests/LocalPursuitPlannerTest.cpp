@@ -66,8 +66,10 @@ TEST(LocalPursuitPlanner, StopsWhenTheObjectiveIsSatisfied)
     setup->setOptimizationObjective(objective);
     auto planner = std::make_shared<LocalPursuitPlanner>(setup->getSpaceInformation());
     setup->setPlanner(planner);
+    const ompl::time::point start = ompl::time::now();
     ASSERT_EQ(setup->solve(ob::timedPlannerTerminationCondition(5.0)), ob::PlannerStatus::EXACT_SOLUTION);
-    EXPECT_EQ(planner->iterations(), 1u);
+    EXPECT_EQ(planner->iterations(), 0u) << "the first seed path already satisfies the objective";
+    EXPECT_LT(ompl::time::seconds(ompl::time::now() - start), 2.5) << "it stopped instead of using the whole budget";
 }
 
 TEST(LocalPursuitPlanner, ParametersAndProgressProperties)

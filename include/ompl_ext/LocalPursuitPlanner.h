@@ -16,7 +16,8 @@ namespace ompl_ext
     /** \brief An anytime planner: a seed planner (RRTConnect by default) finds a path, LocalPursuit shortens it,
         and until the termination condition fires a fresh seed planner looks for another path (often in another
         homotopy class), which is pursued too; the best path is kept and reported to the ProblemDefinition as it
-        improves. Cost is the ProblemDefinition's optimisation objective (path length if none), and the run
+        improves (each seed path is reported as soon as it is found, then its pursued version). Cost is the
+        ProblemDefinition's optimisation objective (path length if none), and the run
         stops early when that objective is satisfied.
 
         Progress properties, as OMPL's anytime planners: "best cost REAL" and "iterations INTEGER" (seeds
@@ -77,6 +78,10 @@ namespace ompl_ext
 
     private:
         ob::PlannerPtr allocateSeedPlanner() const;
+
+        /** Keeps \e path if it beats the best so far and reports it to the ProblemDefinition; true if the
+            objective is then satisfied. */
+        bool offer(const og::PathGeometric &path, const ob::OptimizationObjectivePtr &objective);
 
         std::string seedPlanner_{"rrtconnect"};
         bool simplifySeed_{false};
