@@ -24,3 +24,7 @@ if(OMPL_EXT_BUILD_TESTS)
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_harness.py $<TARGET_FILE:ompl_ext_benchmark>
                    ${PROJECT_SOURCE_DIR}/environments/boxes_r2.yaml)
 endif()
+if(OMPL_EXT_BUILD_TESTS)
+  add_test(NAME Report.PlannerTableFromAFixedLog
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_report.py ${PROJECT_SOURCE_DIR})
+endif()
