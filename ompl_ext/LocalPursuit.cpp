@@ -115,7 +115,7 @@ namespace ompl_ext
                     release();
                     return PursuitOutcome::NO_PROGRESS;
                 }
-                if (stepCount % 32 == 31 && ptc)
+                if (stepCount % 8 == 7 && ptc)
                 {
                     release();
                     return PursuitOutcome::INTERRUPTED;
