@@ -1,5 +1,6 @@
 // ompl_ext_benchmark: runs ompl::tools::Benchmark on environment files for a list of planners and writes one
-// OMPL .log per problem (results/logs/PROBLEM.log), ready for ompl_benchmark_statistics / Planner Arena.
+// OMPL .log per problem (results/logs/PROBLEM.log), ready for ompl_benchmark_statistics / Planner Arena, and
+// each run's final path (results/logs/paths/PROBLEM.PLANNER.RUN.path) for the report's pictures.
 //
 // Every run of every planner is its own child process (fork), so a planner that crashes or aborts (BIT* under
 // the progress thread, an OMPL assertion) costs only that run, which is recorded with status "Crash". The
@@ -243,6 +244,12 @@ int main(int argc, char **argv)
                     const ompl::tools::Benchmark::Request request(timeLimit, memoryLimit, 1, progressInterval, false,
                                                                  false, planner == "rrtconnect");
                     benchmark.benchmark(request);
+                    // The run's final path, for the report's pictures (printAsMatrix rows).
+                    if (setup->getProblemDefinition()->hasExactSolution())
+                    {
+                        std::ofstream path(log.substr(0, log.size() - 4) + ".path");
+                        setup->getProblemDefinition()->getSolutionPath()->as<og::PathGeometric>()->printAsMatrix(path);
+                    }
                     _exit(benchmark.saveResultsToFile(log.c_str()) ? 0 : 3);
                 }
                 int status = 0;
@@ -328,6 +335,15 @@ int main(int argc, char **argv)
             merged << ".\n";
         }
         std::cout << "wrote " << target << std::endl;
+        // Keep each run's final path: out/paths/PROBLEM.PLANNER.RUN.path.
+        fs::create_directories(fs::path(out) / "paths");
+        for (const auto &[planner, units] : unitLogs)
+            for (const auto &[run, file] : units)
+            {
+                const fs::path path = fs::path(file).replace_extension(".path");
+                if (fs::exists(path))
+                    fs::copy_file(path, fs::path(out) / "paths" / path.filename(), fs::copy_options::overwrite_existing);
+            }
     }
     fs::remove_all(scratch);
     return 0;

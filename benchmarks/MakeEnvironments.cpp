@@ -209,11 +209,10 @@ int main(int argc, char **argv)
         save(env, dir);
     }
 
-    // bugtrap_se2: a C-shaped polygon around the start, opening away from the goal; the car mesh.
+    // bugtrap_se2: a C-shaped polygon around the start, opening away from the goal (a classic bug trap); the car mesh.
     {
         oe::Environment env = planar("bugtrap_se2", "se2", {20.0, 20.0});
-        env.obstacles.emplace_back(oc::Polygon{{{5, 5}, {12, 5}, {12, 6}, {6, 6}, {6, 14}, {12, 14}, {12, 15}, {5, 15}}});
-        env.obstacles.emplace_back(oc::Box{{13.5, 10.0}, {0.6, 8.0}, 0.0});
+        env.obstacles.emplace_back(oc::Polygon{{{5, 5}, {12, 5}, {12, 15}, {5, 15}, {5, 14}, {11, 14}, {11, 6}, {5, 6}}});
         env.robot = car;
         env.start = {9.0, 10.0, pi};
         env.goal = {17.0, 10.0, 0.0};

@@ -365,6 +365,8 @@ def planner_section(results, out):
     fig.savefig(os.path.join(results, "planners_cost_vs_time.png"), dpi=110)
     plt.close(fig)
     out.append("![cost vs time](planners_cost_vs_time.png)\n")
+    success_and_final_plots(results, curves, limits, out)
+    path_pictures(results, out)
     out.append("Time to reach within 1% of the reference (median over runs; runs that never get there count as "
                "infinite):\n")
     out.append("| problem | planner | median time [s] | runs within 1% |")
@@ -373,6 +375,89 @@ def planner_section(results, out):
         out.append(f"| {problem} | {planner} | {t:.2f} | {count}/{total} |" if t < math.inf
                    else f"| {problem} | {planner} | – | {count}/{total} |")
     out.append("")
+
+
+def success_and_final_plots(results, curves, limits, out):
+    problems = sorted(curves)
+    fig, axes = plt.subplots(2, len(problems), figsize=(3.0 * len(problems), 6.4), squeeze=False)
+    for column, problem in enumerate(problems):
+        planners = curves[problem]
+        finals = {p: [min((c for _, c in run), default=math.inf) for run in runs] for p, runs in planners.items()}
+        reference = optimum_from_environment(problem) or min(min(v) for v in finals.values())
+        grid = np.linspace(0.0, limits[problem], 101)
+        for planner, runs in planners.items():
+            solved = [np.mean([cost_at(run, t) < math.inf for run in runs]) for t in grid]
+            axes[0][column].plot(grid, solved, label=planner, lw=1.2)
+        axes[0][column].set_title(problem, fontsize=8)
+        axes[0][column].set_ylim(-0.05, 1.05)
+        axes[0][column].tick_params(labelsize=7)
+        data = [[c / reference for c in v if c < math.inf] or [math.nan] for v in finals.values()]
+        axes[1][column].boxplot(data, labels=[p.replace("LocalPursuitPlanner", "LPP").replace("InformedRRTstar", "IRRT*")
+                                              .replace("RRTstar", "RRT*").replace("RRTConnect", "RRTC")
+                                              for p in finals], showfliers=False)
+        axes[1][column].tick_params(labelsize=6, axis="x", rotation=60)
+        axes[1][column].tick_params(labelsize=7, axis="y")
+    axes[0][0].set_ylabel("share of runs solved", fontsize=8)
+    axes[1][0].set_ylabel("final cost / reference", fontsize=8)
+    axes[0][-1].legend(fontsize=6)
+    fig.tight_layout()
+    fig.savefig(os.path.join(results, "planners_success_and_final.png"), dpi=110)
+    plt.close(fig)
+    out.append("![success rate vs time (top), final cost / reference (bottom)](planners_success_and_final.png)\n")
+
+
+def path_pictures(results, out):
+    """One picture per planar problem: each planner's shortest final path over the obstacles."""
+    import glob
+    import yaml
+    from matplotlib.patches import Circle, Polygon, Rectangle
+    from matplotlib.transforms import Affine2D
+    paths = collections.defaultdict(lambda: collections.defaultdict(list))
+    for file in glob.glob(os.path.join(results, "logs", "paths", "*.path")):
+        problem, planner, _ = os.path.basename(file)[:-5].rsplit(".", 2)
+        rows = [list(map(float, line.split())) for line in open(file) if line.strip()]
+        if rows:
+            length = sum(math.dist(a[:2], b[:2]) for a, b in zip(rows, rows[1:]))
+            paths[problem][planner].append((length, rows))
+    if not paths:
+        return
+    here = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "environments")
+    names = []
+    for problem in sorted(paths):
+        try:
+            env = yaml.safe_load(open(os.path.join(here, problem + ".yaml")))
+        except OSError:
+            continue
+        if env["space"]["type"] == "s2":
+            continue
+        fig, ax = plt.subplots(figsize=(5.0, 5.0))
+        for o in env.get("obstacles") or []:
+            if o["type"] == "box":
+                (cx, cy), (w, h) = o["center"], o["size"]
+                patch = Rectangle((cx - w / 2, cy - h / 2), w, h, color="0.6")
+                patch.set_transform(Affine2D().rotate_around(cx, cy, o.get("yaw", 0.0)) + ax.transData)
+                ax.add_patch(patch)
+            elif o["type"] == "circle":
+                ax.add_patch(Circle(o["center"], o["radius"], color="0.6"))
+            elif o["type"] == "polygon":
+                ax.add_patch(Polygon(o["vertices"], color="0.6"))
+        for planner, runs in sorted(paths[problem].items()):
+            length, rows = min(runs, key=lambda r: r[0])
+            ax.plot([r[0] for r in rows], [r[1] for r in rows], lw=1.2, label=f"{planner} ({length:.2f})")
+        low, high = env["space"]["bounds"]["low"], env["space"]["bounds"]["high"]
+        ax.set_xlim(low[0], high[0])
+        ax.set_ylim(low[1], high[1])
+        ax.set_aspect("equal")
+        ax.set_title(f"{problem}: shortest final path of each planner (x, y)", fontsize=8)
+        ax.legend(fontsize=6, loc="best")
+        fig.tight_layout()
+        name = f"planners_paths_{problem}.png"
+        fig.savefig(os.path.join(results, name), dpi=100)
+        plt.close(fig)
+        names.append(name)
+    out.append("Each planner's shortest final path, drawn over the obstacles (position only; lengths in the legend "
+               "are planar, not the space's cost):\n")
+    out.append(" ".join(f"![{n}]({n})" for n in names) + "\n")
 
 
 def scaling_section(results, out):

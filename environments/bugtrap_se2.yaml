@@ -2,8 +2,7 @@ name: bugtrap_se2
 space: {type: se2, bounds: {low: [0, 0], high: [20, 20]}}
 robot: {type: mesh, file: car.dae}
 obstacles:
-  - {type: polygon, vertices: [[5, 5], [12, 5], [12, 6], [6, 6], [6, 14], [12, 14], [12, 15], [5, 15]]}
-  - {type: box, center: [13.5, 10], size: [0.6, 8], yaw: 0}
+  - {type: polygon, vertices: [[5, 5], [12, 5], [12, 15], [5, 15], [5, 14], [11, 14], [11, 6], [5, 6]]}
 start: [9, 10, 3.14159265359]
 goal: [17, 10, 0]
 motion_validation: discrete
