@@ -155,6 +155,20 @@ namespace
         return line.str();
     }
 
+    /** Exact for point and disc robots among primitives on R² and SE(2), certified elsewhere, discrete on
+        Reeds-Shepp (which has no certified check). */
+    oe::MotionCheck strictestCheck(const oe::Environment &env)
+    {
+        if (env.spaceType == "reedsshepp")
+            return oe::MotionCheck::DISCRETE;
+        const bool round = env.robot.type == ompl_ext::collision::PlanarRobot::Type::POINT ||
+                           env.robot.type == ompl_ext::collision::PlanarRobot::Type::DISC;
+        if ((env.spaceType == "r2" || env.spaceType == "se2") && round &&
+            oe::makeWorld(env)->hasOnlyPrimitiveObstacles())
+            return oe::MotionCheck::EXACT;
+        return oe::MotionCheck::CERTIFIED;
+    }
+
     struct Shard
     {
         unsigned int index{0}, count{1};
@@ -168,7 +182,7 @@ int main(int argc, char **argv)
     std::vector<std::string> planners = kPlanners;
     double timeLimit = 1.0, memoryLimit = 4096.0, progressInterval = 0.05;
     unsigned int runs = 10, seed = 1;
-    std::string shardText = "0/1", out = "results/logs";
+    std::string shardText = "0/1", out = "results/logs", check = "file";
     app.add_option("environments", files, "environment files (.yaml or OMPL.app .cfg)")
         ->required()
         ->check(CLI::ExistingFile);
@@ -181,6 +195,11 @@ int main(int argc, char **argv)
         ->capture_default_str();
     app.add_option("--shard", shardText, "run only shard i of n (0-based), e.g. 1/4")->capture_default_str();
     app.add_option("--out", out, "directory for the .log files")->capture_default_str();
+    app.add_option("--motion-check", check,
+                   "motion check for every planner: the file's own, or the strictest the problem has (exact for "
+                   "point/disc robots among primitives, else certified; Reeds-Shepp keeps discrete)")
+        ->check(CLI::IsMember({"file", "strict"}))
+        ->capture_default_str();
     CLI11_PARSE(app, argc, argv);
 
     Shard shard;
@@ -236,7 +255,9 @@ int main(int argc, char **argv)
                 {
                     ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
                     ompl::RNG::setSeed(seed * 1000003u + static_cast<unsigned int>(unit));
-                    const oe::Environment env = oe::loadEnvironment(file);
+                    oe::Environment env = oe::loadEnvironment(file);
+                    if (check == "strict")
+                        env.motionCheck = strictestCheck(env);
                     og::SimpleSetupPtr setup = env.makeSimpleSetup();
                     ompl::tools::Benchmark benchmark(*setup, problem);
                     benchmark.addPlanner(makePlanner(planner, setup->getSpaceInformation()));

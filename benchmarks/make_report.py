@@ -317,7 +317,9 @@ def planner_section(results, out):
     curves, limits = cost_curves(db)
     out.append("## Planners at equal time budgets\n")
     out.append("`ompl_ext_benchmark` runs every planner in its own process per run under `ompl::tools::Benchmark`, "
-               "on each environment's own motion check; `ompl_benchmark_statistics` turns the logs into "
+               "all under the same, strictest motion check each problem has (`--motion-check strict`: exact on "
+               "boxes_r2, certified on the SE(2) and Dubins worlds), so no planner gains by clipping corners; "
+               "`ompl_benchmark_statistics` turns the logs into "
                "`results/benchmark.db` (opens in Planner Arena). Cost at budget t = the best cost the planner had "
                "reported by t (its 'best cost' progress property, sampled every 0.05 s; RRTConnect: its solution "
                "after OMPL's default simplification, when that was ready). Reference = the environment's exact "

@@ -19,9 +19,10 @@ mkdir -p results
 ./build/release/benchmarks/ompl_ext_compare_obstacles --out results/obstacle_comparison_certified.csv --runs 5 \
   --seed 1 --time 5 --motion-check certified environments/maze_se2.yaml environments/bugtrap_se2.yaml \
   environments/random_polygons_se2.yaml environments/barriers_se2.yaml
-# Planners at equal time budgets: one .log per problem, then the Planner Arena database.
+# Planners at equal time budgets, all under each problem's strictest motion check: one .log per problem, then
+# the Planner Arena database.
 rm -rf results/logs results/benchmark.db
-./build/release/benchmarks/ompl_ext_benchmark --out results/logs --runs 5 --time 2 --seed 1 \
+./build/release/benchmarks/ompl_ext_benchmark --out results/logs --runs 5 --time 2 --seed 1 --motion-check strict \
   environments/boxes_r2.yaml environments/maze_se2.yaml environments/bugtrap_se2.yaml \
   environments/random_polygons_se2.yaml environments/barriers_se2.yaml environments/dubins_barriers.yaml
 ompl_benchmark_statistics results/logs/*.log -d results/benchmark.db
