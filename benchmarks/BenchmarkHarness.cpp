@@ -155,20 +155,6 @@ namespace
         return line.str();
     }
 
-    /** Exact for point and disc robots among primitives on R² and SE(2), certified elsewhere, discrete on
-        Reeds-Shepp (which has no certified check). */
-    oe::MotionCheck strictestCheck(const oe::Environment &env)
-    {
-        if (env.spaceType == "reedsshepp")
-            return oe::MotionCheck::DISCRETE;
-        const bool round = env.robot.type == ompl_ext::collision::PlanarRobot::Type::POINT ||
-                           env.robot.type == ompl_ext::collision::PlanarRobot::Type::DISC;
-        if ((env.spaceType == "r2" || env.spaceType == "se2") && round &&
-            oe::makeWorld(env)->hasOnlyPrimitiveObstacles())
-            return oe::MotionCheck::EXACT;
-        return oe::MotionCheck::CERTIFIED;
-    }
-
     struct Shard
     {
         unsigned int index{0}, count{1};
@@ -257,7 +243,7 @@ int main(int argc, char **argv)
                     ompl::RNG::setSeed(seed * 1000003u + static_cast<unsigned int>(unit));
                     oe::Environment env = oe::loadEnvironment(file);
                     if (check == "strict")
-                        env.motionCheck = strictestCheck(env);
+                        env.motionCheck = oe::strictestMotionCheck(env);
                     og::SimpleSetupPtr setup = env.makeSimpleSetup();
                     ompl::tools::Benchmark benchmark(*setup, problem);
                     benchmark.addPlanner(makePlanner(planner, setup->getSpaceInformation()));

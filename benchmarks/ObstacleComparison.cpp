@@ -102,12 +102,7 @@ int main(int argc, char **argv)
 
         // The strictest check this problem has, on its own SpaceInformation (same state layout).
         oe::Environment strictEnv = env;
-        const bool round = env.robot.type == collision::PlanarRobot::Type::POINT ||
-                           env.robot.type == collision::PlanarRobot::Type::DISC;
-        strictEnv.motionCheck = (env.spaceType == "r2" || env.spaceType == "se2") && round &&
-                                        makeWorld(env)->hasOnlyPrimitiveObstacles()
-                                    ? oe::MotionCheck::EXACT
-                                    : oe::MotionCheck::CERTIFIED;
+        strictEnv.motionCheck = oe::strictestMotionCheck(env);
         const ob::SpaceInformationPtr strict = strictEnv.makeSimpleSetup()->getSpaceInformation();
 
         og::PathSimplifier simplifier(si);

@@ -302,6 +302,12 @@ def cost_curves(db):
     return curves, limits
 
 
+def reference_cost(problem, planners):
+    """The environment's exact optimum if it records one, else the best cost any planner reached."""
+    finals = [min((c for _, c in run), default=math.inf) for runs in planners.values() for run in runs]
+    return optimum_from_environment(problem) or min(finals)
+
+
 def cost_at(points, t):
     best = math.inf
     for pt, pc in points:
@@ -331,8 +337,7 @@ def planner_section(results, out):
     within = []
     for ax, problem in zip(axes[0], figure_problems):
         planners = curves[problem]
-        finals = [min((c for _, c in run), default=math.inf) for runs in planners.values() for run in runs]
-        reference = optimum_from_environment(problem) or min(finals)
+        reference = reference_cost(problem, planners)
         limit = limits[problem]
         budgets = [b for b in (0.1, 0.5, 1.0, 2.0, 5.0, 10.0) if b <= limit + 1e-9]
         out.append(f"### {problem} (reference {reference:.4f}, {len(next(iter(planners.values())))} runs, "
@@ -385,7 +390,7 @@ def success_and_final_plots(results, curves, limits, out):
     for column, problem in enumerate(problems):
         planners = curves[problem]
         finals = {p: [min((c for _, c in run), default=math.inf) for run in runs] for p, runs in planners.items()}
-        reference = optimum_from_environment(problem) or min(min(v) for v in finals.values())
+        reference = reference_cost(problem, planners)
         grid = np.linspace(0.0, limits[problem], 101)
         for planner, runs in planners.items():
             solved = [np.mean([cost_at(run, t) < math.inf for run in runs]) for t in grid]

@@ -68,11 +68,6 @@ namespace ompl_ext
         return std::make_shared<og::RRTConnect>(si_);
     }
 
-    void LocalPursuitPlanner::setup()
-    {
-        ob::Planner::setup();
-    }
-
     void LocalPursuitPlanner::clear()
     {
         ob::Planner::clear();

@@ -37,7 +37,6 @@ namespace ompl_ext
 
         ob::PlannerStatus solve(const ob::PlannerTerminationCondition &ptc) override;
         void clear() override;
-        void setup() override;
         void getPlannerData(ob::PlannerData &data) const override;
 
         /** \brief The planner that proposes paths, by name: rrtconnect (default), rrt, prm, lazyprm, est,

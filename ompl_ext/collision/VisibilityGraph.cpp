@@ -80,12 +80,8 @@ namespace ompl_ext::collision
         if (!done[1])
             return {};
         std::vector<Eigen::Vector2d> path;
-        for (std::size_t v = 1; v != n; v = parent[v])
-        {
+        for (std::size_t v = 1; v != n; v = parent[v])  // parent[0] == n ends the walk at the start
             path.insert(path.begin(), nodes[v]);
-            if (v == 0)
-                break;
-        }
         return path;
     }
 

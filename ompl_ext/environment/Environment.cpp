@@ -12,6 +12,7 @@
 #include <ompl/base/spaces/SE2StateSpace.h>
 #include <ompl/util/Exception.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <limits>
@@ -68,10 +69,9 @@ namespace ompl_ext::environment
             else
             {
                 auto *se2 = state->as<ob::SE2StateSpace::StateType>();
-                se2->setXY(values.at(0), values.at(1));
+                se2->setXY(values.at(0), values.at(1));  // out-of-bounds positions are reported, not clamped
                 se2->setYaw(values.at(2));
-                space->enforceBounds(state.get());  // normalises the yaw only: the position is checked below
-                se2->setXY(values.at(0), values.at(1));
+                space->as<ob::SE2StateSpace>()->getSubspace(1)->enforceBounds(se2->as<ob::SO2StateSpace::StateType>(1));
             }
         }
     }  // namespace
@@ -97,6 +97,20 @@ namespace ompl_ext::environment
                 return "certified";
         }
         return "?";
+    }
+
+    MotionCheck strictestMotionCheck(const Environment &env)
+    {
+        if (env.spaceType == "reedsshepp")
+            return MotionCheck::DISCRETE;
+        const bool round = env.robot.type == collision::PlanarRobot::Type::POINT ||
+                           env.robot.type == collision::PlanarRobot::Type::DISC;
+        const bool primitives = std::none_of(env.obstacles.begin(), env.obstacles.end(), [](const auto &o) {
+            return std::holds_alternative<collision::TriangleMesh>(o);
+        });
+        if ((env.spaceType == "r2" || env.spaceType == "se2") && round && primitives)
+            return MotionCheck::EXACT;
+        return MotionCheck::CERTIFIED;
     }
 
     collision::PlanarWorldPtr makeWorld(const Environment &environment)

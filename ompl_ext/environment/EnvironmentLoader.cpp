@@ -280,20 +280,6 @@ namespace ompl_ext::environment
                 in.fail(typeNode, key + ".type", "unknown obstacle '" + type + "' (box, circle, polygon, mesh, cap)");
         }
 
-        MotionCheck defaultMotionCheck(const Environment &env)
-        {
-            if (env.spaceType == "reedsshepp")
-                return MotionCheck::DISCRETE;
-            const bool round = env.robot.type == collision::PlanarRobot::Type::POINT ||
-                               env.robot.type == collision::PlanarRobot::Type::DISC;
-            bool primitives = true;
-            for (const auto &o : env.obstacles)
-                primitives = primitives && !std::holds_alternative<collision::TriangleMesh>(o);
-            if ((env.spaceType == "r2" || env.spaceType == "se2") && round && primitives)
-                return MotionCheck::EXACT;
-            return MotionCheck::CERTIFIED;
-        }
-
         /** One `key = value` line of an INI file. */
         struct IniEntry
         {
@@ -365,7 +351,7 @@ namespace ompl_ext::environment
             if (!(env.resolution <= 1.0))
                 in.fail(root["resolution"], "resolution", "must be in (0, 1]");
         }
-        env.motionCheck = defaultMotionCheck(env);
+        env.motionCheck = strictestMotionCheck(env);
         if (const YAML::Node check = root["motion_validation"])
         {
             const std::string value = in.text(check, "motion_validation");

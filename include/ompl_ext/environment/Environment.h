@@ -89,6 +89,11 @@ namespace ompl_ext::environment
         double referenceLength() const;
     };
 
+    /** \brief The strictest motion check \e environment supports: exact for point and disc robots among boxes,
+        circles and polygons on R² and SE(2), discrete on Reeds-Shepp (no certified check exists there),
+        certified otherwise. It is also the default when a file names none. */
+    MotionCheck strictestMotionCheck(const Environment &environment);
+
     /** \brief The world of a planar environment (its obstacles in FCL). */
     collision::PlanarWorldPtr makeWorld(const Environment &environment);
 
