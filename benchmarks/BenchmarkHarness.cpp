@@ -6,7 +6,9 @@
 // the progress thread, an OMPL assertion) costs only that run, which is recorded with status "Crash". The
 // child seeds OMPL's generator from --seed and the run's index, so the same seed gives the same runs. The
 // units (problem, planner, run) can be split with --shard i/n; shards write PROBLEM.shardI.log, which
-// `ompl_benchmark_statistics -a` merges into one database.
+// `ompl_benchmark_statistics -a` merges into one database; --jobs N runs N processes at a time on one machine.
+// Planner parameters are set with --param planner.name=value (OMPL's ParamSet names, e.g. rrtstar.range=0.5).
+// For the harness's own test, the environment variable OMPL_EXT_BENCHMARK_ABORT=planner/run aborts that run.
 #include "ompl_ext/LocalPursuitPlanner.h"
 #include "ompl_ext/environment/EnvironmentLoader.h"
 
@@ -24,6 +26,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -37,8 +40,13 @@ namespace
     namespace og = ompl::geometric;
     namespace oe = ompl_ext::environment;
 
-    /** The planners the harness knows, by name. */
-    ob::PlannerPtr makePlanner(const std::string &name, const ob::SpaceInformationPtr &si)
+    /** The planners the harness knows: command-line name → the name in the logs. */
+    const std::map<std::string, std::string> kPlannerNames{
+        {"rrtconnect", "RRTConnect"},         {"rrtstar", "RRTstar"},
+        {"informedrrtstar", "InformedRRTstar"}, {"bitstar", "BITstar"},
+        {"localpursuit", "LocalPursuitPlanner"}, {"localpursuit_simplify", "LocalPursuitPlanner_simplify"}};
+
+    ob::PlannerPtr makeOmplPlanner(const std::string &name, const ob::SpaceInformationPtr &si)
     {
         if (name == "rrtconnect")
             return std::make_shared<og::RRTConnect>(si);
@@ -60,11 +68,17 @@ namespace
         {
             auto lpp = std::make_shared<ompl_ext::LocalPursuitPlanner>(si);
             lpp->setSimplifySeed(name == "localpursuit_simplify");
-            if (name == "localpursuit_simplify")
-                lpp->setName("LocalPursuitPlanner_simplify");
             return lpp;
         }
         throw std::invalid_argument("unknown planner '" + name + "'");
+    }
+
+    /** A planner by its command-line name, named as in the logs. */
+    ob::PlannerPtr makePlanner(const std::string &name, const ob::SpaceInformationPtr &si)
+    {
+        ob::PlannerPtr planner = makeOmplPlanner(name, si);
+        planner->setName(kPlannerNames.at(name));
+        return planner;
     }
 
     const std::vector<std::string> kPlanners{"rrtconnect", "rrtstar", "informedrrtstar", "bitstar", "localpursuit",
@@ -168,7 +182,9 @@ int main(int argc, char **argv)
     std::vector<std::string> planners = kPlanners;
     double timeLimit = 1.0, memoryLimit = 4096.0, progressInterval = 0.05;
     unsigned int runs = 10, seed = 1;
+    unsigned int jobs = 1;
     std::string shardText = "0/1", out = "results/logs", check = "file";
+    std::vector<std::string> paramTexts;
     app.add_option("environments", files, "environment files (.yaml or OMPL.app .cfg)")
         ->required()
         ->check(CLI::ExistingFile);
@@ -177,6 +193,10 @@ int main(int argc, char **argv)
     app.add_option("--runs", runs, "runs per planner and problem")->check(CLI::PositiveNumber)->capture_default_str();
     app.add_option("--seed", seed, "seed; run r of a planner uses a seed derived from it")->capture_default_str();
     app.add_option("--progress-interval", progressInterval, "seconds between progress samples")
+        ->check(CLI::PositiveNumber)
+        ->capture_default_str();
+    app.add_option("--param", paramTexts, "planner parameter, e.g. rrtstar.range=0.5 (repeatable)");
+    app.add_option("--jobs", jobs, "runs at a time, one process each (give each a core of its own)")
         ->check(CLI::PositiveNumber)
         ->capture_default_str();
     app.add_option("--shard", shardText, "run only shard i of n (0-based), e.g. 1/4")->capture_default_str();
@@ -219,6 +239,64 @@ int main(int argc, char **argv)
             std::cerr << "ompl_ext_benchmark: " << e.what() << "\n";
             return 2;
         }
+    // Planner parameters, "planner.name=value", checked against a planner built on the first problem. The check
+    // runs in a child process: building a planner starts OMPL's generator, which then could not be seeded.
+    std::map<std::string, std::vector<std::pair<std::string, std::string>>> plannerParams;
+    for (const std::string &text : paramTexts)
+    {
+        const auto dot = text.find('.'), equals = text.find('=');
+        if (dot == std::string::npos || equals == std::string::npos || equals < dot)
+        {
+            std::cerr << "ompl_ext_benchmark: --param must be planner.name=value, got '" << text << "'\n";
+            return 2;
+        }
+        const std::string planner = text.substr(0, dot), name = text.substr(dot + 1, equals - dot - 1),
+                          value = text.substr(equals + 1);
+        if (std::find(kPlanners.begin(), kPlanners.end(), planner) == kPlanners.end())
+        {
+            std::cerr << "ompl_ext_benchmark: --param " << text << ": unknown planner '" << planner << "'\n";
+            return 2;
+        }
+        plannerParams[planner].emplace_back(name, value);
+    }
+    if (!plannerParams.empty())
+    {
+        std::cout.flush();
+        const pid_t pid = fork();
+        if (pid == 0)
+        {
+            ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+            const og::SimpleSetupPtr setup = oe::loadEnvironment(files.front()).makeSimpleSetup();
+            for (const auto &[planner, params] : plannerParams)
+            {
+                const ob::PlannerPtr probe = makePlanner(planner, setup->getSpaceInformation());
+                for (const auto &[name, value] : params)
+                    if (!probe->params().hasParam(name) || !probe->params().setParam(name, value))
+                    {
+                        std::vector<std::string> known;
+                        probe->params().getParamNames(known);
+                        std::ostringstream list;
+                        for (const std::string &k : known)
+                            list << " " << k;
+                        std::cerr << "ompl_ext_benchmark: --param " << planner << "." << name << "=" << value
+                                  << ": "
+                                  << (probe->params().hasParam(name)
+                                          ? planner + " rejects value '" + value + "' for '" + name + "'"
+                                          : planner + " has no parameter '" + name + "'; it has:" + list.str())
+                                  << "\n";
+                        _exit(2);
+                    }
+            }
+            _exit(0);
+        }
+        int status = 0;
+        waitpid(pid, &status, 0);
+        if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
+            return 2;
+    }
+    // Fault injection for the harness's own test: OMPL_EXT_BENCHMARK_ABORT="planner/run" aborts that run's process.
+    const char *abortUnit = std::getenv("OMPL_EXT_BENCHMARK_ABORT");
+
     fs::create_directories(out);
     const fs::path scratch = fs::path(out) / (".units." + std::to_string(::getpid()));
     fs::create_directories(scratch);
@@ -227,52 +305,79 @@ int main(int argc, char **argv)
     for (const std::string &file : files)
     {
         const std::string problem = fs::path(file).stem().string();
-        std::map<std::string, std::vector<std::pair<unsigned int, std::string>>> unitLogs;  // planner → (run, log)
-        std::map<std::string, std::vector<unsigned int>> crashes;
+        struct Unit
+        {
+            std::string planner;
+            unsigned int run;
+            unsigned long index;
+            std::string log;
+        };
+        std::vector<Unit> units;
         for (const std::string &planner : planners)
             for (unsigned int run = 0; run < runs; ++run, ++unit)
+                if (unit % shard.count == shard.index)
+                    units.push_back({planner, run, unit,
+                                     (scratch / (problem + "." + planner + "." + std::to_string(run) + ".log")).string()});
+
+        // Run the units, at most `jobs` processes at a time.
+        std::map<std::string, std::vector<std::pair<unsigned int, std::string>>> unitLogs;  // planner → (run, log)
+        std::map<std::string, std::vector<unsigned int>> crashes;
+        std::map<pid_t, const Unit *> running;
+        const auto reap = [&] {
+            int status = 0;
+            const pid_t pid = wait(&status);
+            const Unit &u = *running.at(pid);
+            running.erase(pid);
+            if (WIFEXITED(status) && WEXITSTATUS(status) == 0 && fs::exists(u.log))
+                unitLogs[u.planner].emplace_back(u.run, u.log);
+            else
             {
-                if (unit % shard.count != shard.index)
-                    continue;
-                const std::string log = (scratch / (problem + "." + planner + "." + std::to_string(run) + ".log")).string();
-                std::cout.flush();
-                const pid_t pid = fork();
-                if (pid == 0)
-                {
-                    ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
-                    ompl::RNG::setSeed(seed * 1000003u + static_cast<unsigned int>(unit));
-                    oe::Environment env = oe::loadEnvironment(file);
-                    if (check == "strict")
-                        env.motionCheck = oe::strictestMotionCheck(env);
-                    og::SimpleSetupPtr setup = env.makeSimpleSetup();
-                    ompl::tools::Benchmark benchmark(*setup, problem);
-                    benchmark.addPlanner(makePlanner(planner, setup->getSpaceInformation()));
-                    // OMPL's simplification is recorded for RRTConnect only ("simplified solution length").
-                    const ompl::tools::Benchmark::Request request(timeLimit, memoryLimit, 1, progressInterval, false,
-                                                                 false, planner == "rrtconnect");
-                    benchmark.benchmark(request);
-                    // The run's final path, for the report's pictures (printAsMatrix rows).
-                    if (setup->getProblemDefinition()->hasExactSolution())
-                    {
-                        std::ofstream path(log.substr(0, log.size() - 4) + ".path");
-                        setup->getProblemDefinition()->getSolutionPath()->as<og::PathGeometric>()->printAsMatrix(path);
-                    }
-                    _exit(benchmark.saveResultsToFile(log.c_str()) ? 0 : 3);
-                }
-                int status = 0;
-                waitpid(pid, &status, 0);
-                const bool ok = WIFEXITED(status) && WEXITSTATUS(status) == 0 && fs::exists(log);
-                if (ok)
-                    unitLogs[planner].emplace_back(run, log);
-                else
-                {
-                    crashes[planner].push_back(run);
-                    std::cerr << problem << ": " << planner << " run " << run << " crashed ("
-                              << (WIFSIGNALED(status) ? "signal " + std::to_string(WTERMSIG(status))
-                                                      : "exit " + std::to_string(WEXITSTATUS(status)))
-                              << "), recorded as a failed run\n";
-                }
+                crashes[u.planner].push_back(u.run);
+                std::cerr << problem << ": " << u.planner << " run " << u.run << " crashed ("
+                          << (WIFSIGNALED(status) ? "signal " + std::to_string(WTERMSIG(status))
+                                                  : "exit " + std::to_string(WEXITSTATUS(status)))
+                          << "), recorded as a failed run\n";
             }
+        };
+        for (const Unit &u : units)
+        {
+            while (running.size() >= jobs)
+                reap();
+            std::cout.flush();
+            const pid_t pid = fork();
+            if (pid == 0)
+            {
+                ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+                ompl::RNG::setSeed(seed * 1000003u + static_cast<unsigned int>(u.index));
+                oe::Environment env = oe::loadEnvironment(file);
+                if (check == "strict")
+                    env.motionCheck = oe::strictestMotionCheck(env);
+                og::SimpleSetupPtr setup = env.makeSimpleSetup();
+                ompl::tools::Benchmark benchmark(*setup, problem);
+                const ob::PlannerPtr planner = makePlanner(u.planner, setup->getSpaceInformation());
+                for (const auto &[name, value] : plannerParams[u.planner])
+                    planner->params().setParam(name, value);
+                benchmark.addPlanner(planner);
+                if (abortUnit != nullptr && u.planner + "/" + std::to_string(u.run) == abortUnit)
+                    std::abort();
+                // OMPL's simplification is recorded for RRTConnect only ("simplified solution length").
+                const ompl::tools::Benchmark::Request request(timeLimit, memoryLimit, 1, progressInterval, false,
+                                                             false, u.planner == "rrtconnect");
+                benchmark.benchmark(request);
+                // The run's final path, for the report's pictures (printAsMatrix rows).
+                if (setup->getProblemDefinition()->hasExactSolution())
+                {
+                    std::ofstream path(u.log.substr(0, u.log.size() - 4) + ".path");
+                    setup->getProblemDefinition()->getSolutionPath()->as<og::PathGeometric>()->printAsMatrix(path);
+                }
+                _exit(benchmark.saveResultsToFile(u.log.c_str()) ? 0 : 3);
+            }
+            running[pid] = &u;
+        }
+        while (!running.empty())
+            reap();
+        for (auto &[planner, logs] : unitLogs)
+            std::sort(logs.begin(), logs.end());
         if (unitLogs.empty() && crashes.empty())
             continue;
 
@@ -298,7 +403,7 @@ int main(int argc, char **argv)
             }
             if (!crashes[planner].empty() && block.name.empty())
             {
-                block.name = "geometric_" + makePlanner(planner, oe::loadEnvironment(file).makeSimpleSetup()->getSpaceInformation())->getName();
+                block.name = "geometric_" + kPlannerNames.at(planner);
                 block.propertyNames = {"solved BOOLEAN", "status ENUM", "time REAL"};
                 block.header = {"0 common properties", "3 properties for each run"};
                 block.header.insert(block.header.end(), block.propertyNames.begin(), block.propertyNames.end());

@@ -322,7 +322,8 @@ def planner_section(results, out):
         return
     curves, limits = cost_curves(db)
     out.append("## Planners at equal time budgets\n")
-    out.append("`ompl_ext_benchmark` runs every planner in its own process per run under `ompl::tools::Benchmark`, "
+    out.append("`ompl_ext_benchmark` runs every planner in its own process per run under `ompl::tools::Benchmark` "
+               "(two runs at a time, `--jobs 2`, one per core), "
                "all under the same, strictest motion check each problem has (`--motion-check strict`: exact on "
                "boxes_r2, certified on the SE(2) and Dubins worlds), so no planner gains by clipping corners; "
                "`ompl_benchmark_statistics` turns the logs into "
@@ -332,6 +333,7 @@ def planner_section(results, out):
                "optimum where known, else the best cost any planner reached. Entries: median cost / reference over "
                "runs (unsolved runs count as infinite), and the share of runs solved by t. `LocalPursuitPlanner_simplify` "
                "is RRTConnect + simplifyMax + pursuit.\n")
+    headline_table(curves, limits, out)
     figure_problems = sorted(curves)
     fig, axes = plt.subplots(1, len(figure_problems), figsize=(3.0 * len(figure_problems), 3.4), squeeze=False)
     within = []
@@ -381,6 +383,42 @@ def planner_section(results, out):
     for problem, planner, t, count, total in within:
         out.append(f"| {problem} | {planner} | {t:.2f} | {count}/{total} |" if t < math.inf
                    else f"| {problem} | {planner} | – | {count}/{total} |")
+    out.append("")
+
+
+def median_ratio(runs, t, reference):
+    return statistics.median(cost_at(run, t) / reference for run in runs)
+
+
+def headline_table(curves, limits, out):
+    """LocalPursuitPlanner against the best of the asymptotically optimal planners at 0.1, 1 and 10 s."""
+    competitors = ("RRTstar", "InformedRRTstar", "BITstar")
+    budgets = [b for b in (0.1, 1.0, 10.0) if all(b <= limit + 1e-9 for limit in limits.values())]
+    names = {p for planners in curves.values() for p in planners}
+    if "LocalPursuitPlanner" not in names or not names.intersection(competitors) or not budgets:
+        return
+    out.append("Headline: median cost / reference of LocalPursuitPlanner (LPP) and of the best of RRT*, Informed "
+               "RRT* and BIT* at each budget (that planner named), and whether LPP at 1 s is below all three at "
+               f"{budgets[-1]:g} s.\n")
+    out.append("| problem | " + " | ".join(f"LPP {b:g} s | best other {b:g} s" for b in budgets) +
+               f" | LPP 1 s < all at {budgets[-1]:g} s |")
+    out.append("|---|" + "---:|---:|" * len(budgets) + "---|")
+    fmt = lambda v: f"{v:.4f}" if v < math.inf else "–"
+    for problem in sorted(curves):
+        planners = curves[problem]
+        if "LocalPursuitPlanner" not in planners or not any(p in planners for p in competitors):
+            continue
+        reference = reference_cost(problem, planners)
+        cells = []
+        for b in budgets:
+            lpp = median_ratio(planners["LocalPursuitPlanner"], b, reference)
+            others = {p: median_ratio(planners[p], b, reference) for p in competitors if p in planners}
+            best = min(others, key=others.get)
+            cells += [fmt(lpp), f"{fmt(others[best])} ({best})"]
+        lpp1 = median_ratio(planners["LocalPursuitPlanner"], 1.0, reference)
+        last = [median_ratio(planners[p], budgets[-1], reference) for p in competitors if p in planners]
+        cells.append("yes" if lpp1 < min(last) else "no")
+        out.append(f"| {problem} | " + " | ".join(cells) + " |")
     out.append("")
 
 

@@ -1,5 +1,6 @@
 #!/usr/bin/python3
-"""ctest: ompl_ext_benchmark rejects bad arguments; two shards merged equal one full run; a seed reproduces its runs.
+"""ctest: ompl_ext_benchmark rejects bad arguments; two shards merged equal one full run; a seed reproduces its runs,
+also with two processes at a time; an aborted run is recorded as a crash and the others are kept.
 
 Usage: test_harness.py HARNESS ENVIRONMENT_FILE
 """
@@ -18,7 +19,13 @@ def solution_lengths(db):
     con = sqlite3.connect(db)
     rows = con.execute("SELECT plannerConfigs.name, runs.solution_length FROM runs JOIN plannerConfigs "
                        "ON runs.plannerid = plannerConfigs.id").fetchall()
-    return sorted((name, round(length, 9)) for name, length in rows)
+    return sorted(((name, round(length, 9) if length is not None else None) for name, length in rows),
+                  key=lambda row: (row[0], row[1] is None, row[1] or 0.0))
+
+
+def statuses(db):
+    con = sqlite3.connect(db)
+    return sorted(status for (status,) in con.execute("SELECT status FROM runs").fetchall())
 
 
 def main():
@@ -27,7 +34,10 @@ def main():
     with tempfile.TemporaryDirectory() as tmp:
         for args, what in [(["--planners", "astar"], "unknown planner"),
                            (["--shard", "2/2"], "shard index out of range"),
-                           (["--shard", "x"], "malformed shard")]:
+                           (["--shard", "x"], "malformed shard"),
+                           (["--param", "rrtstar.no_such_parameter=1"], "unknown parameter"),
+                           (["--param", "rrtstar.range=abc"], "bad parameter value"),
+                           (["--param", "range=0.5"], "parameter without a planner")]:
             r = run(harness, environment, "--out", tmp, *args)
             if r.returncode == 0 or not r.stderr.strip():
                 failures.append(f"{what}: exit {r.returncode}, stderr {r.stderr!r}")
@@ -39,9 +49,12 @@ def main():
         common = ["--planners", "rrtconnect", "--runs", "4", "--time", "5", "--seed", "7"]
         name = os.path.splitext(os.path.basename(environment))[0]
         dbs = {}
-        for label, extra in [("full", []), ("again", [])]:
+        for label, extra in [("full", []), ("again", []), ("jobs", ["--jobs", "2"]), ("abort", [])]:
             out = os.path.join(tmp, label)
+            if label == "abort":
+                os.environ["OMPL_EXT_BENCHMARK_ABORT"] = "rrtconnect/1"
             r = run(harness, environment, "--out", out, *common, *extra)
+            os.environ.pop("OMPL_EXT_BENCHMARK_ABORT", None)
             if r.returncode != 0:
                 failures.append(f"{label}: exit {r.returncode}: {r.stderr}")
                 continue
@@ -61,6 +74,16 @@ def main():
             failures.append(f"shards merged {lengths.get('shards')} != full run {lengths.get('full')}")
         if lengths.get("again") != lengths.get("full"):
             failures.append(f"same seed gave {lengths.get('again')} != {lengths.get('full')}")
+        if lengths.get("jobs") != lengths.get("full"):
+            failures.append(f"--jobs 2 gave {lengths.get('jobs')} != {lengths.get('full')}")
+        # The aborted run is there as a crash (PlannerStatus::CRASH = 7); the three others are the full run's.
+        crash = 7
+        if os.path.exists(dbs.get("abort", "")):
+            if statuses(dbs["abort"]).count(crash) != 1 or len(statuses(dbs["abort"])) != 4:
+                failures.append(f"aborted run: statuses {statuses(dbs['abort'])}, expected one {crash} among 4")
+            kept = [row for row in lengths["abort"] if row[1] is not None]
+            if len(kept) != 3 or not all(row in lengths.get("full", []) for row in kept):
+                failures.append(f"aborted run: kept {kept}, expected 3 of the full run's {lengths.get('full')}")
     for f in failures:
         print("FAIL:", f)
     sys.exit(1 if failures else 0)

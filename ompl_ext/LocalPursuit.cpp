@@ -521,6 +521,8 @@ namespace ompl_ext
                 improvement = (length - record.length) / length;
                 path = follower;
                 length = record.length;
+                if (options_.iterationCallback)
+                    options_.iterationCallback(path);
             }
             // The automatic schedule keeps a separation while it pays (0.1% per iteration), halves it while
             // iterations still improve, and stops once one improves by less than the tolerance or Δ reaches its

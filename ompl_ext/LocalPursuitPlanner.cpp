@@ -30,6 +30,13 @@ namespace ompl_ext
         specs_.canReportIntermediateSolutions = true;
         specs_.directed = !si->getStateSpace()->hasSymmetricDistance();
 
+        // An anytime planner gains more from a new seed (maybe another homotopy class) than from polishing one
+        // path below 0.01%: pursuit stops earlier than LocalPursuit's own defaults.
+        LocalPursuit::Options options = pursuit_.options();
+        options.relativeTolerance = 1e-4;
+        options.minSeparationFraction = 1e-2;
+        pursuit_.setOptions(options);
+
         params_.declareParam<std::string>(
             "seed_planner", [this](const std::string &name) { setSeedPlanner(name); },
             [this] { return seedPlanner_; });
@@ -88,6 +95,13 @@ namespace ompl_ext
             seedProblem->addStartState(pdef_->getStartState(i));
         seedProblem->setGoal(pdef_->getGoal());
         og::PathSimplifier simplifier(si_, pdef_->getGoal());
+        // Every accepted pursuit iteration is reported as it comes; pursuit stops once the objective is met.
+        bool satisfied = false;
+        LocalPursuit::Options options = pursuit_.options();
+        options.iterationCallback = [&](const og::PathGeometric &path) { satisfied = offer(path, objective); };
+        const LocalPursuit pursuit(si_, options);
+        const ob::PlannerTerminationCondition pursuitPtc =
+            ob::plannerOrTerminationCondition(ptc, ob::PlannerTerminationCondition([&] { return satisfied; }));
 
         while (!ptc)
         {
@@ -103,9 +117,9 @@ namespace ompl_ext
                 break;
             if (simplifySeed_)
                 simplifier.simplifyMax(path);
-            pursuit_.optimize(path, ptc);
+            pursuit.optimize(path, pursuitPtc);
             ++iterations_;
-            if (offer(path, objective))
+            if (satisfied || offer(path, objective))
                 break;
         }
         if (!best_)

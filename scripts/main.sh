@@ -22,7 +22,8 @@ mkdir -p results
 # Planners at equal time budgets, all under each problem's strictest motion check: one .log per problem, then
 # the Planner Arena database.
 rm -rf results/logs results/benchmark.db
-./build/release/benchmarks/ompl_ext_benchmark --out results/logs --runs 5 --time 2 --seed 1 --motion-check strict \
+./build/release/benchmarks/ompl_ext_benchmark --out results/logs --runs 5 --time 10 --jobs "$jobs" --seed 1 \
+  --motion-check strict \
   environments/boxes_r2.yaml environments/maze_se2.yaml environments/bugtrap_se2.yaml \
   environments/random_polygons_se2.yaml environments/barriers_se2.yaml environments/dubins_barriers.yaml
 ompl_benchmark_statistics results/logs/*.log -d results/benchmark.db

@@ -7,6 +7,7 @@
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/util/ClassForward.h>
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -62,6 +63,10 @@ namespace ompl_ext
                 and forth. Only for spaces with a symmetric distance. The result is returned in the input's
                 direction. */
             bool alternateDirection{false};
+
+            /** \brief Called after each accepted iteration with the new, shorter path (in the input's
+                direction), as ceres::IterationCallback is: lets an anytime planner report progress. Optional. */
+            std::function<void(const og::PathGeometric &path)> iterationCallback;
 
             /** \brief True if every field is in its documented range; otherwise false and, if \e why is not
                 null, a message naming the field, its value and the constraint. */

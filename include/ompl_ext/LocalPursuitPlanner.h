@@ -16,16 +16,18 @@ namespace ompl_ext
     /** \brief An anytime planner: a seed planner (RRTConnect by default) finds a path, LocalPursuit shortens it,
         and until the termination condition fires a fresh seed planner looks for another path (often in another
         homotopy class), which is pursued too; the best path is kept and reported to the ProblemDefinition as it
-        improves (each seed path is reported as soon as it is found, then its pursued version). Cost is the
-        ProblemDefinition's optimisation objective (path length if none), and the run
-        stops early when that objective is satisfied.
+        improves (each seed path is reported as soon as it is found, then every accepted pursuit iteration on
+        it). Cost is the ProblemDefinition's optimisation objective (path length if none), and the run stops
+        early when that objective is satisfied.
 
         Progress properties, as OMPL's anytime planners: "best cost REAL" and "iterations INTEGER" (seeds
         pursued); both are atomics, safe to read from ompl::tools::Benchmark's progress thread.
 
         Parameters (params()): "seed_planner" (rrtconnect, rrt, prm, lazyprm, est, kpiece), "simplify_seed"
         (run PathSimplifier::simplifyMax on each seed path before pursuit), and LocalPursuit's own
-        ("separation", "step", "min_separation_fraction", "max_iterations", "relative_tolerance").
+        ("separation", "step", "min_separation_fraction", "max_iterations", "relative_tolerance"). Pursuit here
+        defaults to relative_tolerance 1e-4 and min_separation_fraction 0.01 (looser than LocalPursuit's own), so
+        time goes to new seeds rather than to gains below 0.01%.
 
         Does not support: approximate solutions (it reports only exact ones), multiple threads, and goals a
         seed planner cannot sample or reach (those of the seed planner's own limits). */
