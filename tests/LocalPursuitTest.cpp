@@ -105,6 +105,25 @@ TEST_P(LocalPursuitSpaces, DefaultScheduleNeverLengthensAndStaysValid)
     EXPECT_EQ(summary.termination, LocalPursuit::Termination::CONVERGED);
 }
 
+TEST_P(LocalPursuitSpaces, IterationCallbackSeesEveryAcceptedPath)
+{
+    const og::PathGeometric input = randomPath(si_, rng_, 8);
+    og::PathGeometric path = input;
+    std::vector<double> seen;
+    LocalPursuit::Options options;
+    options.iterationCallback = [&](const og::PathGeometric &p) { seen.push_back(p.length()); };
+    const auto summary = LocalPursuit(si_, options).optimize(path);
+    std::vector<double> accepted;
+    for (const auto &it : summary.iterations)
+        if (it.accepted)
+            accepted.push_back(it.length);
+    ASSERT_EQ(seen.size(), accepted.size()) << summary.fullReport();
+    for (std::size_t i = 0; i < seen.size(); ++i)
+        EXPECT_NEAR(seen[i], accepted[i], 1e-9 * input.length());
+    ASSERT_FALSE(seen.empty());
+    EXPECT_NEAR(seen.back(), path.length(), 1e-9 * input.length());
+}
+
 TEST_P(LocalPursuitSpaces, ConvergesToTheDistanceInOpenSpace)
 {
     // Without obstacles the shortest path has length distance(start, goal): the exact geodesic on R², S²
