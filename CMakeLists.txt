@@ -44,6 +44,11 @@ add_library(ompl_ext
   ompl_ext/environment/EnvironmentLoader.cpp
   ompl_ext/spaces/DubinsStateSpace.cpp
   ompl_ext/spaces/SphereStateSpace.cpp
+  ompl_ext/spaces/TerrainStateSpace.cpp
+  ompl_ext/terrain/Geodesic.cpp
+  ompl_ext/terrain/GridGeodesic.cpp
+  ompl_ext/terrain/GridHeightMap.cpp
+  ompl_ext/terrain/HeightField.cpp
 )
 add_library(ompl_ext::ompl_ext ALIAS ompl_ext)
 target_compile_features(ompl_ext PUBLIC cxx_std_17)

@@ -10,6 +10,7 @@ add_executable(ompl_ext_tests
   environment/EnvironmentLoaderTest.cpp
   spaces/DubinsStateSpaceTest.cpp
   spaces/SphereStateSpaceTest.cpp
+  terrain/TerrainTest.cpp
 )
 target_include_directories(ompl_ext_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(ompl_ext_tests PRIVATE OMPL_EXT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

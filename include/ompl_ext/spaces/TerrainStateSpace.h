@@ -1,0 +1,97 @@
+#ifndef OMPL_EXT_SPACES_TERRAIN_STATE_SPACE_
+#define OMPL_EXT_SPACES_TERRAIN_STATE_SPACE_
+
+#include "ompl_ext/terrain/HeightField.h"
+
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+
+#include <vector>
+
+namespace ompl_ext
+{
+    namespace ob = ompl::base;
+
+    OMPL_CLASS_FORWARD(TerrainStateSpace);
+
+    /** \brief A height-field surface z = h(x, y) with its induced metric g = I + ∇h∇hᵀ. States are chart points
+        (x, y) (a RealVectorStateSpace of dimension 2 bounded by the surface's rectangle), so every R² validity
+        checker works on it unchanged.
+
+        - distance(a, b) is the surface length of a discrete geodesic from a to b: a chart polyline of
+          N = ceil(|b - a| / segmentLength) pieces (at most maxSegments), started on the chart line and relaxed
+          by terrain::relaxGeodesic, measured by terrain::curveLength. It is a local geodesic (the one the chart
+          line relaxes to), not always the global one. If the relaxed curve is not shorter than
+          the lifted chart segment (the local solver's fallback, e.g. for a local minimum), the lifted chart
+          segment is used. Either way it is the length of the curve interpolate traces, so distance is a
+          consistent upper bound on the true geodesic distance, within the discretisation error of it for
+          nearby points (for points farther apart than maxSegments · segmentLength the pieces get longer and
+          the bound looser).
+        - interpolate(a, b, t) is the point at surface arc length t · distance(a, b) along that curve.
+        - distance is exactly symmetric (the curve is solved from the lexicographically smaller end), and the
+          last curve solved is cached per thread, so distance followed by interpolate solves once.
+        Lengths are within 8e-4 relative of the exact geodesic with the default Options (measured on h = sin 3x).
+        Positions along the curve are less accurate than its length (a length is stationary under small changes
+        of the curve, a position is not), and for far points the chart line can relax to a local geodesic that
+        is not the shortest, so the triangle inequality holds between nearby points up to the discretisation
+        error but can fail for far ones by the gap to the global geodesic. sanityChecks() therefore allows 1e-2
+        of the maximum extent. */
+    class TerrainStateSpace : public ob::RealVectorStateSpace
+    {
+    public:
+        /** \brief Discretisation of the geodesic solver. */
+        struct Options
+        {
+            /** \brief Chart length of one curve piece; 0 (default) = surface featureLength / 16. */
+            double segmentLength{0.0};
+            /** \brief Pieces per curve at most. */
+            unsigned int maxSegments{64};
+            /** \brief Gauss-Newton iterations per curve at most. */
+            int maxIterations{30};
+        };
+
+        /** Throws std::invalid_argument if \e surface is null or maxSegments is 0 or segmentLength < 0. */
+        TerrainStateSpace(terrain::HeightFieldPtr surface, const Options &options);
+
+        /** With default Options. */
+        explicit TerrainStateSpace(terrain::HeightFieldPtr surface);
+
+        double distance(const ob::State *a, const ob::State *b) const override;
+        void interpolate(const ob::State *from, const ob::State *to, double t, ob::State *state) const override;
+        double getMaximumExtent() const override;
+        bool hasSymmetricDistance() const override
+        {
+            return true;
+        }
+        bool hasSymmetricInterpolate() const override
+        {
+            return true;
+        }
+        void sanityChecks() const override;
+
+        /** \brief The chart nodes of the curve from a to b (first a, last b). */
+        std::vector<Eigen::Vector2d> geodesic(const ob::State *a, const ob::State *b) const;
+
+        /** \brief Surface height at a state. */
+        double height(const ob::State *state) const;
+
+        const terrain::HeightFieldPtr &surface() const
+        {
+            return surface_;
+        }
+        const Options &options() const
+        {
+            return options_;
+        }
+
+    private:
+        struct Curve;
+        /** The curve from a to b in canonical direction; sets *reversed if it runs from b to a. */
+        const Curve &solve(const Eigen::Vector2d &a, const Eigen::Vector2d &b, bool *reversed) const;
+
+        terrain::HeightFieldPtr surface_;
+        Options options_;
+        double segmentLength_;
+    };
+}  // namespace ompl_ext
+
+#endif
