@@ -6,6 +6,7 @@
 #include "ompl_ext/collision/VisibilityGraph.h"
 #include "ompl_ext/environment/EnvironmentLoader.h"
 #include "ompl_ext/spaces/SphereStateSpace.h"
+#include "ompl_ext/terrain/GridGeodesic.h"
 
 #include <CLI/CLI.hpp>
 #include <ompl/base/ScopedState.h>
@@ -269,6 +270,84 @@ int main(int argc, char **argv)
         env.spaceType = "reedsshepp";
         env.motionCheck = oe::MotionCheck::DISCRETE;
         save(env, dir);
+    }
+
+    // Terrain (DESIGN §3): each with a long wandering initial trail (the paper's exploring leader) and its
+    // reference length: exact on the corrugated surface (it unrolls), else the refined grid geodesic.
+    {
+        const auto terrainEnv = [&](const std::string &name, const oe::TerrainSurface &surface, Vector2d start,
+                                    Vector2d goal) {
+            oe::Environment env = planar(name, "terrain", {10.0, 10.0});
+            env.surface = surface;
+            env.start = {start.x(), start.y()};
+            env.goal = {goal.x(), goal.y()};
+            const ompl_ext::terrain::HeightFieldPtr field = surface.make(env.low, env.high);
+            if (const auto corrugated = std::dynamic_pointer_cast<ompl_ext::terrain::CorrugatedSurface>(field))
+                env.optimum = corrugated->exactLength(start, goal);
+            else
+                env.bestKnown = ompl_ext::terrain::gridGeodesic(*field, start, goal, 0.05).length;
+            // The trail wanders across the chart line: three lateral swings of a fifth of its length.
+            std::vector<std::vector<double>> rows;
+            const Vector2d along = goal - start, across = Vector2d(-along.y(), along.x()).normalized();
+            for (int i = 0; i <= 60; ++i)
+            {
+                const double s = i / 60.0;
+                const Vector2d p = (start + s * along + 0.2 * along.norm() * std::sin(3.0 * M_PI * s) * across)
+                                       .cwiseMax(env.low)
+                                       .cwiseMin(env.high);
+                rows.push_back({p.x(), p.y()});
+            }
+            env.initialPath = (dir / (name + ".path")).string();
+            writePath(env.initialPath, rows);
+            save(env, dir);
+        };
+        oe::TerrainSurface corrugated;
+        corrugated.type = "corrugated";
+        corrugated.amplitude = 1.0;
+        corrugated.frequency = 3.0;
+        terrainEnv("terrain_corrugated", corrugated, {1.0, 1.0}, {4.0, 9.0});
+
+        // A pass between two hills, and a pit beside the way.
+        oe::TerrainSurface hills;
+        hills.type = "gaussians";
+        hills.hills = {{{4.0, 6.0}, 1.2, 2.0}, {{6.5, 3.5}, 1.2, 2.0}, {{7.5, 7.5}, 1.0, -1.5}};
+        terrainEnv("terrain_hills", hills, {1.0, 1.5}, {9.0, 8.5});
+
+        // A real-looking height map: seeded fractal noise (octaves of random Gaussian bumps) with a ridge
+        // across the way, sampled 101 x 101 at 0.1 m and written as CSV.
+        ompl::RNG rng(20261215);
+        const int n = 101;
+        std::vector<double> heights(n * n, 0.0);
+        for (int octave = 0; octave < 4; ++octave)
+        {
+            const double sigma = 1.6 / (1 << octave), amplitude = 0.9 / (1 << octave);
+            for (int bump = 0; bump < 6 * (1 << (2 * octave)) / (octave + 1); ++bump)
+            {
+                const Vector2d c(rng.uniformReal(0.0, 10.0), rng.uniformReal(0.0, 10.0));
+                const double a = rng.uniformReal(-amplitude, amplitude);
+                for (int i = 0; i < n; ++i)
+                    for (int j = 0; j < n; ++j)
+                        heights[i * n + j] +=
+                            a * std::exp(-(Vector2d(0.1 * j, 0.1 * i) - c).squaredNorm() / (2.0 * sigma * sigma));
+            }
+        }
+        for (int i = 0; i < n; ++i)
+            for (int j = 0; j < n; ++j)
+                heights[i * n + j] += 1.5 * std::exp(-std::pow(0.1 * j + 0.1 * i - 10.0, 2) / 2.0);
+        const std::string mapFile = (dir / "terrain_heightmap.csv").string();
+        {
+            std::ofstream map(mapFile);
+            map.precision(6);
+            for (int i = 0; i < n; ++i)
+                for (int j = 0; j < n; ++j)
+                    map << heights[i * n + j] << (j + 1 < n ? "," : "\n");
+        }
+        oe::TerrainSurface heightmap;
+        heightmap.type = "heightmap";
+        heightmap.file = mapFile;
+        heightmap.metresPerPixel = 0.1;
+        heightmap.heightScale = 1.0;
+        terrainEnv("terrain_heightmap", heightmap, {1.0, 1.0}, {9.0, 9.0});
     }
 
     // Loader test fixtures in OMPL.app's format: a two-box world and a small robot, as Collada.

@@ -1,10 +1,15 @@
 #include "ompl_ext/environment/Environment.h"
 
+#include "ompl_ext/spaces/TerrainStateSpace.h"
+#include "ompl_ext/terrain/GridHeightMap.h"
+
 #include "ompl_ext/collision/CertifiedMotionValidator.h"
 #include "ompl_ext/collision/ExactPlanarMotionValidator.h"
 #include "ompl_ext/collision/PlanarValidityChecker.h"
 #include "ompl_ext/spaces/DubinsStateSpace.h"
 #include "ompl_ext/spaces/SphereStateSpace.h"
+#include "ompl_ext/spaces/TerrainStateSpace.h"
+#include "ompl_ext/terrain/GridHeightMap.h"
 
 #include <ompl/base/ScopedState.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
@@ -61,7 +66,7 @@ namespace ompl_ext::environment
             const ob::StateSpacePtr &space = state.getSpace();
             if (env.spaceType == "s2")
                 state->as<SphereStateSpace::StateType>()->setLongitudeColatitude(values.at(0), values.at(1));
-            else if (env.spaceType == "r2")
+            else if (env.spaceType == "r2" || env.spaceType == "terrain")
             {
                 state[0] = values.at(0);
                 state[1] = values.at(1);
@@ -99,9 +104,20 @@ namespace ompl_ext::environment
         return "?";
     }
 
+    terrain::HeightFieldPtr TerrainSurface::make(const Eigen::Vector2d &low, const Eigen::Vector2d &high) const
+    {
+        if (type == "corrugated")
+            return std::make_shared<terrain::CorrugatedSurface>(amplitude, frequency, low, high);
+        if (type == "gaussians")
+            return std::make_shared<terrain::GaussianSurface>(hills, low, high);
+        if (type == "heightmap")
+            return terrain::GridHeightMap::load(file, metresPerPixel, heightScale, low);
+        throw std::invalid_argument("unknown surface '" + type + "'");
+    }
+
     MotionCheck strictestMotionCheck(const Environment &env)
     {
-        if (env.spaceType == "reedsshepp")
+        if (env.spaceType == "reedsshepp" || env.spaceType == "terrain")
             return MotionCheck::DISCRETE;
         const bool round = env.robot.type == collision::PlanarRobot::Type::POINT ||
                            env.robot.type == collision::PlanarRobot::Type::DISC;
@@ -146,6 +162,17 @@ namespace ompl_ext::environment
             r2->setBounds(bounds);
             space = r2;
         }
+        else if (spaceType == "terrain")
+        {
+            try
+            {
+                space = std::make_shared<TerrainStateSpace>(surface.make(low, high));
+            }
+            catch (const std::exception &e)
+            {
+                throw EnvironmentError(file, lineOf(*this, "space"), "space.surface", e.what());
+            }
+        }
         else
         {
             std::shared_ptr<ob::SE2StateSpace> se2;
@@ -184,12 +211,16 @@ namespace ompl_ext::environment
                         si->setMotionValidator(std::make_shared<ob::ReedsSheppMotionValidator>(si));
                     break;
                 case MotionCheck::EXACT:
+                    if (spaceType == "terrain")
+                        throw ompl::Exception("terrain motions are surface geodesics, not chart lines: use discrete");
                     if (spaceType == "s2")
                         throw ompl::Exception("no exact motion test on S²; use certified");
                     si->setMotionValidator(std::make_shared<collision::ExactPlanarMotionValidator>(
                         si, std::static_pointer_cast<collision::PlanarValidityChecker>(si->getStateValidityChecker())));
                     break;
                 case MotionCheck::CERTIFIED:
+                    if (spaceType == "terrain")
+                        throw ompl::Exception("no certified motion check on terrain: use discrete");
                     si->setMotionValidator(std::make_shared<collision::CertifiedMotionValidator>(
                         si, spaceType == "s2" ? collision::CertifiedMotionValidator::sphereSweepBound(si) :
                                                 collision::CertifiedMotionValidator::planarSweepBound(

@@ -138,15 +138,65 @@ namespace ompl_ext::environment
             std::string file_;
         };
 
-        const std::set<std::string> kSpaceTypes{"r2", "s2", "se2", "dubins", "reedsshepp"};
+        const std::set<std::string> kSpaceTypes{"r2", "s2", "se2", "dubins", "reedsshepp", "terrain"};
+
+        void readSurface(const YamlReader &in, const YAML::Node &node, Environment &env)
+        {
+            const std::string key = "space.surface";
+            if (!node.IsMap())
+                in.fail(node, key, "expected a mapping");
+            const YAML::Node typeNode = in.require(node, key, "type");
+            TerrainSurface &surface = env.surface;
+            surface.type = in.text(typeNode, key + ".type");
+            if (surface.type == "corrugated")
+            {
+                in.checkKeys(node, key, {"type", "amplitude", "frequency"});
+                surface.amplitude = in.number(in.require(node, key, "amplitude"), key + ".amplitude");
+                surface.frequency = in.positive(in.require(node, key, "frequency"), key + ".frequency");
+            }
+            else if (surface.type == "gaussians")
+            {
+                in.checkKeys(node, key, {"type", "hills"});
+                const YAML::Node hills = in.require(node, key, "hills");
+                if (!hills.IsSequence() || hills.size() == 0)
+                    in.fail(hills, key + ".hills", "expected a non-empty list of {center, sigma, height}");
+                for (std::size_t i = 0; i < hills.size(); ++i)
+                {
+                    const std::string hillKey = key + ".hills[" + std::to_string(i) + "]";
+                    in.checkKeys(hills[i], hillKey, {"center", "sigma", "height"});
+                    surface.hills.push_back({in.point(in.require(hills[i], hillKey, "center"), hillKey + ".center"),
+                                             in.positive(in.require(hills[i], hillKey, "sigma"), hillKey + ".sigma"),
+                                             in.number(in.require(hills[i], hillKey, "height"), hillKey + ".height")});
+                }
+            }
+            else if (surface.type == "heightmap")
+            {
+                in.checkKeys(node, key, {"type", "file", "metres_per_pixel", "height_scale"});
+                surface.file = in.path(in.require(node, key, "file"), key + ".file");
+                surface.metresPerPixel =
+                    in.positive(in.require(node, key, "metres_per_pixel"), key + ".metres_per_pixel");
+                surface.heightScale = node["height_scale"] ? in.positive(node["height_scale"], key + ".height_scale") : 1.0;
+            }
+            else
+                in.fail(typeNode, key + ".type", "unknown surface '" + surface.type + "' (corrugated, gaussians, heightmap)");
+            try
+            {
+                surface.make(env.low, env.high);
+            }
+            catch (const std::exception &e)
+            {
+                in.fail(node, key, e.what());
+            }
+        }
 
         void readSpace(const YamlReader &in, const YAML::Node &node, Environment &env)
         {
-            in.checkKeys(node, "space", {"type", "bounds", "turning_radius"});
+            in.checkKeys(node, "space", {"type", "bounds", "turning_radius", "surface"});
             const YAML::Node type = in.require(node, "space", "type");
             env.spaceType = in.text(type, "space.type");
             if (kSpaceTypes.count(env.spaceType) == 0)
-                in.fail(type, "space.type", "unknown space '" + env.spaceType + "' (r2, s2, se2, dubins, reedsshepp)");
+                in.fail(type, "space.type",
+                        "unknown space '" + env.spaceType + "' (r2, s2, se2, dubins, reedsshepp, terrain)");
             if (env.spaceType != "s2")
             {
                 const YAML::Node bounds = in.require(node, "space", "bounds");
@@ -163,6 +213,10 @@ namespace ompl_ext::environment
                 env.turningRadius = in.positive(in.require(node, "space", "turning_radius"), "space.turning_radius");
             else if (node["turning_radius"])
                 in.fail(node["turning_radius"], "space.turning_radius", "only dubins and reedsshepp have one");
+            if (env.spaceType == "terrain")
+                readSurface(in, in.require(node, "space", "surface"), env);
+            else if (node["surface"])
+                in.fail(node["surface"], "space.surface", "only terrain has one");
         }
 
         void readRobot(const YamlReader &in, const YAML::Node &node, Environment &env)
@@ -336,7 +390,7 @@ namespace ompl_ext::environment
             for (std::size_t i = 0; i < obstacles.size(); ++i)
                 readObstacle(in, obstacles[i], "obstacles[" + std::to_string(i) + "]", env);
         }
-        const std::size_t dimension = env.spaceType == "r2" || env.spaceType == "s2" ? 2 : 3;
+        const std::size_t dimension = env.spaceType == "r2" || env.spaceType == "s2" || env.spaceType == "terrain" ? 2 : 3;
         env.start = in.numbers(in.require(root, "", "start"), "start", dimension);
         env.goal = in.numbers(in.require(root, "", "goal"), "goal", dimension);
         if (root["optimum"])
@@ -391,6 +445,32 @@ namespace ompl_ext::environment
         }
         if (env.spaceType == "dubins" || env.spaceType == "reedsshepp")
             out << YAML::Key << "turning_radius" << YAML::Value << env.turningRadius;
+        if (env.spaceType == "terrain")
+        {
+            const TerrainSurface &surface = env.surface;
+            out << YAML::Key << "surface" << YAML::Value << YAML::BeginMap << YAML::Key << "type" << YAML::Value
+                << surface.type;
+            if (surface.type == "corrugated")
+                out << YAML::Key << "amplitude" << YAML::Value << surface.amplitude << YAML::Key << "frequency"
+                    << YAML::Value << surface.frequency;
+            else if (surface.type == "gaussians")
+            {
+                out << YAML::Key << "hills" << YAML::Value << YAML::BeginSeq;
+                for (const auto &hill : surface.hills)
+                {
+                    out << YAML::Flow << YAML::BeginMap << YAML::Key << "center" << YAML::Value;
+                    pair(out, hill.center.x(), hill.center.y());
+                    out << YAML::Key << "sigma" << YAML::Value << hill.sigma << YAML::Key << "height" << YAML::Value
+                        << hill.height << YAML::EndMap;
+                }
+                out << YAML::EndSeq;
+            }
+            else
+                out << YAML::Key << "file" << YAML::Value << relative(surface.file) << YAML::Key
+                    << "metres_per_pixel" << YAML::Value << surface.metresPerPixel << YAML::Key << "height_scale"
+                    << YAML::Value << surface.heightScale;
+            out << YAML::EndMap;
+        }
         out << YAML::EndMap;
         out << YAML::Key << "robot" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "type";
         if (env.spaceType == "s2")

@@ -164,7 +164,27 @@ INSTANTIATE_TEST_SUITE_P(
         BadFile{"cfg_unknown_key", "[problem]\nworld = w.dae\nrobot = r.dae\ncolour = red\n", "4: problem.colour: unknown key"},
         BadFile{"cfg_3d", "[problem]\nworld = w.dae\nrobot = r.dae\nstart.z = 1\n", "4: problem.start.z: 3D problems"},
         BadFile{"cfg_missing_mesh", "[problem]\nworld = nowhere.dae\nrobot = nowhere.dae\n", "3: problem.robot: cannot read mesh"},
-        BadFile{"cfg_bad_section", "[problem]\nworld = w.dae\n[extras]\nx = 1\n", "3: extras: unknown section"}),
+        BadFile{"cfg_bad_section", "[problem]\nworld = w.dae\n[extras]\nx = 1\n", "3: extras: unknown section"},
+        BadFile{"terrain_without_surface", "space: {type: terrain, bounds: {low: [0, 0], high: [10, 10]}}\n"
+                                           "start: [1, 1]\ngoal: [5, 5]\n", "1: space.surface: missing"},
+        BadFile{"terrain_unknown_surface",
+                "space:\n  type: terrain\n  bounds: {low: [0, 0], high: [10, 10]}\n  surface: {type: volcano}\n"
+                "start: [1, 1]\ngoal: [5, 5]\n", "4: space.surface.type: unknown surface 'volcano'"},
+        BadFile{"terrain_bad_sigma",
+                "space:\n  type: terrain\n  bounds: {low: [0, 0], high: [10, 10]}\n"
+                "  surface: {type: gaussians, hills: [{center: [1, 1], sigma: -1, height: 1}]}\n"
+                "start: [1, 1]\ngoal: [5, 5]\n", "4: space.surface.hills[0].sigma: must be"},
+        BadFile{"terrain_missing_map",
+                "space:\n  type: terrain\n  bounds: {low: [0, 0], high: [10, 10]}\n"
+                "  surface: {type: heightmap, file: nowhere.csv, metres_per_pixel: 0.1}\n"
+                "start: [1, 1]\ngoal: [5, 5]\n", "4: space.surface.file: file"},
+        BadFile{"terrain_exact",
+                "space:\n  type: terrain\n  bounds: {low: [0, 0], high: [10, 10]}\n"
+                "  surface: {type: corrugated, amplitude: 1, frequency: 2}\n"
+                "start: [1, 1]\ngoal: [5, 5]\nmotion_validation: exact\n", "7: motion_validation: terrain motions"},
+        BadFile{"surface_on_r2",
+                "space: {type: r2, bounds: {low: [0, 0], high: [10, 10]}, surface: {type: corrugated}}\n"
+                "start: [1, 1]\ngoal: [5, 5]\n", "1: space.surface: only terrain"}),
     [](const ::testing::TestParamInfo<BadFile> &info) { return std::string(info.param.name); });
 
 // With the automatic resolution, discrete motion checks cannot tunnel through a wall of 2% of the world's

@@ -3,6 +3,7 @@
 
 #include "ompl_ext/collision/PlanarWorld.h"
 #include "ompl_ext/collision/SphereCapValidityChecker.h"
+#include "ompl_ext/terrain/HeightField.h"
 
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/geometric/SimpleSetup.h>
@@ -52,16 +53,30 @@ namespace ompl_ext::environment
         CERTIFIED   ///< collision::CertifiedMotionValidator (conservative advancement with FCL clearance)
     };
 
+    /** \brief The surface of a terrain environment, as written in the file. */
+    struct TerrainSurface
+    {
+        std::string type;                     ///< corrugated | gaussians | heightmap
+        double amplitude{0.0}, frequency{0.0}; ///< corrugated: h = amplitude · sin(frequency · x)
+        std::vector<terrain::GaussianSurface::Hill> hills;  ///< gaussians
+        std::string file;                     ///< heightmap: .csv or .pgm, resolved to a full path
+        double metresPerPixel{1.0}, heightScale{1.0};        ///< heightmap; its origin is the bounds' low corner
+
+        /** \brief The height field over [low, high]. Throws std::runtime_error for an unreadable height map. */
+        terrain::HeightFieldPtr make(const Eigen::Vector2d &low, const Eigen::Vector2d &high) const;
+    };
+
     /** \brief A planning problem (DESIGN §4): space, robot, obstacles, start, goal and optional known lengths.
         Loaded from YAML or an OMPL.app .cfg (see EnvironmentLoader.h) and turned into an og::SimpleSetup. */
     struct Environment
     {
         std::string name;
         std::string file;                ///< where it was loaded from (for messages)
-        std::string spaceType{"r2"};     ///< r2 | s2 | se2 | dubins | reedsshepp
+        std::string spaceType{"r2"};     ///< r2 | s2 | se2 | dubins | reedsshepp | terrain
         Eigen::Vector2d low{0.0, 0.0};   ///< planar bounds
         Eigen::Vector2d high{1.0, 1.0};
         double turningRadius{1.0};       ///< dubins, reedsshepp
+        TerrainSurface surface;          ///< terrain
         collision::PlanarRobot robot;    ///< planar spaces
         double bodyRadius{0.0};          ///< s2: geodesic radius of the body
         std::vector<collision::PlanarObstacle> obstacles;
@@ -90,8 +105,8 @@ namespace ompl_ext::environment
     };
 
     /** \brief The strictest motion check \e environment supports: exact for point and disc robots among boxes,
-        circles and polygons on R² and SE(2), discrete on Reeds-Shepp (no certified check exists there),
-        certified otherwise. It is also the default when a file names none. */
+        circles and polygons on R² and SE(2), discrete on Reeds-Shepp and terrain (no certified check exists
+        there: their motions are not chart lines or arc-length curves), certified otherwise. It is also the default when a file names none. */
     MotionCheck strictestMotionCheck(const Environment &environment);
 
     /** \brief The world of a planar environment (its obstacles in FCL). */
