@@ -28,3 +28,10 @@ if(OMPL_EXT_BUILD_TESTS)
   add_test(NAME Report.PlannerTableFromAFixedLog
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_report.py ${PROJECT_SOURCE_DIR})
 endif()
+
+add_executable(ompl_ext_terrain TerrainExperiment.cpp)
+target_link_libraries(ompl_ext_terrain PRIVATE ompl_ext::ompl_ext CLI11::CLI11 ompl_ext_warnings)
+
+find_package(benchmark REQUIRED)
+add_executable(ompl_ext_terrain_distance TerrainDistanceBenchmark.cpp)
+target_link_libraries(ompl_ext_terrain_distance PRIVATE ompl_ext::ompl_ext benchmark::benchmark ompl_ext_warnings)

@@ -256,14 +256,15 @@ def obstacle_section(results, out):
     plt.close(fig)
 
 
-def optimum_from_environment(name):
-    """The 'optimum:' of environments/NAME.yaml, if the file records one (a plain line, no YAML parser needed)."""
+def optimum_from_environment(name, keys=("optimum:",)):
+    """The 'optimum:' (or another of \\keys) of environments/NAME.yaml, if the file records one (a plain line)."""
     path = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "environments", name + ".yaml")
     try:
         with open(path) as f:
             for line in f:
-                if line.startswith("optimum:"):
-                    return float(line.split(":", 1)[1])
+                for key in keys:
+                    if line.startswith(key):
+                        return float(line.split(":", 1)[1])
     except OSError:
         pass
     return None
@@ -392,7 +393,7 @@ def median_ratio(runs, t, reference):
 
 def headline_table(curves, limits, out):
     """LocalPursuitPlanner against the best of the asymptotically optimal planners at 0.1, 1 and 10 s."""
-    competitors = ("RRTstar", "InformedRRTstar", "BITstar")
+    competitors = ("RRTstar", "InformedRRTstar", "BITstar", "kBITstar")
     budgets = [b for b in (0.1, 1.0, 10.0) if all(b <= limit + 1e-9 for limit in limits.values())]
     names = {p for planners in curves.values() for p in planners}
     if "LocalPursuitPlanner" not in names or not names.intersection(competitors) or not budgets:
@@ -536,6 +537,139 @@ def scaling_section(results, out):
     plt.close(fig)
 
 
+def terrain_section(results, out):
+    """The paper's scenario on terrain, the planners and optimisers on terrain, and the geodesic solver's cost."""
+    iterations_file = os.path.join(results, "terrain_iterations.csv")
+    if not os.path.exists(iterations_file):
+        return
+    out.append("## Uneven terrain\n")
+    out.append("Height-field surfaces with their induced metric (`TerrainStateSpace`: distance = length of a discrete "
+               "surface geodesic, interpolate follows it). References: terrain_corrugated (h = sin 3x) unrolls onto "
+               "the plane, so its optimum is exact; the others use the refined 16-neighbour grid geodesic "
+               "(`terrain::gridGeodesic`, cell 0.05), whose error on the corrugated surface is below 1e-4 "
+               "(tests/terrain). No obstacles on terrain yet.\n")
+    rows = collections.defaultdict(list)
+    for r in read(iterations_file):
+        rows[(r["problem"], r["initial"])].append(r)
+    out.append("### The paper's scenario: robots learn the shortest path from a long trail\n")
+    out.append("`ompl_ext_terrain`: local pursuit with a fixed separation Δ = 1 m along the surface and ε = Δ/10, "
+               "shuttling, from the file's wandering exploration trail and from the chart-straight line (what "
+               "odometry alone would drive; not a geodesic). L_k / reference after trip k:\n")
+    out.append("| problem | initial trail | L0 | trip 1 | trip 5 | trip 10 | trip 20 | last | trips to 1% | trips to 0.5% |")
+    out.append("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|")
+    for (problem, initial), g in sorted(rows.items()):
+        ratio = {int(r["trip"]): float(r["length"]) / float(r["reference"]) for r in g}
+        last = max(ratio)
+        to = lambda tol: next((k for k in sorted(ratio) if ratio[k] <= 1 + tol), None)
+        cell = lambda k: f"{ratio[k]:.4f}" if k in ratio else "–"
+        out.append(f"| {problem} | {initial} | {cell(0)} | {cell(1)} | {cell(5)} | {cell(10)} | {cell(20)} | "
+                   f"{cell(last)} (trip {last}) | {to(0.01) if to(0.01) is not None else '–'} | "
+                   f"{to(0.005) if to(0.005) is not None else '–'} |")
+    out.append("")
+    problems = sorted({p for p, _ in rows})
+    fig, axes = plt.subplots(1, len(problems), figsize=(3.4 * len(problems), 3.2), squeeze=False)
+    for ax, problem in zip(axes[0], problems):
+        for (p, initial), g in sorted(rows.items()):
+            if p == problem:
+                ax.semilogy([int(r["trip"]) for r in g], [float(r["length"]) / float(r["reference"]) - 1 + 1e-6
+                                                           for r in g], label=initial)
+        ax.set_title(problem, fontsize=8)
+        ax.set_xlabel("trip k", fontsize=8)
+        ax.tick_params(labelsize=7)
+    axes[0][0].set_ylabel("L_k / reference - 1", fontsize=8)
+    axes[0][-1].legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(os.path.join(results, "terrain_iterations.png"), dpi=110)
+    plt.close(fig)
+    out.append("![L_k per trip](terrain_iterations.png)\n")
+    # Trails over the shaded height maps.
+    from matplotlib.colors import LightSource
+    paths = collections.defaultdict(lambda: collections.defaultdict(list))
+    for r in read(os.path.join(results, "terrain_paths.csv")):
+        paths[(r["problem"], r["initial"])][int(r["trip"])].append((float(r["x"]), float(r["y"])))
+    fig, axes = plt.subplots(2, len(problems), figsize=(3.6 * len(problems), 7.0), squeeze=False)
+    for column, problem in enumerate(problems):
+        heights = np.loadtxt(os.path.join(results, f"terrain_heights_{problem}.csv"), delimiter=",")
+        shade = LightSource(azdeg=315, altdeg=45).shade(heights, cmap=plt.cm.gist_earth, vert_exag=2,
+                                                        blend_mode="soft")
+        for row, initial in enumerate(("wandering", "chart_line")):
+            ax = axes[row][column]
+            ax.imshow(shade, origin="lower", extent=(0, 10, 0, 10))
+            trips = sorted(paths[(problem, initial)])
+            for k, trip in enumerate(trips):
+                xy = np.array(paths[(problem, initial)][trip])
+                ax.plot(xy[:, 0], xy[:, 1], color=plt.cm.Reds(0.3 + 0.7 * k / max(1, len(trips) - 1)), lw=1.2,
+                        label=f"trip {trip}")
+            ax.set_title(f"{problem}, from the {initial.replace('_', ' ')}", fontsize=8)
+            ax.tick_params(labelsize=6)
+        axes[0][column].legend(fontsize=6, loc="lower right")
+    fig.tight_layout()
+    fig.savefig(os.path.join(results, "terrain_paths.png"), dpi=110)
+    plt.close(fig)
+    out.append("![trails over the shaded height maps (darker = later trip)](terrain_paths.png)\n")
+    hills = rows.get(("terrain_hills", "wandering"))
+    if hills and float(hills[-1]["length"]) / float(hills[-1]["reference"]) > 1.01:
+        out.append("From the wandering trail on terrain_hills the trail settles on a longer local geodesic "
+                   f"({float(hills[-1]['length']) / float(hills[-1]['reference']):.4f} of the reference): the "
+                   "trail's first swing passes the pit on the other side, and local pursuit keeps a locally shortest "
+                   "path, as the paper says; from the chart line it reaches the reference.\n")
+
+    # Optimisers (same raw paths) and planners (equal time) on terrain.
+    comparison = os.path.join(results, "terrain_comparison.csv")
+    if os.path.exists(comparison):
+        crows = read(comparison)
+        out.append("### Optimisers and planners on terrain\n")
+        out.append("Optimisers on the same raw RRTConnect paths (`ompl_ext_compare_obstacles`; every motion is a "
+                   "surface geodesic, checked discretely):\n")
+        out.append("| problem | method | median length / ref | max | median time / simplifyMax |")
+        out.append("|---|---|---:|---:|---:|")
+        by = collections.defaultdict(list)
+        for r in crows:
+            by[(r["problem"], r["method"])].append(r)
+        for (problem, method), g in sorted(by.items()):
+            reference = optimum_from_environment(problem, ("optimum:", "best_known:"))
+            base = {r["run"]: float(r["seconds"]) for r in by[(problem, "simplifyMax")]}
+            ratio = [float(r["final_length"]) / reference for r in g]
+            rel = statistics.median(float(r["seconds"]) / base[r["run"]] for r in g)
+            out.append(f"| {problem} | {method} | {statistics.median(ratio):.5f} | {max(ratio):.5f} | {rel:.2f} |")
+        out.append("")
+    db = os.path.join(results, "terrain_benchmark.db")
+    if os.path.exists(db):
+        curves, limits = cost_curves(db)
+        out.append("Planners at equal time (`ompl_ext_benchmark`, `results/terrain_benchmark.db`): median final cost "
+                   "/ reference, and median time to get within 5% and 0.5% of it (runs that never do count as "
+                   "infinite):\n")
+        out.append("| problem | planner | final / ref | time to 5% [s] | time to 0.5% [s] | runs |")
+        out.append("|---|---|---:|---:|---:|---:|")
+        for problem in sorted(curves):
+            reference = optimum_from_environment(problem, ("optimum:", "best_known:")) or reference_cost(problem, curves[problem])
+            for planner, runs in curves[problem].items():
+                final = statistics.median(min((c for _, c in run), default=math.inf) / reference for run in runs)
+                reach = lambda tol: statistics.median(next((t for t, c in run if c <= (1 + tol) * reference), math.inf)
+                                                      for run in runs)
+                fmt = lambda v: f"{v:.3f}" if v < math.inf else "–"
+                out.append(f"| {problem} | {planner} | {fmt(final)} | {fmt(reach(0.05))} | {fmt(reach(0.005))} | "
+                           f"{len(runs)} ({limits[problem]:g} s) |")
+        out.append("")
+    micro = os.path.join(results, "terrain_distance.json")
+    if os.path.exists(micro):
+        import json
+        with open(micro) as f:
+            bench = json.load(f)["benchmarks"]
+        out.append("Cost of one `distance` (a geodesic solve; Google Benchmark `ompl_ext_terrain_distance`, on h = sin "
+                   "3x) against the discretisation, relative to the default (16 pieces per feature length), and the "
+                   "largest error against the exact length over 64 pairs:\n")
+        out.append("| pieces per feature | chart distance | time / default | max relative error |")
+        out.append("|---:|---:|---:|---:|")
+        parse = lambda b: dict(kv.split(":") for kv in b["name"].split("/")[1:])
+        default = {parse(b)["chart_distance"]: b["real_time"] for b in bench if parse(b)["pieces_per_feature"] == "16"}
+        for b in bench:
+            args = parse(b)
+            out.append(f"| {args['pieces_per_feature']} | {args['chart_distance']} | "
+                       f"{b['real_time'] / default[args['chart_distance']]:.2f} | {b['max_rel_error']:.1e} |")
+        out.append("")
+
+
 def main():
     if len(sys.argv) != 3:
         sys.exit(__doc__)
@@ -551,6 +685,7 @@ def main():
     obstacle_section(results, out)
     planner_section(results, out)
     scaling_section(results, out)
+    terrain_section(results, out)
     with open(os.path.join(results, "REPORT.md"), "w") as f:
         f.write("\n".join(out) + "\n")
     print(f"wrote {os.path.join(results, 'REPORT.md')}")

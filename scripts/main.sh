@@ -27,4 +27,15 @@ rm -rf results/logs results/benchmark.db
   environments/boxes_r2.yaml environments/maze_se2.yaml environments/bugtrap_se2.yaml \
   environments/random_polygons_se2.yaml environments/barriers_se2.yaml environments/dubins_barriers.yaml
 ompl_benchmark_statistics results/logs/*.log -d results/benchmark.db
+# Uneven terrain: the paper's scenario (trips from long trails), optimisers on the same raw paths, planners at
+# equal time, and the cost of one geodesic solve.
+./build/release/benchmarks/ompl_ext_terrain --out results environments/terrain_*.yaml
+./build/release/benchmarks/ompl_ext_compare_obstacles --out results/terrain_comparison.csv --runs 10 --seed 1 \
+  environments/terrain_*.yaml
+rm -rf results/logs_terrain results/terrain_benchmark.db
+./build/release/benchmarks/ompl_ext_benchmark environments/terrain_*.yaml --out results/logs_terrain --runs 5 --time 5 \
+  --jobs "$jobs" --seed 1 --planners rrtconnect rrtstar informedrrtstar bitstar localpursuit
+ompl_benchmark_statistics results/logs_terrain/*.log -d results/terrain_benchmark.db
+./build/release/benchmarks/ompl_ext_terrain_distance --benchmark_out=results/terrain_distance.json \
+  --benchmark_out_format=json
 /usr/bin/python3 benchmarks/make_report.py results "bash scripts/main.sh"

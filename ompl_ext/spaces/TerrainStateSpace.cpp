@@ -130,7 +130,7 @@ namespace ompl_ext
     void TerrainStateSpace::sanityChecks() const
     {
         const double zero = std::numeric_limits<double>::epsilon();
-        StateSpace::sanityChecks(zero, 1e-2 * getMaximumExtent(), ~0u);
+        StateSpace::sanityChecks(zero, 1e-3 * getMaximumExtent(), ~0u & ~STATESPACE_INTERPOLATION);
     }
 
     std::vector<Eigen::Vector2d> TerrainStateSpace::geodesic(const ob::State *a, const ob::State *b) const

@@ -30,11 +30,13 @@ namespace ompl_ext
         - distance is exactly symmetric (the curve is solved from the lexicographically smaller end), and the
           last curve solved is cached per thread, so distance followed by interpolate solves once.
         Lengths are within 8e-4 relative of the exact geodesic with the default Options (measured on h = sin 3x).
-        Positions along the curve are less accurate than its length (a length is stationary under small changes
-        of the curve, a position is not), and for far points the chart line can relax to a local geodesic that
-        is not the shortest, so the triangle inequality holds between nearby points up to the discretisation
-        error but can fail for far ones by the gap to the global geodesic. sanityChecks() therefore allows 1e-2
-        of the maximum extent. */
+        For far points the chart line can relax to a local geodesic that is not the shortest, so the triangle
+        inequality holds between nearby points up to the discretisation error but can fail for far ones by the
+        gap to the global geodesic. sanityChecks() runs OMPL's checks with a tolerance of 1e-3 of the maximum
+        extent, except STATESPACE_INTERPOLATION: its "continued interpolation" asks that interpolate(m, b, ½)
+        with m = interpolate(a, b, ½) land on interpolate(a, b, ¾), but a discrete geodesic solved again from its
+        midpoint lies near the first one, not on it (positions along a curve are first-order accurate where its
+        length is second-order). The endpoints and the traced length are tested in tests/terrain instead. */
     class TerrainStateSpace : public ob::RealVectorStateSpace
     {
     public:

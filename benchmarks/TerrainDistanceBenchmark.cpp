@@ -1,0 +1,64 @@
+// Google Benchmark: the cost of one TerrainStateSpace::distance (a geodesic solve) and how it scales with the
+// solver's discretisation (pieces per surface feature) and with the distance between the points, on the
+// corrugated surface h = sin 3x, where each setting's error against the exact unrolled length is also reported
+// (counter max_rel_error). Run: ompl_ext_terrain_distance --benchmark_format=json.
+#include "ompl_ext/spaces/TerrainStateSpace.h"
+
+#include <benchmark/benchmark.h>
+#include <ompl/base/ScopedState.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include <cmath>
+#include <vector>
+
+using namespace ompl_ext;
+
+namespace
+{
+    void terrainDistance(benchmark::State &state)
+    {
+        const double piecesPerFeature = static_cast<double>(state.range(0));
+        const double chart = static_cast<double>(state.range(1));
+        auto surface = std::make_shared<terrain::CorrugatedSurface>(1.0, 3.0, Eigen::Vector2d(0.0, 0.0),
+                                                                    Eigen::Vector2d(10.0, 10.0));
+        TerrainStateSpace::Options options;
+        options.segmentLength = surface->featureLength() / piecesPerFeature;
+        options.maxSegments = 1024;
+        auto space = std::make_shared<TerrainStateSpace>(surface, options);
+        space->setup();
+        // 64 pairs at the given chart distance, alternated so no call hits the one-curve cache.
+        ompl::RNG rng(1);
+        std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> pairs;
+        while (pairs.size() < 64)
+        {
+            const Eigen::Vector2d a(rng.uniformReal(0.0, 10.0), rng.uniformReal(0.0, 10.0));
+            const double angle = rng.uniformReal(0.0, 2.0 * M_PI);
+            const Eigen::Vector2d b = a + chart * Eigen::Vector2d(std::cos(angle), std::sin(angle));
+            if ((b.array() >= 0.0).all() && (b.array() <= 10.0).all())
+                pairs.emplace_back(a, b);
+        }
+        ob::ScopedState<> a(space), b(space);
+        double worst = 0.0;
+        std::size_t i = 0;
+        for (auto _ : state)
+        {
+            const auto &[p, q] = pairs[i++ % pairs.size()];
+            a[0] = p.x();
+            a[1] = p.y();
+            b[0] = q.x();
+            b[1] = q.y();
+            const double d = space->distance(a.get(), b.get());
+            benchmark::DoNotOptimize(d);
+            if (i <= pairs.size())
+                worst = std::max(worst, std::abs(d - surface->exactLength(p, q)) / surface->exactLength(p, q));
+        }
+        state.counters["max_rel_error"] = worst;
+    }
+}  // namespace
+
+BENCHMARK(terrainDistance)
+    ->ArgNames({"pieces_per_feature", "chart_distance"})
+    ->ArgsProduct({{4, 8, 16, 32}, {1, 4}})
+    ->Unit(benchmark::kMicrosecond);
+
+BENCHMARK_MAIN();
