@@ -35,3 +35,6 @@ target_link_libraries(ompl_ext_terrain PRIVATE ompl_ext::ompl_ext CLI11::CLI11 o
 find_package(benchmark REQUIRED)
 add_executable(ompl_ext_terrain_distance TerrainDistanceBenchmark.cpp)
 target_link_libraries(ompl_ext_terrain_distance PRIVATE ompl_ext::ompl_ext benchmark::benchmark ompl_ext_warnings)
+
+add_executable(ompl_ext_formation FormationExperiment.cpp)
+target_link_libraries(ompl_ext_formation PRIVATE ompl_ext::ompl_ext CLI11::CLI11 ompl_ext_warnings)

@@ -8,6 +8,7 @@ add_executable(ompl_ext_tests
   LocalPursuitTest.cpp
   collision/PlanarCheckerTest.cpp
   environment/EnvironmentLoaderTest.cpp
+  formation/FormationSimulatorTest.cpp
   spaces/DubinsStateSpaceTest.cpp
   spaces/SphereStateSpaceTest.cpp
   terrain/TerrainTest.cpp

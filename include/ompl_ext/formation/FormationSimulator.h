@@ -1,0 +1,108 @@
+#ifndef OMPL_EXT_FORMATION_FORMATION_SIMULATOR_
+#define OMPL_EXT_FORMATION_FORMATION_SIMULATOR_
+
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/util/ClassForward.h>
+
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace ompl_ext::formation
+{
+    namespace ob = ompl::base;
+    namespace og = ompl::geometric;
+
+    OMPL_CLASS_FORWARD(FormationSimulator);
+
+    /** \brief How a robot moves. */
+    enum class Kinematics
+    {
+        HOLONOMIC,  ///< moves dt along the local geodesic toward its target (any space: interpolate)
+        UNICYCLE    ///< (x, y, θ), unit speed, turn rate at most maxTurnRate (2D real-vector spaces: R², terrain)
+    };
+
+    /** \brief N robots running local pursuit in continuous time, shuttling between start and target (paper §1-3).
+
+        The first trip's leader replays the initial trail at unit speed; robot i departs when robot i-1 has
+        travelled `separation`, and at every time step heads for robot i-1's current position: a holonomic robot
+        moves dt along the local geodesic (si->interpolate), a unicycle turns toward it by at most maxTurnRate·dt
+        and then moves dt along its new heading (semi-implicit Euler: heading first, then position); a unicycle
+        whose aim is more than 45° off its new heading turns in place instead (at unit speed it would circle a
+        point inside its turning circle forever). A robot
+        that catches up within one step joins its predecessor. Sensing is local: a robot sees its predecessor
+        only within sensingRange and with a free line of sight (si->checkMotion); otherwise it heads for the
+        farthest point of the predecessor's recorded trail it can see (the obstacle rule of DESIGN §2). When all
+        robots are at the target the order reverses: the robot that arrived last leads the next trip back along
+        its own trail, and so on. Each trip therefore lays N - 1 new trails. A step that would end in collision is
+        not taken (a unicycle then only turns), so no robot ever enters an obstacle; Summary::collisions counts
+        recorded positions and motions that fail an independent check, and must be 0.
+
+        Deterministic: no randomness. Speeds are unit (metres along the space's distance per second). */
+    class FormationSimulator
+    {
+    public:
+        struct Options
+        {
+            unsigned int robots{3};                                        ///< N >= 1 (1: the leader alone)
+            double separation{0.5};                                        ///< Δ > 0: departure spacing
+            double timeStep{0.01};                                         ///< dt > 0
+            Kinematics kinematics{Kinematics::HOLONOMIC};
+            double maxTurnRate{std::numeric_limits<double>::infinity()};  ///< ω_max > 0 [rad/s], unicycles
+            double sensingRange{std::numeric_limits<double>::infinity()}; ///< > 0
+            unsigned int trips{7};                                         ///< one-way traversals >= 1
+
+            /** \brief True if every field is valid; else false and \e why names the field and the constraint. */
+            bool isValid(std::string *why) const;
+        };
+
+        /** \brief A robot's pose at a time (θ is the heading for unicycles, else the direction of motion). */
+        struct Sample
+        {
+            double time;
+            unsigned int robot;
+            unsigned int trip;
+            double x, y, theta;
+        };
+
+        struct TripSummary
+        {
+            unsigned int trip{0};                ///< 1-based
+            std::vector<unsigned int> order;      ///< robots in departure order (order[0] leads)
+            std::vector<double> trailLengths;     ///< length of each robot's trail this trip, in departure order
+            double minSeparation{0.0};            ///< closest approach of two robots not joined, this trip
+            unsigned int lostSight{0};            ///< time steps a robot followed the trail instead of the robot
+        };
+
+        struct Summary
+        {
+            std::vector<TripSummary> trips;
+            /** \brief The initial trail, then every new trail in the order laid (trip 1's followers, trip 2's...). */
+            std::vector<og::PathGeometric> trails;
+            std::vector<Sample> trajectory;  ///< every robot at every time step
+            unsigned int collisions{0};      ///< invalid recorded positions or motions (must be 0)
+            bool allAtTarget{false};         ///< every robot ended the last trip at its target
+            double seconds{0.0};             ///< simulated time
+        };
+
+        /** Throws std::invalid_argument (naming the field) if \e options is not valid, or if unicycles are asked
+            for on a space that is not 2D real-vector. */
+        FormationSimulator(ob::SpaceInformationPtr si, const Options &options);
+
+        /** \brief Simulate Options::trips trips from \e initialTrail (start → target). Throws
+            std::invalid_argument if the trail has fewer than 2 states or its start or target is invalid. */
+        Summary run(const og::PathGeometric &initialTrail) const;
+
+        const Options &options() const
+        {
+            return options_;
+        }
+
+    private:
+        ob::SpaceInformationPtr si_;
+        Options options_;
+    };
+}  // namespace ompl_ext::formation
+
+#endif
