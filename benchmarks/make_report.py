@@ -670,6 +670,138 @@ def terrain_section(results, out):
         out.append("")
 
 
+def formation_section(results, out):
+    """The robots themselves: trips of the formation against LocalPursuit and the optimum, pictures, animation,
+    and the paper's open questions (Δ, N, turn rate)."""
+    trails_file = os.path.join(results, "formation_trails.csv")
+    if not os.path.exists(trails_file):
+        return
+    trails = read(trails_file)
+    out.append("## The robot formation\n")
+    out.append("`ompl_ext_formation` simulates the robots (`formation::FormationSimulator`, dt = 0.01 s, unit speed): "
+               "on paper_r2, 3 robots depart 0.5 m apart and shuttle 7 times between start and target; at the "
+               "target the order reverses and the robot that arrived last leads back along its own trail, so each "
+               "trip lays 2 new trails. Unicycles turn at most 4 rad/s toward the robot ahead; holonomic robots move "
+               "along the straight line to it. 'path-level' is LocalPursuit with the same Δ and ε = dt, one "
+               "iteration per trail, in the robots' direction of travel. Trail / optimum (3.8243):\n")
+    out.append("| trip | unicycles (newest trail) | holonomic (newest trail) | path-level LocalPursuit | "
+               "min separation (unicycles) [m] |")
+    out.append("|---:|---:|---:|---:|---:|")
+    by = collections.defaultdict(dict)
+    for r in trails:
+        by[r["kinematics"]][int(r["trip"])] = r  # the last (newest) trail of each trip
+    for trip in sorted(by["unicycle"]):
+        u, h = by["unicycle"][trip], by["holonomic"].get(trip)
+        optimum = float(u["optimum"])
+        out.append(f"| {trip} | {float(u['length']) / optimum:.4f} | "
+                   f"{float(h['length']) / optimum:.4f} | {float(h['path_level']) / optimum:.4f} | "
+                   f"{float(u['min_separation']):.3f} |" if h else f"| {trip} | {float(u['length']) / optimum:.4f} | | | |")
+    collisions = {r["kinematics"]: r["collisions"] for r in trails}
+    out.append("")
+    out.append(f"Collisions (recorded positions and motions failing an independent check): unicycles "
+               f"{collisions.get('unicycle')}, holonomic {collisions.get('holonomic')}. The paper reports the "
+               "trails approaching the straight line over 7 trips (its Fig. 6) without numbers.\n")
+    # All trips, trails darkening as they shorten.
+    points = collections.defaultdict(lambda: collections.defaultdict(list))
+    for r in read(os.path.join(results, "formation_trail_points.csv")):
+        points[r["kinematics"]][int(r["trail"])].append((float(r["x"]), float(r["y"])))
+    fig, axes = plt.subplots(1, 2, figsize=(10, 3.6))
+    for ax, kinematics in zip(axes, ("unicycle", "holonomic")):
+        count = len(points[kinematics])
+        for t in sorted(points[kinematics]):
+            xy = np.array(points[kinematics][t])
+            ax.plot(xy[:, 0], xy[:, 1], color=plt.cm.Blues(0.25 + 0.75 * t / max(1, count - 1)),
+                    lw=2.0 if t == 0 else 1.0, label="initial trail" if t == 0 else None)
+        ax.plot([0, 3.75], [0, 0.75], "k--", lw=0.8, label="optimum")
+        ax.set_title(f"paper_r2: {count - 1} trails of 3 {kinematics} robots over 7 trips", fontsize=9)
+        ax.set_aspect("equal")
+        ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(os.path.join(results, "formation_trips.png"), dpi=110)
+    plt.close(fig)
+    out.append("![formation trails (darker = later)](formation_trips.png)\n")
+    write_animation(results, points["unicycle"])
+    out.append("Animation of the unicycles: [formation.html](formation.html) (self-contained SVG, no network needed); "
+               "trajectories: `formation_trajectories.csv`.\n")
+
+    sweep = read(os.path.join(results, "formation_sweep.csv"))
+    out.append("### The paper's open questions: Δ, N and non-holonomic following\n")
+    out.append("Holonomic robots on paper_r2 from the paper's initial trail, 40 trips at most: trips until the newest "
+               "trail is within 1% of the optimum ('–': not within 40 trips), and its ratio after 7 trips. Larger "
+               "Δ converges in fewer trips (each follower cuts more), more robots lay more trails per trip.\n")
+    out.append("| robots | Δ [m] | kinematics | ω_max [rad/s] | trips to 1% | trail / optimum after 7 trips |")
+    out.append("|---:|---:|---|---:|---:|---:|")
+    for r in sweep:
+        out.append(f"| {r['robots']} | {r['separation']} | {r['kinematics']} | {r['max_turn_rate']} | "
+                   f"{r['trips_to_1pct'] if r['trips_to_1pct'] != '0' else '–'} | {float(r['ratio_after_7_trips']):.4f} |")
+    out.append("")
+    fig, (left, right) = plt.subplots(1, 2, figsize=(9, 3.4))
+    for robots in sorted({r["robots"] for r in sweep if r["kinematics"] == "holonomic"}, key=int):
+        rows = [r for r in sweep if r["kinematics"] == "holonomic" and r["robots"] == robots]
+        left.plot([float(r["separation"]) for r in rows],
+                  [int(r["trips_to_1pct"]) if r["trips_to_1pct"] != "0" else np.nan for r in rows], "o-",
+                  label=f"N = {robots}")
+    left.set_xscale("log")
+    left.set_xlabel("separation Δ [m]")
+    left.set_ylabel("trips to within 1%")
+    left.legend(fontsize=7)
+    uni = [r for r in sweep if r["kinematics"] == "unicycle"]
+    right.plot([float(r["max_turn_rate"]) for r in uni], [float(r["ratio_after_7_trips"]) for r in uni], "o-")
+    right.set_xscale("log")
+    right.set_xlabel("ω_max [rad/s] (3 unicycles, Δ = 0.5)")
+    right.set_ylabel("trail / optimum after 7 trips")
+    fig.tight_layout()
+    fig.savefig(os.path.join(results, "formation_sweep.png"), dpi=110)
+    plt.close(fig)
+    out.append("![trips to 1% against Δ; cost of the turn rate](formation_sweep.png)\n")
+    obstacles = os.path.join(results, "formation_obstacles.csv")
+    if os.path.exists(obstacles):
+        rows = read(obstacles)
+        out.append(f"Among obstacles ({rows[0]['problem']}, exact checks, sensing range {rows[0]['sensing_range']} m: "
+                   "a robot that cannot see the one ahead follows its trail): newest trail / optimum per trip.\n")
+        out.append("| kinematics | " + " | ".join(f"trip {r['trip']}" for r in rows if r["kinematics"] == "holonomic")
+                   + " | steps out of sight | collisions |")
+        out.append("|---|" + "---:|" * (len([r for r in rows if r["kinematics"] == "holonomic"]) + 2))
+        for kinematics in ("holonomic", "unicycle"):
+            g = [r for r in rows if r["kinematics"] == kinematics]
+            out.append(f"| {kinematics} | " + " | ".join(f"{float(r['newest_trail']) / float(r['reference']):.4f}"
+                                                          for r in g) +
+                       f" | {sum(int(r['lost_sight_steps']) for r in g)} | {g[0]['collisions']} |")
+        out.append("")
+
+
+def write_animation(results, trails):
+    """formation.html: the unicycles over their trails, animated with SVG <animate> (no script, no network)."""
+    rows = [r for r in read(os.path.join(results, "formation_trajectories.csv")) if r["kinematics"] == "unicycle"]
+    robots = sorted({r["robot"] for r in rows})
+    times = sorted({float(r["time"]) for r in rows})
+    stride = max(1, len(times) // 1500)
+    keep = set(times[::stride])
+    duration = times[-1] / 4.0  # four times real speed
+    sx = lambda x: 40 + (x + 1.0) * 100
+    sy = lambda y: 40 + (3.0 - y) * 100
+    svg = [f'<svg xmlns="http://www.w3.org/2000/svg" width="680" height="580" viewBox="0 0 680 580">',
+           '<rect width="100%" height="100%" fill="white"/>']
+    count = len(trails)
+    for t in sorted(trails):
+        shade = int(200 - 170 * t / max(1, count - 1))
+        pts = " ".join(f"{sx(x):.1f},{sy(y):.1f}" for x, y in trails[t])
+        svg.append(f'<polyline points="{pts}" fill="none" stroke="rgb({shade},{shade},255)" stroke-width="1.2"/>')
+    colours = ["#d62728", "#2ca02c", "#ff7f0e", "#9467bd", "#8c564b"]
+    for i, robot in enumerate(robots):
+        own = [r for r in rows if r["robot"] == robot and float(r["time"]) in keep]
+        xs = ";".join(f"{sx(float(r['x'])):.1f}" for r in own)
+        ys = ";".join(f"{sy(float(r['y'])):.1f}" for r in own)
+        svg.append(f'<circle r="6" fill="{colours[i % len(colours)]}"><animate attributeName="cx" dur="{duration:.1f}s" '
+                   f'repeatCount="indefinite" values="{xs}"/><animate attributeName="cy" dur="{duration:.1f}s" '
+                   f'repeatCount="indefinite" values="{ys}"/></circle>')
+    svg.append('<text x="20" y="570" font-family="sans-serif" font-size="13">paper_r2: 3 unicycles, 0.5 m apart, '
+               '7 trips (4x real speed); trails darken as they shorten</text></svg>')
+    with open(os.path.join(results, "formation.html"), "w") as f:
+        f.write("<!DOCTYPE html><html><head><meta charset='utf-8'><title>ompl_ext formation</title></head><body>\n"
+                + "\n".join(svg) + "\n</body></html>\n")
+
+
 def main():
     if len(sys.argv) != 3:
         sys.exit(__doc__)
@@ -686,6 +818,7 @@ def main():
     planner_section(results, out)
     scaling_section(results, out)
     terrain_section(results, out)
+    formation_section(results, out)
     with open(os.path.join(results, "REPORT.md"), "w") as f:
         f.write("\n".join(out) + "\n")
     print(f"wrote {os.path.join(results, 'REPORT.md')}")

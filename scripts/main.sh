@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# Installs missing dependencies, builds, runs the paper reproductions and the optimiser comparisons (open space
-# and among obstacles), and
-# writes results/ (CSV, REPORT.md, PNG plots).
+# Installs missing dependencies, builds, runs the paper reproductions, the optimiser comparisons (open space,
+# among obstacles, on terrain), the planner benchmarks, the terrain scenario and the formation simulation, and
+# writes results/ (CSV, OMPL logs, Planner Arena databases, REPORT.md, PNG plots, formation.html).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
@@ -38,4 +38,6 @@ rm -rf results/logs_terrain results/terrain_benchmark.db
 ompl_benchmark_statistics results/logs_terrain/*.log -d results/terrain_benchmark.db
 ./build/release/benchmarks/ompl_ext_terrain_distance --benchmark_out=results/terrain_distance.json \
   --benchmark_out_format=json
+# The robots themselves: the paper's 3 robots and 7 trips, the Δ / N / turn-rate sweeps, a run among obstacles.
+./build/release/benchmarks/ompl_ext_formation --out results
 /usr/bin/python3 benchmarks/make_report.py results "bash scripts/main.sh"
