@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Installs missing dependencies, builds with -Werror and runs every test, then again under ASan + UBSan.
+# Installs missing dependencies, builds with -Werror and runs every test, then again under ASan + UBSan (built
+# optimised: Eigen-heavy terrain tests take minutes each in a Debug build).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
@@ -9,7 +10,7 @@ cmake -S . -B build/werror -DCMAKE_BUILD_TYPE=RelWithDebInfo -DOMPL_EXT_WERROR=O
 cmake --build build/werror -j"$jobs"
 (cd build/werror && ctest --output-on-failure -j"$jobs")
 
-cmake -S . -B build/sanitize -DCMAKE_BUILD_TYPE=Debug -DOMPL_EXT_WERROR=ON -DOMPL_EXT_SANITIZE=ON \
+cmake -S . -B build/sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DOMPL_EXT_WERROR=ON -DOMPL_EXT_SANITIZE=ON \
   -DOMPL_EXT_BUILD_BENCHMARKS=OFF
 cmake --build build/sanitize -j"$jobs"
 (cd build/sanitize && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 ctest --output-on-failure -j"$jobs")

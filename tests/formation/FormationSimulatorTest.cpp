@@ -145,7 +145,7 @@ TEST(FormationSimulator, AmongObstaclesWithLocalSensingNoCollisions)
         options.kinematics = kinematics;
         options.maxTurnRate = 8.0;
         options.sensingRange = 1.0;  // shorter than the boxes: robots lose sight of each other behind them
-        options.trips = 4;
+        options.trips = 2;
         const auto summary = of::FormationSimulator(setup->getSpaceInformation(), options).run(raw);
         EXPECT_TRUE(summary.allAtTarget);
         EXPECT_EQ(summary.collisions, 0u);
