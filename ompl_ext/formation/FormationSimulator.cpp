@@ -189,7 +189,10 @@ namespace ompl_ext::formation
                         double speed = 1.0;
                         if (unicycle && d > 0.0)
                         {
-                            const double *q = values(r.state), *a = values(aim);
+                            // The bearing of the local geodesic toward the aim (on R² the straight line; on
+                            // terrain its first step, not the chart chord, which would lead to chart lines).
+                            si_->getStateSpace()->interpolate(r.state, aim, std::min(1.0, dt / d), candidate);
+                            const double *q = values(r.state), *a = values(candidate);
                             const double error = wrap(std::atan2(a[1] - q[1], a[0] - q[0]) - r.heading);
                             const double turn = std::clamp(error, -options_.maxTurnRate * dt, options_.maxTurnRate * dt);
                             r.heading = wrap(r.heading + turn);

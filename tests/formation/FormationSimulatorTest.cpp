@@ -157,6 +157,46 @@ TEST(FormationSimulator, AmongObstaclesWithLocalSensingNoCollisions)
     }
 }
 
+TEST(FormationSimulator, OnTerrainAtUnitSpeedAlongTheSurface)
+{
+    // terrain_hills from the chart line: lengths are surface lengths (TerrainStateSpace::distance), robots move
+    // along local surface geodesics (holonomic) or turn in the chart (unicycles) at unit surface speed.
+    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    const auto env = oe::loadEnvironment((kSource / "environments/terrain_hills.yaml").string());
+    const auto setup = env.makeSimpleSetup();
+    const ob::SpaceInformationPtr &si = setup->getSpaceInformation();
+    // The chart-straight line (not a surface geodesic: 4% longer here).
+    og::PathGeometric line(si);
+    ob::ScopedState<> s(si);
+    for (int i = 0; i <= 40; ++i)
+    {
+        s[0] = env.start[0] + (env.goal[0] - env.start[0]) * i / 40.0;
+        s[1] = env.start[1] + (env.goal[1] - env.start[1]) * i / 40.0;
+        line.append(s.get());
+    }
+    ASSERT_GT(line.length(), 1.02 * *env.bestKnown);
+    for (const auto kinematics : {of::Kinematics::HOLONOMIC, of::Kinematics::UNICYCLE})
+    {
+        of::FormationSimulator::Options options;
+        options.robots = 3;
+        options.separation = 1.0;
+        options.timeStep = 0.02;
+        options.kinematics = kinematics;
+        options.maxTurnRate = 8.0;
+        options.trips = 3;
+        const auto summary = of::FormationSimulator(si, options).run(line);
+        EXPECT_TRUE(summary.allAtTarget);
+        EXPECT_EQ(summary.collisions, 0u);
+        for (std::size_t k = 1; k < summary.trails.size(); ++k)
+            EXPECT_LE(summary.trails[k].length(), summary.trails[k - 1].length() + 5 * options.timeStep) << "trail " << k;
+        // Unit surface speed: a robot that never waits or joins covers dt of surface per step.
+        const og::PathGeometric &first = summary.trails[1];
+        EXPECT_NEAR(si->distance(first.getState(1), first.getState(2)), options.timeStep, 1e-3 * options.timeStep);
+        EXPECT_LT(summary.trails.back().length(), line.length());
+        EXPECT_GT(summary.trails.back().length(), *env.bestKnown * (1.0 - 1e-3));
+    }
+}
+
 TEST(FormationSimulator, BadParametersGiveClearErrors)
 {
     const auto setup = paperSetup();

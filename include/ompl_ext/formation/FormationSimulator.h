@@ -27,17 +27,17 @@ namespace ompl_ext::formation
 
         The first trip's leader replays the initial trail at unit speed; robot i departs when robot i-1 has
         travelled `separation`, and at every time step heads for robot i-1's current position: a holonomic robot
-        moves dt along the local geodesic (si->interpolate), a unicycle turns toward it by at most maxTurnRate·dt
-        and then moves dt along its new heading (semi-implicit Euler: heading first, then position); a unicycle
-        whose aim is more than 45° off its new heading turns in place instead (at unit speed it would circle a
-        point inside its turning circle forever). A robot
-        that catches up within one step joins its predecessor. Sensing is local: a robot sees its predecessor
-        only within sensingRange and with a free line of sight (si->checkMotion); otherwise it heads for the
-        farthest point of the predecessor's recorded trail it can see (the obstacle rule of DESIGN §2). When all
-        robots are at the target the order reverses: the robot that arrived last leads the next trip back along
-        its own trail, and so on. Each trip therefore lays N - 1 new trails. A step that would end in collision is
-        not taken (a unicycle then only turns), so no robot ever enters an obstacle; Summary::collisions counts
-        recorded positions and motions that fail an independent check, and must be 0.
+        moves dt along the local geodesic (si->interpolate); a unicycle turns toward the first step of that
+        geodesic by at most maxTurnRate·dt and then moves dt along its new heading (semi-implicit Euler: heading
+        first, then position), and turns in place instead when its aim is more than 45° off its new heading (at
+        unit speed it would circle a point inside its turning circle forever). A robot that catches up within
+        one step joins its predecessor. Sensing is local: a robot sees its predecessor only within sensingRange
+        and with a free line of sight (si->checkMotion); otherwise it heads for the farthest point of the
+        predecessor's recorded trail it can see (the obstacle rule of DESIGN §2). When all robots are at the
+        target the order reverses: the robot that arrived last leads the next trip back along its own trail, and
+        so on. Each trip therefore lays N - 1 new trails. A step that would end in collision is not taken (a
+        unicycle then only turns), so no robot ever enters an obstacle; Summary::collisions counts recorded
+        positions and motions that fail an independent check, and must be 0.
 
         Deterministic: no randomness. Speeds are unit (metres along the space's distance per second). */
     class FormationSimulator
