@@ -34,6 +34,7 @@ add_library(ompl_ext
   ompl_ext/collision/CertifiedMotionValidator.cpp
   ompl_ext/collision/ExactPlanarMotionValidator.cpp
   ompl_ext/collision/Geometry2D.cpp
+  ompl_ext/collision/MarginValidityChecker.cpp
   ompl_ext/collision/MeshLoader.cpp
   ompl_ext/collision/PlanarValidityChecker.cpp
   ompl_ext/collision/PlanarWorld.cpp

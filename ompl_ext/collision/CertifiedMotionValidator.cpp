@@ -1,5 +1,6 @@
 #include "ompl_ext/collision/CertifiedMotionValidator.h"
 
+#include "ompl_ext/spaces/DubinsStateSpace.h"
 #include "ompl_ext/spaces/SphereStateSpace.h"
 
 #include <ompl/base/SpaceInformation.h>
@@ -9,97 +10,142 @@
 #include <ompl/util/Exception.h>
 
 #include <cmath>
+#include <deque>
 #include <typeinfo>
 
 namespace ompl_ext::collision
 {
     namespace
     {
+        /** Budget when the margin is 0 (no scale to relate the sweep to). */
+        constexpr unsigned int kZeroMarginBudget = 1024;
+        /** Budget added to every motion (the endpoints and the first levels of bisection). */
+        constexpr unsigned int kBaseBudget = 16;
 
-        /** Reads OMPL 1.5's protected turning radius (it has no accessor). */
-        struct TurningRadius : ob::DubinsStateSpace
+        struct Interval
         {
-            static double of(const ob::DubinsStateSpace &space)
-            {
-                return space.*(&TurningRadius::rho_);
-            }
+            double t0, c0, t1, c1;
         };
     }  // namespace
 
-    CertifiedMotionValidator::CertifiedMotionValidator(const ob::SpaceInformationPtr &si, SweepBound sweepBound,
-                                                       double margin, unsigned int maxSteps)
-      : ob::MotionValidator(si), sweepBound_(std::move(sweepBound)), margin_(margin), maxSteps_(maxSteps)
+    const char *toString(MotionCertificate::Status status)
     {
-        if (maxSteps_ == 0)
-            throw ompl::Exception("CertifiedMotionValidator: maxSteps must be positive");
-        if (!sweepBound_)
-            throw ompl::Exception("CertifiedMotionValidator: no sweep bound given");
-        if (!(margin_ > 0.0) || !std::isfinite(margin_))
-            throw ompl::Exception("CertifiedMotionValidator: margin must be positive and finite");
+        switch (status)
+        {
+            case MotionCertificate::Status::CERTIFIED:
+                return "CERTIFIED";
+            case MotionCertificate::Status::END_INVALID:
+                return "END_INVALID";
+            case MotionCertificate::Status::CONTACT:
+                return "CONTACT";
+            case MotionCertificate::Status::BUDGET:
+                return "BUDGET";
+        }
+        return "UNKNOWN";
     }
 
-    double CertifiedMotionValidator::certifiedFraction(const ob::State *s1, const ob::State *s2,
-                                                       ob::State *work) const
+    CertifiedMotionValidator::CertifiedMotionValidator(const ob::SpaceInformationPtr &si, SweepBound sweepBound,
+                                                       unsigned int budgetFactor)
+      : ob::MotionValidator(si)
+      , sweepBound_(std::move(sweepBound))
+      , checker_(std::dynamic_pointer_cast<MarginValidityChecker>(si->getStateValidityChecker()))
+      , budgetFactor_(budgetFactor)
     {
-        const ob::StateValidityCheckerPtr &checker = si_->getStateValidityChecker();
-        const double bound = sweepBound_(s1, s2);
-        if (!std::isfinite(bound))
-            return 0.0;
-        double t = 0.0;
-        si_->copyState(work, s1);
-        for (unsigned int step = 0; step < maxSteps_; ++step)
+        if (!checker_)
+            throw ompl::Exception("CertifiedMotionValidator needs a MarginValidityChecker (a lower bound on the "
+                                  "contact distance) as the space information's validity checker");
+        if (!sweepBound_)
+            throw ompl::Exception("CertifiedMotionValidator: no sweep bound given");
+        if (budgetFactor_ == 0)
+            throw ompl::Exception("CertifiedMotionValidator: budgetFactor must be positive");
+    }
+
+    unsigned int CertifiedMotionValidator::budget(double sweep) const
+    {
+        const double margin = checker_->margin();
+        if (!(margin > 0.0))
+            return kZeroMarginBudget;
+        const double queries = budgetFactor_ * std::ceil(sweep / margin) + kBaseBudget;
+        return queries < 1e9 ? static_cast<unsigned int>(queries) : 1000000000u;
+    }
+
+    MotionCertificate CertifiedMotionValidator::certify(const ob::State *s1, const ob::State *s2,
+                                                        bool fromStart) const
+    {
+        MotionCertificate result;
+        if (!si_->isValid(s2))
         {
-            // The clearance is 0 in collision or out of bounds. Below 2·margin a step would be shorter than the margin itself: count it as contact.
-            const double clearance = checker->clearance(work);
-            if (!(clearance > 2.0 * margin_))
-                return t;
-            if (bound <= 0.0)
-                return 1.0;
-            const double next = t + (clearance - margin_) / bound;
-            if (next >= 1.0)
-                return si_->isValid(s2) && checker->clearance(s2) > 2.0 * margin_ ? 1.0 : t;
-            t = next;
-            si_->getStateSpace()->interpolate(s1, s2, t, work);
+            result.status = MotionCertificate::Status::END_INVALID;
+            return result;
         }
-        return t;
+        const double sweep = sweepBound_(s1, s2);
+        if (!std::isfinite(sweep))
+            return result;  // BUDGET: nothing can be certified without a finite bound
+        const unsigned int budget = this->budget(sweep);
+        result.queries = 2;
+        std::deque<Interval> open{{0.0, checker_->contactDistance(s1), 1.0, checker_->contactDistance(s2)}};
+        ob::State *work = si_->allocState();
+        double certifiedUpTo = 0.0;  // with fromStart: [0, certifiedUpTo] is certified
+        result.status = MotionCertificate::Status::CERTIFIED;
+        while (!open.empty())
+        {
+            const Interval i = fromStart ? open.back() : open.front();
+            fromStart ? open.pop_back() : open.pop_front();
+            if (i.c0 + i.c1 > sweep * (i.t1 - i.t0))
+            {
+                certifiedUpTo = std::max(certifiedUpTo, fromStart ? i.t1 : 0.0);
+                continue;
+            }
+            if (!(i.c0 > 0.0) || !(i.c1 > 0.0))
+            {
+                result.status = MotionCertificate::Status::CONTACT;
+                break;
+            }
+            if (result.queries >= budget)
+            {
+                result.status = MotionCertificate::Status::BUDGET;
+                break;
+            }
+            const double mid = 0.5 * (i.t0 + i.t1);
+            si_->getStateSpace()->interpolate(s1, s2, mid, work);
+            const double cm = checker_->contactDistance(work);
+            ++result.queries;
+            if (fromStart)
+            {
+                open.push_back({mid, cm, i.t1, i.c1});
+                open.push_back({i.t0, i.c0, mid, cm});
+            }
+            else
+            {
+                open.push_back({i.t0, i.c0, mid, cm});
+                open.push_back({mid, cm, i.t1, i.c1});
+            }
+        }
+        si_->freeState(work);
+        result.certifiedFraction = result.certified() ? 1.0 : (fromStart ? certifiedUpTo : 0.0);
+        return result;
     }
 
     bool CertifiedMotionValidator::checkMotion(const ob::State *s1, const ob::State *s2) const
     {
-        ob::State *work = si_->allocState();
-        // Most invalid motions are caught by a cheap collision test at the space's resolution, before the
-        // distance queries of the certification.
-        bool valid = si_->isValid(s2);
-        const unsigned int samples = si_->getStateSpace()->validSegmentCount(s1, s2);
-        for (unsigned int j = 1; valid && j < samples; ++j)
-        {
-            si_->getStateSpace()->interpolate(s1, s2, static_cast<double>(j) / samples, work);
-            valid = si_->isValid(work);
-        }
-        valid = valid && certifiedFraction(s1, s2, work) >= 1.0;
-        si_->freeState(work);
-        if (valid)
-            ++valid_;
-        else
-            ++invalid_;
+        const bool valid = certify(s1, s2).certified();
+        valid ? ++valid_ : ++invalid_;
         return valid;
     }
 
     bool CertifiedMotionValidator::checkMotion(const ob::State *s1, const ob::State *s2,
                                                std::pair<ob::State *, double> &lastValid) const
     {
-        ob::State *work = si_->allocState();
-        const double t = certifiedFraction(s1, s2, work);
-        si_->freeState(work);
-        if (t >= 1.0)
+        const MotionCertificate result = certify(s1, s2, true);
+        if (result.certified())
         {
             ++valid_;
             return true;
         }
         ++invalid_;
-        lastValid.second = t;
+        lastValid.second = result.certifiedFraction;
         if (lastValid.first != nullptr)
-            si_->getStateSpace()->interpolate(s1, s2, t, lastValid.first);
+            si_->getStateSpace()->interpolate(s1, s2, result.certifiedFraction, lastValid.first);
         return false;
     }
 
@@ -108,14 +154,16 @@ namespace ompl_ext::collision
     {
         const ob::StateSpacePtr space = si->getStateSpace();
         const double r = boundingRadius;
-        if (const auto *dubins = dynamic_cast<const ob::DubinsStateSpace *>(space.get()))
+        if (const auto *dubins = dynamic_cast<const DubinsStateSpace *>(space.get()))
         {
             // The curve is traversed at constant speed L per unit t and turns at rate L/ρ.
-            const double rho = TurningRadius::of(*dubins);
+            const double rho = dubins->getTurningRadius();
             return [space, r, rho](const ob::State *a, const ob::State *b) {
                 return space->distance(a, b) * (1.0 + r / rho);
             };
         }
+        if (dynamic_cast<const ob::DubinsStateSpace *>(space.get()) != nullptr)
+            throw ompl::Exception("CertifiedMotionValidator: use ompl_ext::DubinsStateSpace (OMPL 1.5.2's can abort)");
         if (dynamic_cast<const ob::ReedsSheppStateSpace *>(space.get()) != nullptr)
             throw ompl::Exception("CertifiedMotionValidator: no sweep bound for Reeds-Shepp spaces");
         if (typeid(*space) == typeid(ob::SE2StateSpace))

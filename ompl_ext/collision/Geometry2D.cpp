@@ -1,6 +1,7 @@
 #include "ompl_ext/collision/Geometry2D.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <stdexcept>
 
@@ -78,6 +79,66 @@ namespace ompl_ext::collision
                 inside = !inside;
         }
         return inside;
+    }
+
+    ConvexPiece ConvexPiece::transformed(double x, double y, double yaw) const
+    {
+        const double c = std::cos(yaw), s = std::sin(yaw);
+        ConvexPiece moved{vertices, radius};
+        for (Eigen::Vector2d &v : moved.vertices)
+            v = Eigen::Vector2d(c * v.x() - s * v.y() + x, s * v.x() + c * v.y() + y);
+        return moved;
+    }
+
+    std::pair<Eigen::Vector2d, Eigen::Vector2d> ConvexPiece::bounds() const
+    {
+        Eigen::Vector2d low = vertices.front(), high = vertices.front();
+        for (const Eigen::Vector2d &v : vertices)
+            low = low.cwiseMin(v), high = high.cwiseMax(v);
+        return {low.array() - radius, high.array() + radius};
+    }
+
+    double convexPieceDistance(const ConvexPiece &a, const ConvexPiece &b)
+    {
+        const std::vector<Eigen::Vector2d> &u = a.vertices, &v = b.vertices;
+        // Overlapping hulls (one holds a vertex of the other) are at distance 0; otherwise the distance between
+        // two disjoint convex sets is attained between their boundaries, i.e. between two edges.
+        if ((v.size() >= 3 && insidePolygon(u.front(), v)) || (u.size() >= 3 && insidePolygon(v.front(), u)))
+            return 0.0;
+        double hullDistance = std::numeric_limits<double>::infinity();
+        const std::size_t edgesU = u.size() < 3 ? 1 : u.size(), edgesV = v.size() < 3 ? 1 : v.size();
+        for (std::size_t i = 0; i < edgesU; ++i)
+        {
+            const Eigen::Vector2d &a0 = u[i], &a1 = u[(i + 1) % u.size()];
+            for (std::size_t j = 0; j < edgesV; ++j)
+                hullDistance = std::min(hullDistance, segmentSegmentDistance(a0, a1, v[j], v[(j + 1) % v.size()]));
+        }
+        return std::max(0.0, hullDistance - a.radius - b.radius);
+    }
+
+    std::vector<Eigen::Vector2d> convexHull(std::vector<Eigen::Vector2d> points)
+    {
+        std::sort(points.begin(), points.end(), [](const Eigen::Vector2d &p, const Eigen::Vector2d &q) {
+            return p.x() < q.x() || (p.x() == q.x() && p.y() < q.y());
+        });
+        points.erase(std::unique(points.begin(), points.end()), points.end());
+        if (points.size() < 3)
+            return points;
+        std::vector<Eigen::Vector2d> hull(2 * points.size());
+        std::size_t k = 0;
+        const auto keepTurningLeft = [&](const Eigen::Vector2d &p, std::size_t floor) {
+            while (k >= floor && cross(hull[k - 1] - hull[k - 2], p - hull[k - 2]) <= 0.0)
+                --k;
+            hull[k++] = p;
+        };
+        for (const Eigen::Vector2d &p : points)  // lower chain
+            keepTurningLeft(p, 2);
+        const std::size_t lowerSize = k + 1;
+        for (std::size_t i = points.size() - 1; i-- > 0;)  // upper chain
+            keepTurningLeft(points[i], lowerSize);
+        --k;  // the first point closes the upper chain
+        hull.resize(k);
+        return hull;
     }
 
     double segmentObstacleDistance(const PlanarObstacle &obstacle, const Eigen::Vector2d &a,

@@ -10,11 +10,11 @@
 namespace ompl_ext::collision
 {
     PlanarValidityChecker::PlanarValidityChecker(const ob::SpaceInformationPtr &si, PlanarWorldPtr world,
-                                                 PlanarRobot robot)
-      : ob::StateValidityChecker(si)
+                                                 PlanarRobot robot, double margin)
+      : MarginValidityChecker(si, margin)
       , world_(std::move(world))
       , robot_(std::move(robot))
-      , geometry_(PlanarWorld::robotGeometry(robot_))
+      , body_(PlanarWorld::body(robot_))
       , isSE2_(dynamic_cast<const ob::SE2StateSpace *>(si->getStateSpace().get()) != nullptr)
     {
         const ob::StateSpace *space = si->getStateSpace().get();
@@ -23,7 +23,6 @@ namespace ompl_ext::collision
                                   space->getName() + "'");
         if (!world_)
             throw ompl::Exception("PlanarValidityChecker: no world given");
-        specs_.clearanceComputationType = ob::StateValidityCheckerSpecs::EXACT;
         bounds_ = isSE2_ ? space->as<ob::SE2StateSpace>()->getBounds() : space->as<ob::RealVectorStateSpace>()->getBounds();
     }
 
@@ -45,16 +44,17 @@ namespace ompl_ext::collision
         const Eigen::Vector3d p = pose(state);
         if (!p.allFinite())
             return false;
-        return !world_->collides(geometry_, p.x(), p.y(), p.z());
+        const double distance = world_->distance(body_, p.x(), p.y(), p.z(), margin());
+        return distance > 0.0 && distance >= margin();
     }
 
-    double PlanarValidityChecker::clearance(const ob::State *state) const
+    double PlanarValidityChecker::contactDistance(const ob::State *state) const
     {
         const Eigen::Vector3d p = pose(state);
         if (!p.allFinite() || !si_->satisfiesBounds(state))
             return 0.0;
         const double toBounds = std::min({p.x() - bounds_.low[0], bounds_.high[0] - p.x(), p.y() - bounds_.low[1],
                                           bounds_.high[1] - p.y()});
-        return std::min(toBounds, world_->clearance(geometry_, p.x(), p.y(), p.z()));
+        return std::min(toBounds, world_->distance(body_, p.x(), p.y(), p.z(), toBounds));
     }
 }  // namespace ompl_ext::collision

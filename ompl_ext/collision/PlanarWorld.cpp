@@ -2,11 +2,9 @@
 
 #include <fcl/broadphase/default_broadphase_callbacks.h>
 #include <fcl/geometry/bvh/BVH_model.h>
-#include <fcl/geometry/shape/box.h>
-#include <fcl/geometry/shape/convex.h>
-#include <fcl/geometry/shape/cylinder.h>
 #include <fcl/geometry/shape/sphere.h>
 
+#include <cmath>
 #include <limits>
 #include <stdexcept>
 
@@ -14,8 +12,7 @@ namespace ompl_ext::collision
 {
     namespace
     {
-        /** Height of the extruded obstacles; the robot is centred at z = 0 and thinner. */
-        constexpr double kObstacleHeight = 2.0;
+        /** Height of the robot prisms for mesh obstacles, centred at z = 0. */
         constexpr double kRobotHeight = 1.0;
 
         fcl::Transform3d planarTransform(double x, double y, double yaw)
@@ -40,18 +37,10 @@ namespace ompl_ext::collision
             return model;
         }
 
-        /** A triangle extruded to z in [-h/2, h/2], as a convex solid. */
-        std::shared_ptr<fcl::Convexd> prism(const Eigen::Vector2d &a, const Eigen::Vector2d &b,
-                                            const Eigen::Vector2d &c)
+        /** \e outline (counter-clockwise) extruded to z in [-h/2, h/2] as a closed triangle mesh. */
+        std::shared_ptr<fcl::BVHModel<fcl::OBBRSSd>> prismModel(const std::vector<Eigen::Vector2d> &outline, double h)
         {
-            const double h = 0.5 * kObstacleHeight;
-            auto vertices = std::make_shared<std::vector<fcl::Vector3d>>(std::vector<fcl::Vector3d>{
-                {a.x(), a.y(), -h}, {b.x(), b.y(), -h}, {c.x(), c.y(), -h},
-                {a.x(), a.y(), h}, {b.x(), b.y(), h}, {c.x(), c.y(), h}});
-            // Faces as (count, indices...), outward normals for a counter-clockwise triangle.
-            auto faces = std::make_shared<std::vector<int>>(std::vector<int>{
-                3, 0, 2, 1, 3, 3, 4, 5, 4, 0, 1, 4, 3, 4, 1, 2, 5, 4, 4, 2, 0, 3, 5});
-            return std::make_shared<fcl::Convexd>(vertices, 5, faces);
+            return meshModel(extrude(Polygon{outline}, -0.5 * h, 0.5 * h));
         }
     }  // namespace
 
@@ -63,94 +52,116 @@ namespace ompl_ext::collision
 
     void PlanarWorld::add(const PlanarObstacle &obstacle)
     {
-        std::vector<std::unique_ptr<fcl::CollisionObjectd>> added;
         if (const auto *box = std::get_if<Box>(&obstacle))
         {
             if (!(box->size.x() > 0.0 && box->size.y() > 0.0) || !box->center.allFinite() ||
-                !std::isfinite(box->yaw))
+                !std::isfinite(box->yaw) || !box->size.allFinite())
                 throw std::invalid_argument("box obstacle needs a finite centre and yaw and a positive size");
-            auto shape = std::make_shared<fcl::Boxd>(box->size.x(), box->size.y(), kObstacleHeight);
-            added.push_back(std::make_unique<fcl::CollisionObjectd>(
-                shape, planarTransform(box->center.x(), box->center.y(), box->yaw)));
+            addPiece({corners(*box), 0.0});
         }
         else if (const auto *circle = std::get_if<Circle>(&obstacle))
         {
-            if (!(circle->radius > 0.0) || !circle->center.allFinite())
+            if (!(circle->radius > 0.0) || !std::isfinite(circle->radius) || !circle->center.allFinite())
                 throw std::invalid_argument("circle obstacle needs a finite centre and a positive radius");
-            auto shape = std::make_shared<fcl::Cylinderd>(circle->radius, kObstacleHeight);
-            added.push_back(std::make_unique<fcl::CollisionObjectd>(
-                shape, planarTransform(circle->center.x(), circle->center.y(), 0.0)));
+            addPiece({{circle->center}, circle->radius});
         }
         else if (const auto *polygon = std::get_if<Polygon>(&obstacle))
         {
             const std::vector<Eigen::Vector2d> v = counterClockwise(*polygon);
             for (const auto &t : triangulate(*polygon))
-                added.push_back(std::make_unique<fcl::CollisionObjectd>(prism(v[t[0]], v[t[1]], v[t[2]]),
-                                                                        fcl::Transform3d::Identity()));
+                addPiece({{v[t[0]], v[t[1]], v[t[2]]}, 0.0});
         }
         else
         {
-            const auto &mesh = std::get<TriangleMesh>(obstacle);
-            added.push_back(std::make_unique<fcl::CollisionObjectd>(meshModel(mesh), fcl::Transform3d::Identity()));
-        }
-        for (auto &object : added)
-        {
+            auto object = std::make_unique<fcl::CollisionObjectd>(meshModel(std::get<TriangleMesh>(obstacle)),
+                                                                  fcl::Transform3d::Identity());
             object->computeAABB();
             manager_->registerObject(object.get());
-            objects_.push_back(std::move(object));
+            meshes_.push_back(std::move(object));
+            manager_->setup();
         }
-        manager_->setup();
         obstacles_.push_back(obstacle);
+    }
+
+    void PlanarWorld::addPiece(ConvexPiece shape)
+    {
+        const auto [low, high] = shape.bounds();
+        pieces_.push_back({std::move(shape), low, high});
     }
 
     bool PlanarWorld::hasOnlyPrimitiveObstacles() const
     {
-        for (const PlanarObstacle &o : obstacles_)
-            if (std::holds_alternative<TriangleMesh>(o))
-                return false;
-        return true;
+        return meshes_.empty();
     }
 
-    std::shared_ptr<fcl::CollisionGeometryd> PlanarWorld::robotGeometry(const PlanarRobot &robot)
+    PlanarBody PlanarWorld::body(const PlanarRobot &robot)
     {
         switch (robot.type)
         {
             case PlanarRobot::Type::POINT:
-                return std::make_shared<fcl::Sphered>(0.0);
+                return {{{Eigen::Vector2d::Zero()}, 0.0}, std::make_shared<fcl::Sphered>(0.0)};
             case PlanarRobot::Type::DISC:
-                return std::make_shared<fcl::Cylinderd>(robot.radius, kRobotHeight);
+            {
+                // For meshes, a 32-gon circumscribing the disc: a superset, so distances stay lower bounds.
+                constexpr int kSides = 32;
+                const double circumradius = robot.radius / std::cos(M_PI / kSides);
+                std::vector<Eigen::Vector2d> gon;
+                for (int i = 0; i < kSides; ++i)
+                    gon.emplace_back(circumradius * std::cos(2.0 * M_PI * i / kSides),
+                                     circumradius * std::sin(2.0 * M_PI * i / kSides));
+                return {{{Eigen::Vector2d::Zero()}, robot.radius}, prismModel(gon, kRobotHeight)};
+            }
             case PlanarRobot::Type::BOX:
-                return std::make_shared<fcl::Boxd>(robot.size.x(), robot.size.y(), kRobotHeight);
+            {
+                const std::vector<Eigen::Vector2d> outline = corners(Box{Eigen::Vector2d::Zero(), robot.size, 0.0});
+                return {{outline, 0.0}, prismModel(outline, kRobotHeight)};
+            }
             case PlanarRobot::Type::MESH:
-                return meshModel(robot.mesh);
+            {
+                std::vector<Eigen::Vector2d> points;
+                for (const Eigen::Vector3d &v : robot.mesh.vertices)
+                    points.push_back(v.head<2>());
+                return {{convexHull(points), 0.0}, meshModel(robot.mesh)};
+            }
         }
         throw std::invalid_argument("unknown robot type");
     }
 
-    bool PlanarWorld::collides(const std::shared_ptr<fcl::CollisionGeometryd> &robot, double x, double y,
-                               double yaw) const
+    bool PlanarWorld::collides(const PlanarBody &body, double x, double y, double yaw) const
     {
-        if (objects_.empty())
-            return false;
-        fcl::CollisionObjectd object(robot, planarTransform(x, y, yaw));
-        object.computeAABB();
-        fcl::DefaultCollisionData<double> data;
-        manager_->collide(&object, &data, fcl::DefaultCollisionFunction);
-        return data.result.isCollision();
+        return distance(body, x, y, yaw, 0.0) <= 0.0;
     }
 
-    double PlanarWorld::clearance(const std::shared_ptr<fcl::CollisionGeometryd> &robot, double x, double y,
-                                  double yaw) const
+    double PlanarWorld::distance(const PlanarBody &body, double x, double y, double yaw, double cutoff) const
     {
-        if (objects_.empty())
-            return std::numeric_limits<double>::infinity();
-        if (collides(robot, x, y, yaw))
-            return 0.0;
-        fcl::CollisionObjectd object(robot, planarTransform(x, y, yaw));
+        const ConvexPiece robot = body.footprint.transformed(x, y, yaw);
+        const auto [low, high] = robot.bounds();
+        double best = std::numeric_limits<double>::infinity();
+        for (const Piece &piece : pieces_)
+        {
+            // The bounding-box gap is a lower bound on the distance: skip pieces that cannot be nearer.
+            const double gap = (piece.low - high).cwiseMax(low - piece.high).cwiseMax(0.0).norm();
+            if (gap >= std::min(best, cutoff) && gap > 0.0)
+                continue;
+            best = std::min(best, std::max(0.0, convexPieceDistance(robot, piece.shape) - kRoundingGuard));
+            if (best <= 0.0)
+                return 0.0;
+        }
+        if (!meshes_.empty())
+            best = std::min(best, meshDistance(body, x, y, yaw));
+        return best;
+    }
+
+    double PlanarWorld::meshDistance(const PlanarBody &body, double x, double y, double yaw) const
+    {
+        fcl::CollisionObjectd object(body.geometry, planarTransform(x, y, yaw));
         object.computeAABB();
+        fcl::DefaultCollisionData<double> collision;
+        manager_->collide(&object, &collision, fcl::DefaultCollisionFunction);
+        if (collision.result.isCollision())
+            return 0.0;
         fcl::DefaultDistanceData<double> data;
-        data.request.gjk_solver_type = fcl::GST_INDEP;
         manager_->distance(&object, &data, fcl::DefaultDistanceFunction);
-        return data.result.min_distance;
+        return std::max(0.0, data.result.min_distance);
     }
 }  // namespace ompl_ext::collision

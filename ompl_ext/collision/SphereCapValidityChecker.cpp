@@ -15,8 +15,9 @@ namespace ompl_ext::collision
 {
     SphereCapValidityChecker::SphereCapValidityChecker(const ob::SpaceInformationPtr &si,
                                                        std::vector<SphericalCap> caps, double bodyRadius,
-                                                       std::vector<std::shared_ptr<fcl::CollisionObjectd>> fclObstacles)
-      : ob::StateValidityChecker(si), caps_(std::move(caps)), bodyRadius_(bodyRadius),
+                                                       std::vector<std::shared_ptr<fcl::CollisionObjectd>> fclObstacles,
+                                                       double margin)
+      : MarginValidityChecker(si, margin), caps_(std::move(caps)), bodyRadius_(bodyRadius),
         fclObstacles_(std::move(fclObstacles))
     {
         if (dynamic_cast<const SphereStateSpace *>(si->getStateSpace().get()) == nullptr)
@@ -31,10 +32,9 @@ namespace ompl_ext::collision
                                       "radius in (0, π)");
             cap.center.normalize();
         }
-        specs_.clearanceComputationType = ob::StateValidityCheckerSpecs::EXACT;
     }
 
-    double SphereCapValidityChecker::clearance(const ob::State *state) const
+    double SphereCapValidityChecker::contactDistance(const ob::State *state) const
     {
         const auto *s = state->as<SphereStateSpace::StateType>();
         const Eigen::Vector3d p(s->x(), s->y(), s->z());
@@ -59,11 +59,14 @@ namespace ompl_ext::collision
                 best = std::min(best, fcl::distance(&object, obstacle.get(), request, result));
             }
         }
-        return best;
+        return std::max(0.0, best);
     }
 
     bool SphereCapValidityChecker::isValid(const ob::State *state) const
     {
-        return si_->satisfiesBounds(state) && clearance(state) > 0.0;
+        if (!si_->satisfiesBounds(state))
+            return false;
+        const double distance = contactDistance(state);
+        return distance > 0.0 && distance >= margin();
     }
 }  // namespace ompl_ext::collision

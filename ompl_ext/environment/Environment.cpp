@@ -13,7 +13,6 @@
 
 #include <ompl/base/ScopedState.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
-#include <ompl/base/spaces/ReedsSheppStateSpace.h>
 #include <ompl/base/spaces/SE2StateSpace.h>
 #include <ompl/util/Exception.h>
 
@@ -53,6 +52,23 @@ namespace ompl_ext::environment
             for (const collision::SphericalCap &cap : env.caps)
                 thinnest = std::min(thinnest, 2.0 * cap.angularRadius);
             return thinnest;
+        }
+
+        /** The most any point of the robot moves between two consecutive samples of a discrete check, per unit of
+            the longest-valid-segment fraction. OMPL samples compound spaces (SE(2)) per component: positions every
+            fraction·extent(R²), angles every fraction·π. The Dubins and Reeds-Shepp spaces here sample their curves
+            every fraction·maximumExtent of length, along which a point moves at most (1 + r/ρ) per unit. */
+        double sweepPerUnitFraction(const Environment &env, const ob::StateSpace &space)
+        {
+            const double r = env.robot.boundingRadius();
+            if (env.spaceType == "se2")
+            {
+                const auto &se2 = static_cast<const ob::SE2StateSpace &>(space);
+                return se2.getSubspace(0)->getMaximumExtent() + r * M_PI;
+            }
+            if (env.spaceType == "dubins" || env.spaceType == "reedsshepp")
+                return space.getMaximumExtent() * (1.0 + r / env.turningRadius);
+            return space.getMaximumExtent();  // r2, terrain (chart steps are at most surface steps), s2 (angles)
         }
 
         int lineOf(const Environment &env, const std::string &key)
@@ -181,7 +197,7 @@ namespace ompl_ext::environment
             else if (spaceType == "dubins")
                 se2 = std::make_shared<DubinsStateSpace>(turningRadius);
             else if (spaceType == "reedsshepp")
-                se2 = std::make_shared<ob::ReedsSheppStateSpace>(turningRadius);
+                se2 = std::make_shared<ReedsSheppStateSpace>(turningRadius);
             else
                 throw EnvironmentError(file, lineOf(*this, "space"), "space.type", "unknown space '" + spaceType + "'");
             se2->setBounds(bounds);
@@ -190,14 +206,24 @@ namespace ompl_ext::environment
 
         auto setup = std::make_shared<og::SimpleSetup>(space);
         const ob::SpaceInformationPtr &si = setup->getSpaceInformation();
+        if (!(std::isfinite(clearance) && clearance >= 0.0))
+            throw EnvironmentError(file, lineOf(*this, "clearance"), "clearance",
+                                   "must be finite and >= 0, got " + std::to_string(clearance));
         if (spaceType == "s2")
-            si->setStateValidityChecker(std::make_shared<collision::SphereCapValidityChecker>(si, caps, bodyRadius));
+            si->setStateValidityChecker(
+                std::make_shared<collision::SphereCapValidityChecker>(
+                    si, caps, bodyRadius, std::vector<std::shared_ptr<fcl::CollisionObjectd>>{}, clearance));
         else
-            si->setStateValidityChecker(std::make_shared<collision::PlanarValidityChecker>(si, makeWorld(*this), robot));
+            si->setStateValidityChecker(
+                std::make_shared<collision::PlanarValidityChecker>(si, makeWorld(*this), robot, clearance));
 
         double fraction = resolution;
         if (fraction <= 0.0)
+        {
             fraction = std::min(0.01, 0.25 * thinnestFeature(*this) / space->getMaximumExtent());
+            if (clearance > 0.0)
+                fraction = std::min(fraction, clearance / sweepPerUnitFraction(*this, *space));
+        }
         space->setLongestValidSegmentFraction(fraction);
 
         try
@@ -242,7 +268,10 @@ namespace ompl_ext::environment
             if (!si->satisfiesBounds(state->get()))
                 throw EnvironmentError(file, lineOf(*this, key), key, "out of the space's bounds");
             if (!si->isValid(state->get()))
-                throw EnvironmentError(file, lineOf(*this, key), key, "in collision");
+                throw EnvironmentError(file, lineOf(*this, key), key,
+                                       clearance > 0.0 ? "in collision or closer than the clearance margin " +
+                                                             std::to_string(clearance) + " to an obstacle"
+                                                       : std::string("in collision"));
         }
         setup->setStartAndGoalStates(s, g);
         return setup;

@@ -376,7 +376,7 @@ namespace ompl_ext::environment
         Environment env;
         env.file = file;
         in.checkKeys(root, "", {"name", "space", "robot", "obstacles", "start", "goal", "optimum", "best_known",
-                                "initial_path", "motion_validation", "resolution"});
+                                "initial_path", "motion_validation", "resolution", "clearance"});
         for (const auto &entry : root)
             env.lines[entry.first.as<std::string>()] = entry.first.Mark().line + 1;
         env.name = root["name"] ? in.text(root["name"], "name") : fs::path(file).stem().string();
@@ -404,6 +404,12 @@ namespace ompl_ext::environment
             env.resolution = in.positive(root["resolution"], "resolution");
             if (!(env.resolution <= 1.0))
                 in.fail(root["resolution"], "resolution", "must be in (0, 1]");
+        }
+        if (root["clearance"])
+        {
+            env.clearance = in.number(root["clearance"], "clearance");
+            if (!(env.clearance >= 0.0))
+                in.fail(root["clearance"], "clearance", "must be finite and >= 0");
         }
         env.motionCheck = strictestMotionCheck(env);
         if (const YAML::Node check = root["motion_validation"])
@@ -549,6 +555,8 @@ namespace ompl_ext::environment
         out << YAML::Key << "motion_validation" << YAML::Value << toString(env.motionCheck);
         if (env.resolution > 0.0)
             out << YAML::Key << "resolution" << YAML::Value << env.resolution;
+        if (env.clearance > 0.0)
+            out << YAML::Key << "clearance" << YAML::Value << env.clearance;
         out << YAML::EndMap;
         std::ofstream stream(file);
         if (!stream)

@@ -228,4 +228,20 @@ namespace ompl_ext
         }
         interpolate(from, path, t, state);
     }
+
+    unsigned int curveSegmentCount(const ob::StateSpace &space, double length)
+    {
+        const double segments = std::ceil(space.getValidSegmentCountFactor() * length / space.getLongestValidSegmentLength());
+        return segments >= 1.0 ? (segments < 1e9 ? static_cast<unsigned int>(segments) : 1000000000u) : 1u;
+    }
+
+    unsigned int DubinsStateSpace::validSegmentCount(const ob::State *state1, const ob::State *state2) const
+    {
+        return curveSegmentCount(*this, distance(state1, state2));
+    }
+
+    unsigned int ReedsSheppStateSpace::validSegmentCount(const ob::State *state1, const ob::State *state2) const
+    {
+        return curveSegmentCount(*this, distance(state1, state2));
+    }
 }  // namespace ompl_ext

@@ -1,6 +1,8 @@
 #ifndef OMPL_EXT_COLLISION_CERTIFIED_MOTION_VALIDATOR_
 #define OMPL_EXT_COLLISION_CERTIFIED_MOTION_VALIDATOR_
 
+#include "ompl_ext/collision/MarginValidityChecker.h"
+
 #include <ompl/base/MotionValidator.h>
 #include <ompl/util/ClassForward.h>
 
@@ -10,49 +12,78 @@ namespace ompl_ext::collision
 {
     namespace ob = ompl::base;
 
+    /** \brief The outcome of certifying one motion, in the style of FCL's result structs. */
+    struct MotionCertificate
+    {
+        enum class Status
+        {
+            CERTIFIED,    ///< collision-free over the whole motion, and its end state is valid
+            END_INVALID,  ///< the end state is invalid (closer than the margin, in contact or out of bounds)
+            CONTACT,      ///< a sample along the motion is in contact
+            BUDGET        ///< not certified within the query budget (the motion passes very close to contact)
+        };
+        Status status{Status::BUDGET};
+        double certifiedFraction{0.0};  ///< the motion is certified collision-free on [0, certifiedFraction]
+        unsigned int queries{0};        ///< contact-distance queries used
+
+        bool certified() const
+        {
+            return status == Status::CERTIFIED;
+        }
+    };
+
+    /** \brief Name of a certificate status, e.g. "CONTACT". */
+    const char *toString(MotionCertificate::Status status);
+
     OMPL_CLASS_FORWARD(CertifiedMotionValidator);
 
-    /** \brief Conservative advancement along the space's own interpolation curve: at parameter t the validity
-        checker's clearance c bounds how far the robot may move without contact; the sweep bound B (the most any
-        point of the robot moves per unit of t over the motion) turns it into a safe step Δt = (c − margin) / B.
-        A motion is reported valid only if every such step was certified, so it is collision-free (up to the
-        clearance computation's own accuracy, e.g. FCL's distance tolerance) whatever its resolution. It is
-        conservative: a motion that comes within 2·\e margin of an obstacle counts as a collision, and so does
-        one not certified within \e maxSteps steps (sliding along a wall at a tiny angle needs ~log(1/margin)/angle
-        steps).
+    /** \brief Sound continuous collision checking by the endpoint-clearance bisection rule of Schwarzer, Saha and
+        Latombe (IEEE T-RO 2005). With c(t) the contact distance along the space's own interpolation curve and B
+        the sweep bound (no point of the robot moves more than B·Δt), a sub-motion [t₀, t₁] is free when
+        c(t₀) + c(t₁) > B·(t₁ − t₀); otherwise it is split at its midpoint. The validity checker must be a
+        MarginValidityChecker whose contactDistance() is a lower bound on the true distance to contact.
 
-        The clearance comes from `si->getStateValidityChecker()->clearance(state)` and must be a lower bound on
-        the distance to contact (PlanarValidityChecker and SphereCapValidityChecker give that). */
+        An accepted motion is collision-free (its end state valid at the margin δ); interior states are only
+        guaranteed free of contact, not δ away. A motion whose contact distance stays at least δ/4 is certified
+        within its budget of budgetFactor·⌈B/δ⌉ + 16 queries (δ > 0), or 1024 queries when δ = 0; a motion that
+        passes closer is rejected as BUDGET. checkMotion() searches breadth-first (midpoints first, so contact is
+        found early); the lastValid overload certifies from the start, so its fraction is a certified prefix. */
     class CertifiedMotionValidator : public ob::MotionValidator
     {
     public:
         /** \brief Upper bound on how far any point of the robot moves per unit of t on the motion s1 → s2. */
         using SweepBound = std::function<double(const ob::State *s1, const ob::State *s2)>;
 
-        CertifiedMotionValidator(const ob::SpaceInformationPtr &si, SweepBound sweepBound, double margin = 1e-6,
-                                 unsigned int maxSteps = 64);
+        /** \brief Throws ompl::Exception if the validity checker is not a MarginValidityChecker, no sweep bound is
+            given, or budgetFactor is 0. */
+        CertifiedMotionValidator(const ob::SpaceInformationPtr &si, SweepBound sweepBound,
+                                 unsigned int budgetFactor = 4);
 
         bool checkMotion(const ob::State *s1, const ob::State *s2) const override;
 
         bool checkMotion(const ob::State *s1, const ob::State *s2,
                          std::pair<ob::State *, double> &lastValid) const override;
 
+        /** \brief Certify the motion s1 → s2; \e fromStart certifies left to right (for a certified prefix),
+            otherwise midpoints come first. */
+        MotionCertificate certify(const ob::State *s1, const ob::State *s2, bool fromStart = false) const;
+
+        /** \brief The query budget of a motion with sweep bound \e sweep. */
+        unsigned int budget(double sweep) const;
+
         /** \brief The sweep bound for a planar robot whose points lie within \e boundingRadius of its origin: on
-            R² |Δp|; on SE(2) |Δp| + r·|Δθ|; on Dubins spaces (OMPL's or ompl_ext's) L·(1 + r/ρ) with L the curve
-            length. Throws ompl::Exception for other spaces (Reeds-Shepp: OMPL 1.5.2's curves are not
-            parametrised by arc length, so no bound is known). */
+            R² |Δp|; on SE(2) |Δp| + r·|Δθ|; on ompl_ext::DubinsStateSpace L·(1 + r/ρ) with L the curve length.
+            Throws ompl::Exception for other spaces (Reeds-Shepp: OMPL 1.5.2's distance is not always the length
+            of its own curves, so no bound is known). */
         static SweepBound planarSweepBound(const ob::SpaceInformationPtr &si, double boundingRadius);
 
         /** \brief The sweep bound on ompl_ext::SphereStateSpace: the great-circle angle (clearance in radians). */
         static SweepBound sphereSweepBound(const ob::SpaceInformationPtr &si);
 
     private:
-        /** Largest certified t in [0, 1] (1 if the whole motion is certified). */
-        double certifiedFraction(const ob::State *s1, const ob::State *s2, ob::State *work) const;
-
         SweepBound sweepBound_;
-        double margin_;
-        unsigned int maxSteps_;
+        MarginValidityCheckerPtr checker_;
+        unsigned int budgetFactor_;
     };
 }  // namespace ompl_ext::collision
 

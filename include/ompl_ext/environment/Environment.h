@@ -88,12 +88,16 @@ namespace ompl_ext::environment
         std::string initialPath;         ///< optional path file (OMPL printAsMatrix), resolved to a full path
         MotionCheck motionCheck{MotionCheck::DISCRETE};
         double resolution{0.0};          ///< state validity checking resolution; 0 = automatic (see makeSimpleSetup)
+        double clearance{0.0};           ///< clearance margin δ: a state is valid iff the robot is >= δ from obstacles
         std::map<std::string, int> lines; ///< line of each top-level key in the file, for messages
 
-        /** \brief Space, validity checker, motion validator, start and goal. The automatic resolution is the
-            smaller of OMPL's 1% and a step of a quarter of the thinnest obstacle (so thin walls are not tunnelled
-            through by discrete checks). Throws EnvironmentError (key "start"/"goal") if start or goal is out of
-            bounds or in collision. */
+        /** \brief Space, validity checker (with the clearance margin), motion validator, start and goal. The
+            automatic resolution is the smallest of OMPL's 1%, a step of a quarter of the thinnest obstacle (so thin
+            walls are not tunnelled through) and, with a margin δ > 0, a step along which no point of the robot
+            moves more than δ: then every motion passing a discrete check is collision-free (each point between
+            two samples is within δ/2 of a sample that is δ from obstacles). Throws EnvironmentError (key
+            "clearance" for a negative or NaN margin; "start"/"goal" if start or goal is out of bounds, in
+            collision, or closer than δ to an obstacle). */
         og::SimpleSetupPtr makeSimpleSetup() const;
 
         /** \brief The initial path from initialPath, checked against \e si (every state valid, every motion

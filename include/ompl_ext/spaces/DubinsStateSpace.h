@@ -2,6 +2,7 @@
 #define OMPL_EXT_SPACES_DUBINS_STATE_SPACE_
 
 #include <ompl/base/spaces/DubinsStateSpace.h>
+#include <ompl/base/spaces/ReedsSheppStateSpace.h>
 #include <ompl/util/ClassForward.h>
 
 namespace ompl_ext
@@ -32,6 +33,11 @@ namespace ompl_ext
         void interpolate(const ob::State *from, const ob::State *to, double t, bool &firstTime, DubinsPath &path,
                          ob::State *state) const override;
 
+        /** \brief Segments for discrete motion checks: the curve's own length over the longest valid segment
+            length (OMPL 1.5.2 counts the SE(2) displacement instead, so a 2π loop between two nearby poses gets one
+            segment; OMPL issue #811). */
+        unsigned int validSegmentCount(const ob::State *state1, const ob::State *state2) const override;
+
         /** \brief Shortest Dubins path from \e state1 to \e state2 (lengths in turning radii). Hides the
             non-virtual base version, which can abort. */
         DubinsPath dubins(const ob::State *state1, const ob::State *state2) const;
@@ -45,6 +51,22 @@ namespace ompl_ext
     protected:
         using ob::DubinsStateSpace::interpolate;
     };
+
+    OMPL_CLASS_FORWARD(ReedsSheppStateSpace);
+
+    /** \brief OMPL's Reeds-Shepp space whose discrete motion checks sample the curve along its length (see
+        DubinsStateSpace::validSegmentCount). */
+    class ReedsSheppStateSpace : public ob::ReedsSheppStateSpace
+    {
+    public:
+        using ob::ReedsSheppStateSpace::ReedsSheppStateSpace;
+
+        unsigned int validSegmentCount(const ob::State *state1, const ob::State *state2) const override;
+    };
+
+    /** \brief Segments of a discrete check of a curve of length \e length on \e space: ⌈factor · length /
+        longest valid segment⌉, at least 1. */
+    unsigned int curveSegmentCount(const ob::StateSpace &space, double length);
 
     /** \brief The robust solver on normalised input: distance \e d (in turning radii) between the positions and
         the start/goal headings \e alpha, \e beta relative to the line joining them. \e rejectedWords, if not

@@ -1,0 +1,23 @@
+#include "ompl_ext/collision/MarginValidityChecker.h"
+
+#include <ompl/util/Exception.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+namespace ompl_ext::collision
+{
+    MarginValidityChecker::MarginValidityChecker(const ob::SpaceInformationPtr &si, double margin)
+      : ob::StateValidityChecker(si), margin_(margin)
+    {
+        if (!(std::isfinite(margin) && margin >= 0.0))
+            throw ompl::Exception("clearance margin must be finite and >= 0, got " + std::to_string(margin));
+        specs_.clearanceComputationType = ob::StateValidityCheckerSpecs::BOUNDED_APPROXIMATE;
+    }
+
+    double MarginValidityChecker::clearance(const ob::State *state) const
+    {
+        return std::max(0.0, contactDistance(state) - margin_);
+    }
+}  // namespace ompl_ext::collision
