@@ -6,6 +6,7 @@ add_executable(ompl_ext_tests
   LocalPursuitObstacleTest.cpp
   LocalPursuitPlannerTest.cpp
   LocalPursuitTest.cpp
+  collision/ClearanceTest.cpp
   collision/PlanarCheckerTest.cpp
   environment/EnvironmentLoaderTest.cpp
   formation/FormationSimulatorTest.cpp

@@ -79,6 +79,20 @@ namespace ompl_ext::test
         return gap;
     }
 
+    /** Exact distance between two convex polygons: 0 if the separating-axis test finds no separating edge
+        normal (they overlap or touch), else the smallest vertex-to-edge distance, taken both ways. */
+    inline double convexPolygonDistance(const std::vector<Eigen::Vector2d> &a, const std::vector<Eigen::Vector2d> &b)
+    {
+        if (separatingAxisGap(a, b) <= 0.0)
+            return 0.0;
+        double d = std::numeric_limits<double>::infinity();
+        for (const auto &[from, to] : {std::pair{&a, &b}, std::pair{&b, &a}})
+            for (const Eigen::Vector2d &p : *from)
+                for (std::size_t i = 0; i < to->size(); ++i)
+                    d = std::min(d, segmentDistance(p, (*to)[i], (*to)[(i + 1) % to->size()]));
+        return d;
+    }
+
     /** Corners of a rotated rectangle. */
     inline std::vector<Eigen::Vector2d> rectangle(const Eigen::Vector2d &center, const Eigen::Vector2d &size, double yaw)
     {
