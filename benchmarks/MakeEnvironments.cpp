@@ -107,8 +107,36 @@ namespace
                 std::cos(colatitude)};
     }
 
-    void save(const oe::Environment &env, const fs::path &dir)
+    /** The bundled worlds' clearance margin δ: 5% of the robot's narrowest extent (box or mesh width, disc
+        diameter), as practitioners pad obstacles by a few percent of the robot; for a point robot 0.1% of the
+        larger side of the workspace (of π on S²). */
+    double defaultClearance(const oe::Environment &env)
     {
+        const double side = env.spaceType == "s2" ? M_PI : (env.high - env.low).maxCoeff();
+        if (env.spaceType == "s2")
+            return env.bodyRadius > 0.0 ? 0.05 * 2.0 * env.bodyRadius : 1e-3 * side;
+        switch (env.robot.type)
+        {
+            case oc::PlanarRobot::Type::POINT:
+                return 1e-3 * side;
+            case oc::PlanarRobot::Type::DISC:
+                return 0.05 * 2.0 * env.robot.radius;
+            case oc::PlanarRobot::Type::BOX:
+                return 0.05 * env.robot.size.minCoeff();
+            case oc::PlanarRobot::Type::MESH:
+            {
+                Eigen::Vector2d low = env.robot.mesh.vertices.front().head<2>(), high = low;
+                for (const Eigen::Vector3d &v : env.robot.mesh.vertices)
+                    low = low.cwiseMin(v.head<2>()), high = high.cwiseMax(v.head<2>());
+                return 0.05 * (high - low).minCoeff();
+            }
+        }
+        return 0.0;
+    }
+
+    void save(oe::Environment env, const fs::path &dir)
+    {
+        env.clearance = defaultClearance(env);
         const std::string file = (dir / (env.name + ".yaml")).string();
         oe::saveYamlEnvironment(env, file);
         oe::loadYamlEnvironment(file).makeSimpleSetup();  // round trip: start and goal valid
@@ -193,7 +221,7 @@ int main(int argc, char **argv)
             if (clearOfEnds)
                 env.obstacles.emplace_back(box);
         }
-        const oc::VisibilityGraph graph(env.obstacles, env.low, env.high, 1e-9);
+        const oc::VisibilityGraph graph(env.obstacles, env.low, env.high, 1e-9, defaultClearance(env));
         env.optimum = oc::VisibilityGraph::length(graph.shortestPath({0.5, 0.5}, {9.5, 9.5}));
         env.motionCheck = oe::MotionCheck::EXACT;
         save(env, dir);

@@ -7,12 +7,18 @@ Usage: test_report.py SOURCE_DIR
 """
 import os
 import shutil
+import re
 import statistics
 import subprocess
 import sys
 import tempfile
 
-OPTIMUM = 12.8845447623  # boxes_r2's optimum (environments/boxes_r2.yaml)
+
+
+def optimum(source):
+    """boxes_r2's optimum, as environments/boxes_r2.yaml gives it."""
+    text = open(os.path.join(source, "environments", "boxes_r2.yaml")).read()
+    return float(re.search(r"^optimum: ([0-9.]+)$", text, re.M).group(1))
 
 
 def blocks(log):
@@ -44,15 +50,16 @@ def main():
     source = sys.argv[1]
     log = os.path.join(source, "tests", "data", "small_benchmark.log")
     data = blocks(log)
+    reference = optimum(source)
     names, runs, _ = data["RRTConnect"]
     k = names.index("simplified solution length REAL")
-    rrt = statistics.median(float(r.split("; ")[k]) for r in runs) / OPTIMUM
+    rrt = statistics.median(float(r.split("; ")[k]) for r in runs) / reference
     _, _, progress = data["LocalPursuitPlanner"]
     costs = []
     for line in progress:
         samples = [s.split(",") for s in line.split(";") if s]
         costs.append(min(float(c) for c, _, t, _ in samples if float(t) <= 0.1))
-    lpp = statistics.median(costs) / OPTIMUM
+    lpp = statistics.median(costs) / reference
     expected = [f"| RRTConnect | {rrt:.4f} (3/3) |", f"| LocalPursuitPlanner | {lpp:.4f} (3/3) |"]
 
     with tempfile.TemporaryDirectory() as tmp:
@@ -68,7 +75,7 @@ def main():
     missing = [row for row in expected if row not in report]
     for row in missing:
         print("FAIL: REPORT.md lacks", row)
-    if "### boxes_r2 (reference 12.8845, 3 runs, 0.2 s per run)" not in report:
+    if f"### boxes_r2 (reference {reference:.4f}, 3 runs, 0.2 s per run)" not in report:
         print("FAIL: the boxes_r2 heading is missing or wrong")
         missing.append("heading")
     sys.exit(1 if missing else 0)

@@ -16,5 +16,6 @@ obstacles:
   - {type: box, center: [6.90050572794, 8.43133197431], size: [0.53085853129, 1.9042276973], yaw: 0}
 start: [0.5, 0.5]
 goal: [9.5, 9.5]
-optimum: 12.8845447623
+optimum: 12.9008637628
 motion_validation: exact
+clearance: 0.01

@@ -6,3 +6,4 @@ obstacles:
 start: [9, 10, 3.14159265359]
 goal: [17, 10, 0]
 motion_validation: discrete
+clearance: 0.025

@@ -13,3 +13,4 @@ obstacles:
 start: [1, 5, 0]
 goal: [19, 5, 0]
 motion_validation: certified
+clearance: 0.025

@@ -30,3 +30,4 @@ obstacles:
 start: [1.5, 1.5, 0]
 goal: [16.5, 16.5, 0]
 motion_validation: discrete
+clearance: 0.025

@@ -8,3 +8,4 @@ goal: [3.75, 0.75]
 optimum: 3.82426463519
 initial_path: paper_r2.path
 motion_validation: exact
+clearance: 0.006

@@ -8,3 +8,4 @@ goal: [0.55, 2.2]
 optimum: 2.33126766331
 initial_path: paper_s2.path
 motion_validation: certified
+clearance: 0.00314159265359

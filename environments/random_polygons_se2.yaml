@@ -21,3 +21,4 @@ obstacles:
 start: [1, 1, 0]
 goal: [19, 19, 1.57079632679]
 motion_validation: discrete
+clearance: 0.025

@@ -8,3 +8,4 @@ obstacles:
 start: [3.14159265359, 1.57079632679]
 goal: [0.55, 2.2]
 motion_validation: certified
+clearance: 0.002

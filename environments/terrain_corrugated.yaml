@@ -8,3 +8,4 @@ goal: [4, 9]
 optimum: 10.3502242927
 initial_path: terrain_corrugated.path
 motion_validation: discrete
+clearance: 0.01

@@ -8,3 +8,4 @@ goal: [9, 9]
 best_known: 12.9989599402
 initial_path: terrain_heightmap.path
 motion_validation: discrete
+clearance: 0.01

@@ -8,3 +8,4 @@ goal: [9, 8.5]
 best_known: 11.9718601511
 initial_path: terrain_hills.path
 motion_validation: discrete
+clearance: 0.01

@@ -87,14 +87,16 @@ INSTANTIATE_TEST_SUITE_P(Worlds, LocalPursuitAmongObstacles,
 
 namespace
 {
-    /** A path in the optimal homotopy class: the visibility-graph path around corners inflated by 0.02, with
-        every segment split at a point pushed sideways where that stays valid. */
+    /** A path in the optimal homotopy class: the visibility-graph path around the obstacles inflated by the
+        margin and corners pushed out by a further 0.02, with every segment split at a point pushed sideways where
+        that stays valid. */
     og::PathGeometric perturbedOptimalClassPath(const ob::SpaceInformationPtr &si,
                                                 const std::vector<oc::PlanarObstacle> &obstacles,
                                                 const Eigen::Vector2d &low, const Eigen::Vector2d &high,
-                                                const Eigen::Vector2d &start, const Eigen::Vector2d &goal, ompl::RNG &rng)
+                                                const Eigen::Vector2d &start, const Eigen::Vector2d &goal,
+                                                double margin, ompl::RNG &rng)
     {
-        const oc::VisibilityGraph loose(obstacles, low, high, 0.02);
+        const oc::VisibilityGraph loose(obstacles, low, high, 0.02, margin);
         const auto corners = loose.shortestPath(start, goal);
         og::PathGeometric path(si);
         ob::ScopedState<> s(si->getStateSpace());
@@ -121,8 +123,9 @@ namespace
     }
 }  // namespace
 
-// boxes_r2 and random box worlds: from a path in the optimal homotopy class, pursuit ends within 0.5% of the
-// exact visibility-graph optimum.
+// boxes_r2 and random box worlds at the file's clearance margin: from a path in the optimal homotopy class,
+// pursuit ends within 0.1% of the visibility-graph optimum of the inflated obstacles (an upper bound on the
+// optimum at the margin, above it by at most 1e-5 relative here).
 TEST(LocalPursuitAmongObstacles, ReachesTheVisibilityGraphOptimumOnBoxWorlds)
 {
     const oe::Environment base = bundled("boxes_r2");
@@ -143,20 +146,23 @@ TEST(LocalPursuitAmongObstacles, ReachesTheVisibilityGraphOptimumOnBoxWorlds)
         }
         const Eigen::Vector2d start(env.start[0], env.start[1]), goal(env.goal[0], env.goal[1]);
         const double optimum =
-            oc::VisibilityGraph::length(oc::VisibilityGraph(env.obstacles, env.low, env.high, 1e-9).shortestPath(start, goal));
+            oc::VisibilityGraph::length(oc::VisibilityGraph(env.obstacles, env.low, env.high, 1e-9, env.clearance)
+                                            .shortestPath(start, goal));
+        ASSERT_GT(env.clearance, 0.0);
         if (seed == 0)
         {
             EXPECT_NEAR(optimum, *env.optimum, 1e-6);
         }
         auto setup = env.makeSimpleSetup();
         const ob::SpaceInformationPtr &si = setup->getSpaceInformation();
-        og::PathGeometric path = perturbedOptimalClassPath(si, env.obstacles, env.low, env.high, start, goal, rng);
+        og::PathGeometric path = perturbedOptimalClassPath(si, env.obstacles, env.low, env.high, start, goal,
+                                                             env.clearance, rng);
         ASSERT_GE(path.getStateCount(), 2u);
         expectValid(si, path);
         const LocalPursuit::Summary summary = LocalPursuit(si).optimize(path, ob::timedPlannerTerminationCondition(20.0));
         ASSERT_TRUE(summary.isSolutionUsable()) << summary.message;
-        EXPECT_GE(path.length(), optimum * (1 - 1e-9)) << "a valid path cannot beat the exact optimum";
-        EXPECT_LT(path.length(), 1.005 * optimum) << "seed " << seed << ": " << summary.briefReport();
+        EXPECT_GE(path.length(), optimum * (1 - 1e-5)) << "a valid path cannot beat the optimum";
+        EXPECT_LT(path.length(), 1.001 * optimum) << "seed " << seed << ": " << summary.briefReport();
         expectValid(si, path);
     }
 }

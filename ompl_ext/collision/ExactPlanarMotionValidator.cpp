@@ -32,8 +32,11 @@ namespace ompl_ext::collision
     bool ExactPlanarMotionValidator::segmentIsFree(const Eigen::Vector2d &a, const Eigen::Vector2d &b) const
     {
         for (const PlanarObstacle &obstacle : checker_->world()->obstacles())
-            if (!(segmentObstacleDistance(obstacle, a, b) > radius_))
+        {
+            const double distance = segmentObstacleDistance(obstacle, a, b) - radius_;
+            if (!(distance > 0.0) || distance < checker_->margin())
                 return false;
+        }
         return true;
     }
 

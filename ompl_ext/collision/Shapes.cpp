@@ -171,6 +171,36 @@ namespace ompl_ext::collision
         return mesh;
     }
 
+    std::vector<Eigen::Vector2d> inflatedOutline(const std::vector<Eigen::Vector2d> &outline, double margin,
+                                                 int arcSegments)
+    {
+        const std::size_t n = outline.size();
+        const auto outwardNormal = [&](std::size_t i) {  // of the edge from vertex i to i + 1
+            const Eigen::Vector2d e = (outline[(i + 1) % n] - outline[i]).normalized();
+            return Eigen::Vector2d(e.y(), -e.x());
+        };
+        std::vector<Eigen::Vector2d> inflated;
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            const Eigen::Vector2d before = outwardNormal((i + n - 1) % n), after = outwardNormal(i);
+            const double turn = std::atan2(cross(before, after), before.dot(after));
+            if (turn <= 0.0)
+            {
+                // Reflex (or straight) corner: the two pushed edges meet on the bisector.
+                inflated.push_back(outline[i] + margin * (before + after) / (1.0 + before.dot(after)));
+                continue;
+            }
+            const double start = std::atan2(before.y(), before.x()), piece = turn / arcSegments;
+            const double reach = margin / std::cos(0.5 * piece);  // where consecutive tangents meet
+            for (int k = 0; k < arcSegments; ++k)
+            {
+                const double angle = start + (k + 0.5) * piece;
+                inflated.push_back(outline[i] + reach * Eigen::Vector2d(std::cos(angle), std::sin(angle)));
+            }
+        }
+        return inflated;
+    }
+
     std::vector<Eigen::Vector2d> outline(const PlanarObstacle &obstacle)
     {
         if (const auto *box = std::get_if<Box>(&obstacle))

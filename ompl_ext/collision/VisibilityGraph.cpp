@@ -2,6 +2,7 @@
 
 #include "ompl_ext/collision/Geometry2D.h"
 
+#include <cmath>
 #include <limits>
 #include <queue>
 #include <stdexcept>
@@ -9,15 +10,21 @@
 namespace ompl_ext::collision
 {
     VisibilityGraph::VisibilityGraph(std::vector<PlanarObstacle> obstacles, Eigen::Vector2d low, Eigen::Vector2d high,
-                                     double inflation)
-      : obstacles_(std::move(obstacles)), low_(std::move(low)), high_(std::move(high))
+                                     double inflation, double margin)
+      : low_(std::move(low)), high_(std::move(high))
     {
         if (!(inflation > 0.0))
             throw std::invalid_argument("VisibilityGraph: inflation must be positive");
-        for (const PlanarObstacle &o : obstacles_)
+        if (!(margin >= 0.0) || !std::isfinite(margin))
+            throw std::invalid_argument("VisibilityGraph: margin must be finite and >= 0");
+        for (const PlanarObstacle &o : obstacles)
         {
             if (std::holds_alternative<Circle>(o) || std::holds_alternative<TriangleMesh>(o))
                 throw std::invalid_argument("VisibilityGraph: only box and polygon obstacles");
+            obstacles_.push_back(margin > 0.0 ? PlanarObstacle(Polygon{inflatedOutline(outline(o), margin)}) : o);
+        }
+        for (const PlanarObstacle &o : obstacles_)
+        {
             const std::vector<Eigen::Vector2d> v = outline(o);
             for (std::size_t i = 0; i < v.size(); ++i)
             {

@@ -221,7 +221,7 @@ namespace ompl_ext::environment
         if (fraction <= 0.0)
         {
             fraction = std::min(0.01, 0.25 * thinnestFeature(*this) / space->getMaximumExtent());
-            if (clearance > 0.0)
+            if (clearance > 0.0 && !(obstacles.empty() && caps.empty()))
                 fraction = std::min(fraction, clearance / sweepPerUnitFraction(*this, *space));
         }
         space->setLongestValidSegmentFraction(fraction);

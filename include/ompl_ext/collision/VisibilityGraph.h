@@ -15,9 +15,12 @@ namespace ompl_ext::collision
     class VisibilityGraph
     {
     public:
-        /** \brief Throws std::invalid_argument for circle or mesh obstacles or a non-positive inflation. */
+        /** \brief Throws std::invalid_argument for circle or mesh obstacles, a non-positive inflation or a negative
+            margin. With a clearance \e margin δ > 0 each obstacle is first replaced by inflatedOutline(outline, δ):
+            the path then keeps δ from the obstacles, and its length is an upper bound on the shortest such path
+            within δ·(1/cos(π/64) − 1) per corner passed. */
         VisibilityGraph(std::vector<PlanarObstacle> obstacles, Eigen::Vector2d low, Eigen::Vector2d high,
-                        double inflation = 1e-7);
+                        double inflation = 1e-7, double margin = 0.0);
 
         /** \brief The shortest path's vertices from \e start to \e goal; empty if none exists. */
         std::vector<Eigen::Vector2d> shortestPath(const Eigen::Vector2d &start, const Eigen::Vector2d &goal) const;
