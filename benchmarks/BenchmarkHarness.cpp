@@ -29,6 +29,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
 #include <iostream>
 #include <map>
 #include <sstream>
@@ -180,7 +181,7 @@ int main(int argc, char **argv)
     CLI::App app{"Benchmark planners on environment files with ompl::tools::Benchmark; one .log per problem"};
     std::vector<std::string> files;
     std::vector<std::string> planners = kPlanners;
-    double timeLimit = 1.0, memoryLimit = 4096.0, progressInterval = 0.05;
+    double timeLimit = 1.0, memoryLimit = 4096.0, progressInterval = 0.05, clearance = -1.0;
     unsigned int runs = 10, seed = 1;
     unsigned int jobs = 1;
     std::string shardText = "0/1", out = "results/logs", check = "file";
@@ -201,6 +202,8 @@ int main(int argc, char **argv)
         ->capture_default_str();
     app.add_option("--shard", shardText, "run only shard i of n (0-based), e.g. 1/4")->capture_default_str();
     app.add_option("--out", out, "directory for the .log files")->capture_default_str();
+    app.add_option("--clearance", clearance, "clearance margin δ (default: the environment file's)")
+        ->check(CLI::NonNegativeNumber);
     app.add_option("--motion-check", check,
                    "motion check for every planner: the file's own, or the strictest the problem has (exact for "
                    "point/disc robots among primitives, else certified; Reeds-Shepp keeps discrete)")
@@ -350,6 +353,8 @@ int main(int argc, char **argv)
                 ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
                 ompl::RNG::setSeed(seed * 1000003u + static_cast<unsigned int>(u.index));
                 oe::Environment env = oe::loadEnvironment(file);
+                if (clearance >= 0.0)
+                    env.setClearance(clearance);
                 if (check == "strict")
                     env.motionCheck = oe::strictestMotionCheck(env);
                 og::SimpleSetupPtr setup = env.makeSimpleSetup();
@@ -368,6 +373,7 @@ int main(int argc, char **argv)
                 if (setup->getProblemDefinition()->hasExactSolution())
                 {
                     std::ofstream path(u.log.substr(0, u.log.size() - 4) + ".path");
+                    path << std::setprecision(17);
                     setup->getProblemDefinition()->getSolutionPath()->as<og::PathGeometric>()->printAsMatrix(path);
                 }
                 _exit(benchmark.saveResultsToFile(u.log.c_str()) ? 0 : 3);

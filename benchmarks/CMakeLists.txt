@@ -13,7 +13,7 @@ target_link_libraries(ompl_ext_compare PRIVATE ompl_ext_benchmark_problems CLI11
 add_executable(ompl_ext_make_environments MakeEnvironments.cpp)
 target_link_libraries(ompl_ext_make_environments PRIVATE ompl_ext::ompl_ext CLI11::CLI11 ompl_ext_warnings)
 
-add_executable(ompl_ext_compare_obstacles ObstacleComparison.cpp)
+add_executable(ompl_ext_compare_obstacles ObstacleComparison.cpp FineCollisionCheck.cpp)
 target_link_libraries(ompl_ext_compare_obstacles PRIVATE ompl_ext::ompl_ext CLI11::CLI11 ompl_ext_warnings)
 
 add_executable(ompl_ext_benchmark BenchmarkHarness.cpp)

@@ -2,7 +2,11 @@
 // shortened by PathSimplifier::simplifyMax, LocalPursuit and shortcut-then-pursuit (simplifyMax, then
 // LocalPursuit, which never lengthens, so it is never longer than simplifyMax), side by side in one run, under the environment's own motion check. Every output is then
 // re-checked under the strictest check the problem has (exact for point/disc robots among primitives, else
-// certified), since discrete checks let paths cut corners. Writes obstacle_comparison.csv.
+// certified), since discrete checks let paths cut corners, and by an independent fine check (FineCollisionCheck:
+// FCL collision of solid primitives at 50 samples per resolution step). For LocalPursuit it also records when
+// its anytime iterates first reached simplifyMax's length on the same raw path. Writes obstacle_comparison.csv.
+#include "FineCollisionCheck.h"
+
 #include "ompl_ext/LocalPursuit.h"
 #include "ompl_ext/environment/EnvironmentLoader.h"
 
@@ -66,13 +70,15 @@ int main(int argc, char **argv)
     std::string out = "results/obstacle_comparison.csv";
     unsigned int runs = 20;
     std::uint_fast32_t seed = 1;
-    double timeLimit = 10.0;
+    double timeLimit = 10.0, clearance = -1.0;
     std::string check = "file";
     app.add_option("environments", files, "environment files")->required()->check(CLI::ExistingFile);
     app.add_option("--out", out, "CSV file to write")->capture_default_str();
     app.add_option("--runs", runs, "raw paths per environment")->check(CLI::PositiveNumber)->capture_default_str();
     app.add_option("--seed", seed, "seed of OMPL's random numbers")->capture_default_str();
     app.add_option("--time", timeLimit, "seconds allowed per optimisation")->check(CLI::PositiveNumber)->capture_default_str();
+    app.add_option("--clearance", clearance, "clearance margin δ (default: the environment file's)")
+        ->check(CLI::NonNegativeNumber);
     app.add_option("--motion-check", check, "motion check for the optimisers: the file's own, or one for all")
         ->check(CLI::IsMember({"file", "discrete", "exact", "certified"}))
         ->capture_default_str();
@@ -85,7 +91,7 @@ int main(int argc, char **argv)
     std::ofstream csv(out);
     csv << std::setprecision(10)
         << "problem,run,method,motion_check,strict_check,initial_length,final_length,final_states,optimum,seconds,"
-           "motion_checks,valid,valid_strict\n";
+           "motion_checks,valid,valid_strict,valid_fine,clearance,seconds_to_simplifymax\n";
     for (const std::string &file : files)
     {
         oe::Environment env = oe::loadEnvironment(file);
@@ -95,6 +101,8 @@ int main(int argc, char **argv)
             env.motionCheck = oe::MotionCheck::EXACT;
         else if (check == "certified")
             env.motionCheck = oe::MotionCheck::CERTIFIED;
+        if (clearance >= 0.0)
+            env.setClearance(clearance);
         const og::SimpleSetupPtr setup = env.makeSimpleSetup();
         const ob::SpaceInformationPtr &si = setup->getSpaceInformation();
         auto counter = std::make_shared<CountingMotionValidator>(si, si->getMotionValidator());
@@ -105,8 +113,18 @@ int main(int argc, char **argv)
         strictEnv.motionCheck = oe::strictestMotionCheck(env);
         const ob::SpaceInformationPtr strict = strictEnv.makeSimpleSetup()->getSpaceInformation();
 
+        const benchmarks::FineCollisionCheck fine(env, si);
+
         og::PathSimplifier simplifier(si);
-        const LocalPursuit pursuit(si);
+        // LocalPursuit's anytime iterates: when did one first reach simplifyMax's length on this raw path?
+        double simplifyMaxLength = 0.0, secondsToSimplifyMax = std::nan("");
+        ompl::time::point pursuitStart = ompl::time::now();
+        LocalPursuit::Options options;
+        options.iterationCallback = [&](const og::PathGeometric &p) {
+            if (std::isnan(secondsToSimplifyMax) && p.length() <= simplifyMaxLength)
+                secondsToSimplifyMax = ompl::time::seconds(ompl::time::now() - pursuitStart);
+        };
+        const LocalPursuit pursuit(si, options);
         const auto ptc = [&] { return ob::timedPlannerTerminationCondition(timeLimit); };
         const std::vector<std::pair<std::string, Optimizer>> methods{
             {"simplifyMax", [&](og::PathGeometric &p) { simplifier.simplifyMax(p); }},
@@ -133,7 +151,9 @@ int main(int argc, char **argv)
             {
                 og::PathGeometric path = raw;
                 counter->count = 0;
+                secondsToSimplifyMax = std::nan("");
                 const ompl::time::point start = ompl::time::now();
+                pursuitStart = start;
                 optimize(path);
                 const double seconds = ompl::time::seconds(ompl::time::now() - start);
                 const unsigned long checks = counter->count;
@@ -141,7 +161,12 @@ int main(int argc, char **argv)
                     << oe::toString(strictEnv.motionCheck) << ',' << raw.length() << ',' << path.length() << ','
                     << path.getStateCount() << ',' << (env.optimum ? *env.optimum : std::nan("")) << ',' << seconds
                     << ',' << checks << ',' << allMotionsValid(si, path) << ',' << allMotionsValid(strict, path)
+                    << ',' << fine.pathIsFree(path) << ',' << env.clearance << ','
+                    << (name == "LocalPursuit" && path.length() <= simplifyMaxLength ?
+                            (std::isnan(secondsToSimplifyMax) ? seconds : secondsToSimplifyMax) : std::nan(""))
                     << '\n';
+                if (name == "simplifyMax")
+                    simplifyMaxLength = path.length();
             }
         }
         std::cout << env.name << ": " << runs << " raw paths compared" << std::endl;

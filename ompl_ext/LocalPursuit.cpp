@@ -46,6 +46,18 @@ namespace ompl_ext
                 si_->getStateSpace()->interpolate(states_[i], states_[i + 1], (s - arc_[i]) / segment, out);
             }
 
+            /** Index of the trail vertex at arc length exactly \e s, or the number of vertices if none is there. */
+            std::size_t vertexAt(double s) const
+            {
+                const auto at = std::lower_bound(arc_.begin(), arc_.end(), s);
+                return at != arc_.end() && *at == s ? static_cast<std::size_t>(at - arc_.begin()) : arc_.size();
+            }
+
+            std::size_t vertexCount() const
+            {
+                return states_.size();
+            }
+
             /** Arc length of the first trail vertex strictly beyond \e s (the length if none). */
             double nextVertexArc(double s) const
             {
@@ -75,10 +87,26 @@ namespace ompl_ext
         enum class PursuitOutcome
         {
             REACHED_GOAL,
+            SPLICED,  ///< blocked, and the follower's trail was ended on the leader's from the last vertex it stood on
             BLOCKED,
             NO_PROGRESS,
             INTERRUPTED
         };
+
+        /** Ends a blocked follower's trail on the leader's: keeps the follower's first \e followerStates states (the
+            last of them at trail vertex \e vertex) and appends the leader's vertices after it. No longer than the
+            leader's path: when the follower stands on the trail, its trail so far plus the leader's trail from
+            there is at most the leader's, and the leader's motions from a vertex on are valid. */
+        void spliceOntoTrail(const ob::SpaceInformationPtr &si, const og::PathGeometric &leaderPath,
+                             std::size_t followerStates, std::size_t vertex, og::PathGeometric &follower)
+        {
+            std::vector<ob::State *> &states = follower.getStates();
+            for (std::size_t i = followerStates; i < states.size(); ++i)
+                si->freeState(states[i]);
+            states.resize(followerStates);
+            for (std::size_t i = vertex + 1; i < leaderPath.getStateCount(); ++i)
+                states.push_back(si->cloneState(leaderPath.getState(i)));
+        }
 
         /** One trip of a follower behind a leader that replays \e leaderPath. On REACHED_GOAL \e follower holds
             the follower's trail, from the leader's first state to exactly its last one. */
@@ -107,6 +135,13 @@ namespace ompl_ext
             double targetArc = 0.0;
             bool targetIsCheckedFromQ = false;  // checkMotion(q, target) already passed
             bool followerAtTarget = true;
+            // The last time the follower stood on a trail vertex: its trail's size then, and the vertex.
+            std::size_t spliceStates = 1, spliceVertex = 0;
+            const auto spliceWhenBlocked = [&] {
+                release();
+                spliceOntoTrail(si, leaderPath, spliceStates, spliceVertex, follower);
+                return spliceVertex > 0 ? PursuitOutcome::SPLICED : PursuitOutcome::BLOCKED;
+            };
             bool targetBehindCorner = false;  // target is the farthest trail point in sight, the leader is not
             for (std::size_t stepCount = 0;; ++stepCount)
             {
@@ -155,8 +190,13 @@ namespace ompl_ext
                             trail.pointAt(reachable, probe);
                             if (!checkMotion(q, probe))
                             {
-                                release();
-                                return PursuitOutcome::BLOCKED;
+                                // Points inside a valid motion need not be valid states (with a clearance margin
+                                // only the motion's samples keep it), but the trail's vertices are: head for
+                                // the next one.
+                                reachable = trail.nextVertexArc(targetArc);
+                                trail.pointAt(reachable, probe);
+                                if (!checkMotion(q, probe))
+                                    return spliceWhenBlocked();
                             }
                         }
                         if (reachable > targetArc)
@@ -219,7 +259,8 @@ namespace ompl_ext
                     followerAtTarget = false;
                     if (!valid && (targetIsCheckedFromQ || checkMotion(q, target)))
                     {
-                        // A discrete motion check can pass q→target and fail part of it (a grazed corner).
+                        // A discrete motion check can pass q→target and fail part of it (a grazed corner), and
+                        // with a clearance margin the states inside a valid motion need not keep the margin.
                         // Going the whole way along the geodesic lowers D by as much as it lengthens the
                         // follower's trail, so the length bound still holds.
                         si->copyState(next, target);
@@ -229,10 +270,16 @@ namespace ompl_ext
                 }
                 if (!valid)
                 {
-                    release();
-                    return PursuitOutcome::BLOCKED;
+                    si->freeState(follower.getStates().back());
+                    follower.getStates().pop_back();
+                    return spliceWhenBlocked();
                 }
                 si->copyState(q, next);
+                if (followerAtTarget && trail.vertexAt(targetArc) < trail.vertexCount())
+                {
+                    spliceStates = follower.getStateCount();
+                    spliceVertex = trail.vertexAt(targetArc);
+                }
                 targetIsCheckedFromQ = false;
                 if (followerAtTarget && targetArc >= length)
                 {
@@ -503,7 +550,7 @@ namespace ompl_ext
             if (outcome == PursuitOutcome::INTERRUPTED)
                 return finish(Termination::TERMINATION_CONDITION,
                               "the termination condition fired during iteration " + std::to_string(iteration));
-            if (outcome == PursuitOutcome::REACHED_GOAL)
+            if (outcome == PursuitOutcome::REACHED_GOAL || outcome == PursuitOutcome::SPLICED)
             {
                 dropRedundantStates(si_, follower, checkMotion, automatic);
                 if (reversed)
@@ -526,13 +573,15 @@ namespace ompl_ext
             }
             // The automatic schedule keeps a separation while it pays (0.1% per iteration), halves it while
             // iterations still improve, and stops once one improves by less than the tolerance or Δ reaches its
-            // floor; a fixed separation runs to tolerance.
+            // floor; a fixed separation runs to tolerance. A spliced trail was blocked on the way: it is kept if
+            // shorter, but like a rejected one it asks for a smaller separation.
+            const bool clean = record.accepted && outcome == PursuitOutcome::REACHED_GOAL;
             const double keepSeparationAbove =
                 automatic && separation > minSeparation ? std::max(options_.relativeTolerance, 1e-3)
                                                         : options_.relativeTolerance;
-            if (record.accepted && improvement >= keepSeparationAbove)
+            if (clean && improvement >= keepSeparationAbove)
                 continue;
-            if (automatic && separation > minSeparation && !(record.accepted && improvement < options_.relativeTolerance))
+            if (automatic && separation > minSeparation && !(clean && improvement < options_.relativeTolerance))
             {
                 separation = std::max(0.5 * separation, minSeparation);
                 continue;

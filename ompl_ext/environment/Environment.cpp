@@ -153,6 +153,16 @@ namespace ompl_ext::environment
         return world;
     }
 
+    void Environment::setClearance(double margin)
+    {
+        if (margin != clearance)
+        {
+            optimum.reset();
+            bestKnown.reset();
+        }
+        clearance = margin;
+    }
+
     double Environment::referenceLength() const
     {
         if (optimum)

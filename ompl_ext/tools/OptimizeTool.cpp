@@ -14,6 +14,7 @@
 #include <ompl/util/RandomNumbers.h>
 
 #include <fstream>
+#include <iomanip>
 #include <functional>
 #include <iostream>
 #include <map>
@@ -44,7 +45,7 @@ int main(int argc, char **argv)
     CLI::App app{"Shorten a path by local pursuit in an environment (YAML or OMPL.app .cfg)"};
     std::string environmentFile, initialFile, plannerName = "rrtconnect", outFile;
     unsigned int seed = 1;
-    double planTime = 5.0, optimizeTime = 10.0;
+    double planTime = 5.0, optimizeTime = 10.0, clearance = -1.0;
     bool verbose = false;
     app.add_option("environment", environmentFile, "environment file (.yaml, .yml or .cfg)")->required();
     app.add_option("--initial", initialFile,
@@ -59,6 +60,8 @@ int main(int argc, char **argv)
     app.add_option("--plan-time", planTime, "seconds to plan the initial path")->check(CLI::PositiveNumber)->capture_default_str();
     app.add_option("--time", optimizeTime, "seconds allowed for the optimisation")->check(CLI::PositiveNumber)->capture_default_str();
     app.add_option("--out", outFile, "write the optimised path here (default: standard output)");
+    app.add_option("--clearance", clearance, "clearance margin δ (default: the environment file's)")
+        ->check(CLI::NonNegativeNumber);
     app.add_flag("--verbose", verbose, "show OMPL's log messages");
     CLI11_PARSE(app, argc, argv);
 
@@ -69,6 +72,8 @@ int main(int argc, char **argv)
         oe::Environment env = oe::loadEnvironment(environmentFile);
         if (!initialFile.empty())
             env.initialPath = initialFile;
+        if (clearance >= 0.0)
+            env.setClearance(clearance);
         og::SimpleSetupPtr setup = env.makeSimpleSetup();
         const ob::SpaceInformationPtr &si = setup->getSpaceInformation();
 
@@ -98,7 +103,7 @@ int main(int argc, char **argv)
             std::cerr << "length / reference (" << (env.optimum ? "optimum" : "best known")
                       << "): " << path.length() / env.referenceLength() << "\n";
         if (outFile.empty())
-            path.printAsMatrix(std::cout);
+            path.printAsMatrix(std::cout << std::setprecision(17));
         else
         {
             std::ofstream out(outFile);
@@ -107,6 +112,7 @@ int main(int argc, char **argv)
                 std::cerr << "ompl_ext_optimize: cannot write '" << outFile << "'\n";
                 return 1;
             }
+            out << std::setprecision(17);
             path.printAsMatrix(out);
         }
         return summary.isSolutionUsable() ? 0 : 3;

@@ -104,6 +104,10 @@ namespace ompl_ext::environment
             valid). Throws EnvironmentError naming the file and row. */
         og::PathGeometric loadInitialPath(const ob::SpaceInformationPtr &si) const;
 
+        /** \brief Set the clearance margin δ (as --clearance does). A known optimum or best length belongs to the
+            file's margin: if \e margin differs from it, they are dropped. */
+        void setClearance(double margin);
+
         /** \brief The reference length for reports: optimum if known, else bestKnown, else NaN. */
         double referenceLength() const;
     };
