@@ -8,6 +8,7 @@
 #include "FineCollisionCheck.h"
 
 #include "ompl_ext/LocalPursuit.h"
+#include "ompl_ext/collision/VisibilityGraph.h"
 #include "ompl_ext/environment/EnvironmentLoader.h"
 
 #include <CLI/CLI.hpp>
@@ -17,16 +18,20 @@
 #include <ompl/util/RandomNumbers.h>
 #include <ompl/util/Time.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <sstream>
 
 using namespace ompl_ext;
 
 namespace
 {
     namespace oe = ompl_ext::environment;
+    namespace oc = ompl_ext::collision;
+    namespace fs = std::filesystem;
 
     /** Counts the motion checks an optimiser makes (PathSimplifier does not report them). */
     class CountingMotionValidator : public ob::MotionValidator
@@ -92,9 +97,27 @@ int main(int argc, char **argv)
     csv << std::setprecision(10)
         << "problem,run,method,motion_check,strict_check,initial_length,final_length,final_states,optimum,seconds,"
            "motion_checks,valid,valid_strict,valid_fine,clearance,seconds_to_simplifymax\n";
+    // What the margin costs in length, where the visibility graph gives the optimum (point robots in R² among
+    // boxes and polygons): clearance_cost.csv beside the output, if any problem has such an optimum.
+    std::ostringstream cost;
+    cost << std::setprecision(12);
     for (const std::string &file : files)
     {
         oe::Environment env = oe::loadEnvironment(file);
+        const bool graphable = env.spaceType == "r2" && env.robot.type == oc::PlanarRobot::Type::POINT &&
+                               !env.obstacles.empty() &&
+                               std::all_of(env.obstacles.begin(), env.obstacles.end(), [](const auto &o) {
+                                   return std::holds_alternative<oc::Box>(o) || std::holds_alternative<oc::Polygon>(o);
+                               });
+        if (graphable && env.clearance > 0.0)
+            for (double factor : {0.0, 0.5, 1.0, 2.0, 5.0})
+            {
+                const oc::VisibilityGraph graph(env.obstacles, env.low, env.high, 1e-9, factor * env.clearance);
+                cost << env.name << ',' << factor * env.clearance << ','
+                     << oc::VisibilityGraph::length(graph.shortestPath({env.start[0], env.start[1]},
+                                                                      {env.goal[0], env.goal[1]}))
+                     << '\n';
+            }
         if (check == "discrete")
             env.motionCheck = oe::MotionCheck::DISCRETE;
         else if (check == "exact")
@@ -171,5 +194,8 @@ int main(int argc, char **argv)
         }
         std::cout << env.name << ": " << runs << " raw paths compared" << std::endl;
     }
+    if (!cost.str().empty())
+        std::ofstream(fs::path(out).replace_filename("clearance_cost.csv")) << "problem,clearance,optimum\n"
+                                                                             << cost.str();
     return 0;
 }

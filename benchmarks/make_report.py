@@ -215,10 +215,15 @@ def obstacle_section(results, out):
                "The reference is the global optimum; a raw path in another homotopy class cannot reach it, so "
                "ratios above 1 mix homotopy class and optimiser quality. 'time / simplifyMax' is the median over "
                "paths of the per-path ratio; 'checks' the median number of motion checks per optimisation, which "
-               "dominate the time.\n")
-    out.append("| problem [check] | strict | method | median length / ref | max | valid (check) | valid (strict) "
-               "| median time [ms] | time / simplifyMax | median checks |")
-    out.append("|---|---|---|---:|---:|---:|---:|---:|---:|---:|")
+               "dominate the time, and 'checks / motion' that number over the output's motions (what validating "
+               "the output once costs). 'valid (fine)' is an independent re-check: FCL collision of solid "
+               "primitives (closed-form angles on S²) at 50 samples per resolution step, sharing no code with the "
+               "validators. 'to sMax length' is when LocalPursuit's anytime iterates first reached simplifyMax's "
+               "length on the same path (median over the paths where it did). δ is the clearance margin.\n")
+    out.append("| problem [check] | δ | strict | method | median length / ref | max | valid (check) | valid (strict) "
+               "| valid (fine) | median time [ms] | time / simplifyMax | to sMax length [ms] | median checks "
+               "| checks / motion |")
+    out.append("|---|---:|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
     references = {}
     for p in problems:
         g_all = [r for r in rows if r["problem"] == p]
@@ -236,13 +241,29 @@ def obstacle_section(results, out):
             g = groups[(p, m)]
             ratio = [float(r["final_length"]) / reference for r in g]
             relative = statistics.median(float(r["seconds"]) / base[r["run"]] for r in g)
-            out.append(f"| {p} | {g[0]['strict_check']} | {m} | "
+            reached = [float(r["seconds_to_simplifymax"]) for r in g if r.get("seconds_to_simplifymax", "nan") != "nan"]
+            to_smax = f"{1e3 * statistics.median(reached):.2f} ({len(reached)}/{len(g)})" if reached else "–"
+            per_motion = statistics.median(int(r["motion_checks"]) / max(1, int(r["final_states"]) - 1) for r in g)
+            out.append(f"| {p} | {g[0].get('clearance', '0')} | {g[0]['strict_check']} | {m} | "
                        f"{statistics.median(ratio):.4f} | {max(ratio):.4f} | "
                        f"{sum(int(r['valid']) for r in g)}/{len(g)} | {sum(int(r['valid_strict']) for r in g)}/{len(g)} | "
-                       f"{1e3 * statistics.median(float(r['seconds']) for r in g):.2f} | {relative:.2f} | "
-                       f"{statistics.median(int(r['motion_checks']) for r in g):.0f} |")
+                       f"{sum(int(r.get('valid_fine', 0)) for r in g)}/{len(g)} | "
+                       f"{1e3 * statistics.median(float(r['seconds']) for r in g):.2f} | {relative:.2f} | {to_smax} | "
+                       f"{statistics.median(int(r['motion_checks']) for r in g):.0f} | {per_motion:.1f} |")
     out.append("")
     out.append("References: " + ", ".join(f"{p} {v:.4f} ({kind})" for p, (v, kind) in references.items()) + ".\n")
+    cost = os.path.join(results, "clearance_cost.csv")
+    if os.path.exists(cost):
+        out.append("What the margin costs in length: the shortest path among the inflated obstacles (visibility "
+                   "graph of outlines pushed out by δ with 16 tangent segments per corner arc) against δ = 0.\n")
+        out.append("| problem | δ | optimum | / optimum at δ = 0 |")
+        out.append("|---|---:|---:|---:|")
+        cost_rows = read(cost)
+        zero = {r["problem"]: float(r["optimum"]) for r in cost_rows if float(r["clearance"]) == 0.0}
+        for r in cost_rows:
+            out.append(f"| {r['problem']} | {r['clearance']} | {float(r['optimum']):.6f} | "
+                       f"{float(r['optimum']) / zero[r['problem']]:.5f} |")
+        out.append("")
     out.append("![obstacle comparison](obstacle_comparison.png)\n")
     fig, axes = plt.subplots(1, len(problems), figsize=(2.3 * len(problems), 3.6), squeeze=False)
     for ax, p in zip(axes[0], problems):

@@ -15,8 +15,8 @@ mkdir -p results
   environments/boxes_r2.yaml environments/maze_se2.yaml environments/bugtrap_se2.yaml \
   environments/random_polygons_se2.yaml environments/barriers_se2.yaml environments/dubins_barriers.yaml \
   environments/s2_caps.yaml
-# The rigid-body SE(2) worlds again with certified motion checks for every optimiser (slower: fewer paths).
-./build/release/benchmarks/ompl_ext_compare_obstacles --out results/obstacle_comparison_certified.csv --runs 5 \
+# The rigid-body SE(2) worlds again with certified motion checks for every optimiser, on the same 20 raw paths.
+./build/release/benchmarks/ompl_ext_compare_obstacles --out results/obstacle_comparison_certified.csv --runs 20 \
   --seed 1 --time 5 --motion-check certified environments/maze_se2.yaml environments/bugtrap_se2.yaml \
   environments/random_polygons_se2.yaml environments/barriers_se2.yaml
 # Planners at equal time budgets, all under each problem's strictest motion check: one .log per problem, then

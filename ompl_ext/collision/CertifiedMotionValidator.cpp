@@ -82,6 +82,9 @@ namespace ompl_ext::collision
         if (!std::isfinite(sweep))
             return result;  // BUDGET: nothing can be certified without a finite bound
         const unsigned int budget = this->budget(sweep);
+        // Samples closer than δ/2 end the search: every remaining interval then has ends at least δ/2 away, so
+        // it is certified once its sweep is below δ, which bounds the queries by O(B/δ).
+        const double rejectBelow = 0.5 * checker_->margin();
         result.queries = 2;
         std::deque<Interval> open{{0.0, checker_->contactDistance(s1), 1.0, checker_->contactDistance(s2)}};
         ob::State *work = si_->allocState();
@@ -96,7 +99,7 @@ namespace ompl_ext::collision
                 certifiedUpTo = std::max(certifiedUpTo, fromStart ? i.t1 : 0.0);
                 continue;
             }
-            if (!(i.c0 > 0.0) || !(i.c1 > 0.0))
+            if (!(i.c0 > rejectBelow) || !(i.c1 > rejectBelow))
             {
                 result.status = MotionCertificate::Status::CONTACT;
                 break;

@@ -161,6 +161,13 @@ INSTANTIATE_TEST_SUITE_P(
                 "space: {type: dubins, bounds: {low: [0, 0], high: [10, 10]}, turning_radius: 1}\n"
                 "start: [1, 1, 0]\ngoal: [5, 5, 0]\nmotion_validation: exact\n",
                 "4: motion_validation: ExactPlanarMotionValidator needs R"},
+        BadFile{"clearance_negative", kValidHeader + "start: [1, 1]\ngoal: [2, 2]\nclearance: -0.1\n",
+                "6: clearance: must be finite and >= 0"},
+        BadFile{"clearance_nan", kValidHeader + "start: [1, 1]\ngoal: [2, 2]\nclearance: .nan\n", "6: clearance:"},
+        BadFile{"clearance_too_large",
+                kValidHeader + "obstacles:\n  - {type: box, center: [3, 1], size: [1, 1]}\nstart: [1, 1]\ngoal: [5, 5]\n"
+                               "clearance: 2\n",
+                "6: start: in collision or closer than the clearance margin"},
         BadFile{"cfg_unknown_key", "[problem]\nworld = w.dae\nrobot = r.dae\ncolour = red\n", "4: problem.colour: unknown key"},
         BadFile{"cfg_3d", "[problem]\nworld = w.dae\nrobot = r.dae\nstart.z = 1\n", "4: problem.start.z: 3D problems"},
         BadFile{"cfg_missing_mesh", "[problem]\nworld = nowhere.dae\nrobot = nowhere.dae\n", "3: problem.robot: cannot read mesh"},

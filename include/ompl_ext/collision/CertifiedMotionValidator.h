@@ -19,7 +19,7 @@ namespace ompl_ext::collision
         {
             CERTIFIED,    ///< collision-free over the whole motion, and its end state is valid
             END_INVALID,  ///< the end state is invalid (closer than the margin, in contact or out of bounds)
-            CONTACT,      ///< a sample along the motion is in contact
+            CONTACT,      ///< a sample along the motion is in contact or closer than δ/2
             BUDGET        ///< not certified within the query budget (the motion passes very close to contact)
         };
         Status status{Status::BUDGET};
@@ -44,9 +44,10 @@ namespace ompl_ext::collision
         MarginValidityChecker whose contactDistance() is a lower bound on the true distance to contact.
 
         An accepted motion is collision-free (its end state valid at the margin δ); interior states are only
-        guaranteed free of contact, not δ away. A motion whose contact distance stays at least δ/4 is certified
-        within its budget of budgetFactor·⌈B/δ⌉ + 16 queries (δ > 0), or 1024 queries when δ = 0; a motion that
-        passes closer is rejected as BUDGET. checkMotion() searches breadth-first (midpoints first, so contact is
+        guaranteed free of contact, not δ away. A sample closer than δ/2 rejects the motion (CONTACT), so every
+        motion whose contact distance stays above δ/2 is certified, within budgetFactor·⌈B/δ⌉ + 16 queries (δ > 0;
+        1024 when δ = 0, where a motion that passes too close is rejected as BUDGET). The contact distance includes
+        the distance to the bounds, so motions within δ/2 of the edge of the bounds are rejected too. checkMotion() searches breadth-first (midpoints first, so contact is
         found early); the lastValid overload certifies from the start, so its fraction is a certified prefix. */
     class CertifiedMotionValidator : public ob::MotionValidator
     {
