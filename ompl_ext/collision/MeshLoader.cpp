@@ -2,7 +2,6 @@
 
 #include <assimp/Exporter.hpp>
 #include <assimp/Importer.hpp>
-#include <assimp/config.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
@@ -41,11 +40,11 @@ namespace ompl_ext::collision
     TriangleMesh loadMesh(const std::string &file)
     {
         Assimp::Importer importer;
-        // Planar worlds are modelled in the (x, y) plane: keep the file's coordinates as written rather than
-        // rotating Collada's Z_UP scenes to Assimp's Y-up convention.
-        importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
-        const aiScene *scene = importer.ReadFile(file, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
-                                                           aiProcess_SortByPType);
+        // OMPL.app's import (RigidBodyGeometry): these post-processing steps and Assimp's default properties, so
+        // Collada's up axis is honoured (OMPL.app's SketchUp exports are Z_UP) and node transforms are kept.
+        const aiScene *scene = importer.ReadFile(file, aiProcess_GenNormals | aiProcess_Triangulate |
+                                                           aiProcess_JoinIdenticalVertices | aiProcess_SortByPType |
+                                                           aiProcess_OptimizeGraph);
         if (scene == nullptr || scene->mRootNode == nullptr)
             throw std::runtime_error("cannot read mesh '" + file + "': " + importer.GetErrorString());
         TriangleMesh mesh;

@@ -569,7 +569,7 @@ namespace ompl_ext::environment
         std::ifstream in(file);
         if (!in)
             throw EnvironmentError(file, 0, "file", "cannot open");
-        std::map<std::string, IniEntry> problem;
+        std::map<std::string, IniEntry> problem, benchmark;
         std::string section, row;
         int line = 0;
         while (std::getline(in, row))
@@ -594,10 +594,13 @@ namespace ompl_ext::environment
                 throw EnvironmentError(file, line, text, "key outside a section");
             if (section == "problem")
                 problem[trim(text.substr(0, eq))] = {trim(text.substr(eq + 1)), line};
+            else if (section == "benchmark")
+                benchmark[trim(text.substr(0, eq))] = {trim(text.substr(eq + 1)), line};
         }
-        const std::set<std::string> known{"world", "robot", "start.x", "start.y", "start.theta", "goal.x",
-                                          "goal.y", "goal.theta", "volume.min.x", "volume.min.y",
-                                          "volume.max.x", "volume.max.y", "objective", "objective.threshold"};
+        const std::set<std::string> known{"name",   "world",  "robot",        "start.x",      "start.y",
+                                          "start.theta", "goal.x", "goal.y", "goal.theta", "volume.min.x",
+                                          "volume.min.y", "volume.max.x", "volume.max.y", "objective",
+                                          "objective.threshold"};
         for (const auto &[key, entry] : problem)
         {
             const bool threeD = key == "start.z" || key == "goal.z" || key == "volume.min.z" || key == "volume.max.z" ||
@@ -605,17 +608,24 @@ namespace ompl_ext::environment
             if (threeD)
                 throw EnvironmentError(file, entry.line, "problem." + key,
                                        "3D problems are not supported (planar SE(2) only)");
+            if (key == "control")
+                throw EnvironmentError(file, entry.line, "problem.control",
+                                       "control problems ('" + entry.value +
+                                           "': kinematic or dynamic cars) are not supported, only geometric ones");
             if (known.count(key) == 0)
                 throw EnvironmentError(file, entry.line, "problem." + key, "unknown key");
         }
+        for (const auto &[key, entry] : benchmark)
+            if (key != "time_limit" && key != "mem_limit" && key != "run_count")
+                throw EnvironmentError(file, entry.line, "benchmark." + key,
+                                       "unknown key (time_limit, mem_limit, run_count)");
         const auto get = [&](const std::string &key) -> const IniEntry & {
             const auto it = problem.find(key);
             if (it == problem.end())
                 throw EnvironmentError(file, 0, "problem." + key, "missing");
             return it->second;
         };
-        const auto number = [&](const std::string &key) {
-            const IniEntry &e = get(key);
+        const auto parse = [&](const IniEntry &e, const std::string &key) {
             try
             {
                 std::size_t used = 0;
@@ -626,9 +636,10 @@ namespace ompl_ext::environment
             }
             catch (const std::exception &)
             {
-                throw EnvironmentError(file, e.line, "problem." + key, "expected a number, got '" + e.value + "'");
+                throw EnvironmentError(file, e.line, key, "expected a number, got '" + e.value + "'");
             }
         };
+        const auto number = [&](const std::string &key) { return parse(get(key), "problem." + key); };
         const auto mesh = [&](const std::string &key) {
             const IniEntry &e = get(key);
             fs::path p(e.value);
@@ -646,9 +657,37 @@ namespace ompl_ext::environment
 
         Environment env;
         env.file = file;
-        env.name = fs::path(file).stem().string();
+        env.name = problem.count("name") != 0 ? get("name").value : fs::path(file).stem().string();
+        if (problem.count("objective") != 0 && get("objective").value != "length")
+            throw EnvironmentError(file, get("objective").line, "problem.objective",
+                                   "'" + get("objective").value + "' is not supported (length only)");
+        if (problem.count("objective.threshold") != 0)
+            number("objective.threshold");
+        for (const auto &[key, entry] : benchmark)
+        {
+            const double value = parse(entry, "benchmark." + key);
+            if (!(value > 0.0))
+                throw EnvironmentError(file, entry.line, "benchmark." + key, "must be positive");
+            if (key == "time_limit")
+                env.benchmark.timeLimit = value;
+            else if (key == "mem_limit")
+                env.benchmark.memoryLimit = value;
+            else if (value != std::floor(value) || value > 1e9)
+                throw EnvironmentError(file, entry.line, "benchmark." + key, "must be a whole number");
+            else
+                env.benchmark.runCount = static_cast<unsigned int>(value);
+        }
         env.spaceType = "se2";
-        env.robot = collision::PlanarRobot::fromMesh(mesh("robot"));
+        // OMPL.app shifts the robot by the mean of its vertices (in x and y only for 2D problems), so that the
+        // poses in the file place that point.
+        collision::TriangleMesh robot = mesh("robot");
+        Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+        for (const Eigen::Vector3d &v : robot.vertices)
+            mean += v.head<2>();
+        mean /= static_cast<double>(robot.vertices.size());
+        for (Eigen::Vector3d &v : robot.vertices)
+            v.head<2>() -= mean;
+        env.robot = collision::PlanarRobot::fromMesh(std::move(robot));
         const collision::TriangleMesh world = mesh("world");
         env.obstacles.emplace_back(world);
         if (problem.count("volume.min.x") != 0)
@@ -673,7 +712,8 @@ namespace ompl_ext::environment
         env.goal = {number("goal.x"), number("goal.y"), number("goal.theta")};
         env.lines["start"] = get("start.x").line;
         env.lines["goal"] = get("goal.x").line;
-        env.motionCheck = MotionCheck::CERTIFIED;
+        env.motionCheck = MotionCheck::DISCRETE;
+        env.resolution = 0.01;  // OMPL's default, as OMPL.app plans
         return env;
     }
 }  // namespace ompl_ext::environment

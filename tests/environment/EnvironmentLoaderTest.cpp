@@ -2,9 +2,12 @@
 
 #include <gtest/gtest.h>
 #include <ompl/base/ScopedState.h>
+#include <ompl/base/goals/GoalState.h>
+#include <ompl/base/spaces/SE2StateSpace.h>
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
 #include <ompl/util/RandomNumbers.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 
@@ -12,6 +15,8 @@ namespace
 {
     namespace fs = std::filesystem;
     namespace oe = ompl_ext::environment;
+    namespace ob = ompl::base;
+    namespace og = ompl::geometric;
 
     const fs::path kSource(OMPL_EXT_SOURCE_DIR);
 
@@ -98,13 +103,127 @@ TEST(EnvironmentLoader, OmplAppConfigWithMeshesLoadsAndSolves)
     EXPECT_EQ(env.spaceType, "se2");
     EXPECT_EQ(env.robot.type, ompl_ext::collision::PlanarRobot::Type::MESH);
     ASSERT_EQ(env.obstacles.size(), 1u);
-    EXPECT_EQ(env.motionCheck, oe::MotionCheck::CERTIFIED);
+    EXPECT_EQ(env.motionCheck, oe::MotionCheck::DISCRETE) << "OMPL.app plans with OMPL's discrete check";
     auto setup = env.makeSimpleSetup();
     setup->setPlanner(std::make_shared<ompl::geometric::RRTConnect>(setup->getSpaceInformation()));
     ASSERT_TRUE(setup->solve(10.0));
     EXPECT_TRUE(setup->getSolutionPath().check());
     // The walls at x in [3, 4] (y < 4) and [6, 7] (y < 1) force a detour: longer than the straight 9 m.
     EXPECT_GT(setup->getSolutionPath().length(), 9.5);
+}
+
+namespace
+{
+    /** Bounding box (low, high) of a mesh's vertices. */
+    std::pair<Eigen::Vector3d, Eigen::Vector3d> boundingBox(const ompl_ext::collision::TriangleMesh &mesh)
+    {
+        Eigen::Vector3d low = mesh.vertices.front(), high = low;
+        for (const Eigen::Vector3d &v : mesh.vertices)
+            low = low.cwiseMin(v), high = high.cwiseMax(v);
+        return {low, high};
+    }
+
+    /** x y theta rows (OMPL.app's .path files, PathGeometric::printAsMatrix) as a path of \e si. */
+    og::PathGeometric readPath(const ob::SpaceInformationPtr &si, const std::string &file)
+    {
+        og::PathGeometric path(si);
+        std::ifstream in(file);
+        ob::ScopedState<ob::SE2StateSpace> s(si->getStateSpace());
+        double x, y, theta;
+        while (in >> x >> y >> theta)
+        {
+            s->setXY(x, y);
+            s->setYaw(theta);  // OMPL's SO(2) is [-π, π): a file's +π becomes -π, as OMPL.app's states do
+            si->getStateSpace()->as<ob::SE2StateSpace>()->getSubspace(1)->enforceBounds(
+                s->as<ob::SO2StateSpace::StateType>(1));
+            path.append(s.get());
+        }
+        return path;
+    }
+
+    /** The first invalid state or motion of \e path, or -1. */
+    int firstInvalid(const ob::SpaceInformationPtr &si, const og::PathGeometric &path)
+    {
+        for (std::size_t i = 0; i < path.getStateCount(); ++i)
+            if (!si->isValid(path.getState(i)) || (i > 0 && !si->checkMotion(path.getState(i - 1), path.getState(i))))
+                return static_cast<int>(i);
+        return -1;
+    }
+}  // namespace
+
+// Fixtures made like OMPL.app's SketchUp exports (tests/data/make_sketchup_fixtures.py): Z_UP Collada with the
+// height along the file's -y, node matrices that scale by 0.5 and 10 and shift, and a robot off-centre in its
+// file. Read as OMPL.app reads them, the robot is centred in x and y, its height is along z, and the file's poses
+// place it between the walls.
+TEST(EnvironmentLoader, SketchUpStyleColladaIsReadAsOmplAppReadsIt)
+{
+    const oe::Environment env = oe::loadEnvironment((kSource / "tests/data/sketchup.cfg").string());
+    EXPECT_EQ(env.name, "SketchUpFixture");
+    EXPECT_EQ(env.benchmark.timeLimit.value_or(0.0), 20.0);
+    EXPECT_EQ(env.benchmark.memoryLimit.value_or(0.0), 1000.0);
+    EXPECT_EQ(env.benchmark.runCount.value_or(0u), 30u);
+    const auto [robotLow, robotHigh] = boundingBox(env.robot.mesh);
+    EXPECT_TRUE(robotLow.isApprox(Eigen::Vector3d(-1.0, -0.5, 0.0), 1e-6)) << robotLow.transpose();
+    EXPECT_TRUE(robotHigh.isApprox(Eigen::Vector3d(1.0, 0.5, 1.0), 1e-6)) << robotHigh.transpose();
+    const auto [worldLow, worldHigh] = boundingBox(std::get<ompl_ext::collision::TriangleMesh>(env.obstacles.at(0)));
+    EXPECT_TRUE(worldLow.isApprox(Eigen::Vector3d(-6.0, -10.0, 0.0), 1e-6)) << worldLow.transpose();
+    EXPECT_TRUE(worldHigh.isApprox(Eigen::Vector3d(1.0, 10.0, 10.0), 1e-6)) << worldHigh.transpose();
+
+    auto setup = env.makeSimpleSetup();
+    const ob::SpaceInformationPtr &si = setup->getSpaceInformation();
+    og::PathGeometric straight(si, setup->getProblemDefinition()->getStartState(0),
+                               setup->getProblemDefinition()->getGoal()->as<ob::GoalState>()->getState());
+    EXPECT_EQ(firstInvalid(si, straight), 1) << "the straight motion crosses both walls";
+    og::PathGeometric around(si);
+    ob::ScopedState<ob::SE2StateSpace> s(si->getStateSpace());
+    for (const auto &[x, y] : std::vector<std::pair<double, double>>{{-8, 0}, {-8, 7}, {-2.5, 7}, {-2.5, -7}, {4, -7}, {4, 0}})
+    {
+        s->setXY(x, y);
+        s->setYaw(0.0);
+        around.append(s.get());
+    }
+    EXPECT_EQ(firstInvalid(si, around), -1) << "the way around the walls is free";
+    s->setXY(-5.0, -5.0);  // on the first wall
+    EXPECT_FALSE(si->isValid(s.get()));
+}
+
+// With OMPL_APP_RESOURCES pointing at an OMPL.app resources folder, every geometric 2D problem there loads, its
+// shipped .path solution is valid under the project's checker, and the straight start-goal motion is not.
+TEST(EnvironmentLoader, OmplAppsOwnProblems)
+{
+    const char *resources = std::getenv("OMPL_APP_RESOURCES");
+    if (resources == nullptr)
+        GTEST_SKIP() << "set OMPL_APP_RESOURCES to an OMPL.app resources folder to run this test";
+    unsigned int problems = 0;
+    for (const auto &entry : fs::directory_iterator(fs::path(resources) / "2D"))
+    {
+        if (entry.path().extension() != ".cfg")
+            continue;
+        std::ifstream cfg(entry.path());
+        const std::string text((std::istreambuf_iterator<char>(cfg)), std::istreambuf_iterator<char>());
+        if (text.find("control") != std::string::npos)
+        {
+            EXPECT_NE(loadError(entry.path().string()).find("problem.control: control problems"), std::string::npos);
+            continue;
+        }
+        SCOPED_TRACE(entry.path().string());
+        const oe::Environment env = oe::loadEnvironment(entry.path().string());
+        auto setup = env.makeSimpleSetup();
+        const ob::SpaceInformationPtr &si = setup->getSpaceInformation();
+        og::PathGeometric straight(si, setup->getProblemDefinition()->getStartState(0),
+                                   setup->getProblemDefinition()->getGoal()->as<ob::GoalState>()->getState());
+        EXPECT_EQ(firstInvalid(si, straight), 1);
+        fs::path solution = entry.path();
+        solution.replace_extension(".path");
+        if (fs::exists(solution))
+        {
+            const og::PathGeometric shipped = readPath(si, solution.string());
+            EXPECT_GT(shipped.getStateCount(), 2u);
+            EXPECT_EQ(firstInvalid(si, shipped), -1) << solution;
+        }
+        ++problems;
+    }
+    EXPECT_GT(problems, 0u);
 }
 
 struct BadFile
@@ -168,6 +287,12 @@ INSTANTIATE_TEST_SUITE_P(
                 kValidHeader + "obstacles:\n  - {type: box, center: [3, 1], size: [1, 1]}\nstart: [1, 1]\ngoal: [5, 5]\n"
                                "clearance: 2\n",
                 "6: start: in collision or closer than the clearance margin"},
+        BadFile{"cfg_control", "[problem]\nworld = w.dae\nrobot = r.dae\ncontrol = kinematic_car\n",
+                "4: problem.control: control problems ('kinematic_car'"},
+        BadFile{"cfg_objective", "[problem]\nworld = w.dae\nrobot = r.dae\nobjective = max_min_clearance\n",
+                "4: problem.objective: 'max_min_clearance' is not supported"},
+        BadFile{"cfg_benchmark_key", "[problem]\nworld = w.dae\n[benchmark]\ntime = 3\n",
+                "4: benchmark.time: unknown key"},
         BadFile{"cfg_unknown_key", "[problem]\nworld = w.dae\nrobot = r.dae\ncolour = red\n", "4: problem.colour: unknown key"},
         BadFile{"cfg_3d", "[problem]\nworld = w.dae\nrobot = r.dae\nstart.z = 1\n", "4: problem.start.z: 3D problems"},
         BadFile{"cfg_missing_mesh", "[problem]\nworld = nowhere.dae\nrobot = nowhere.dae\n", "3: problem.robot: cannot read mesh"},

@@ -8,7 +8,9 @@
 namespace ompl_ext::collision
 {
     /** \brief Load every mesh of a model file (any format Assimp reads: .dae, .obj, .stl, ...) as one triangle
-        mesh, with the scene's node transforms applied (as OMPL.app does). Throws std::runtime_error naming the
+        mesh, imported as OMPL.app does: its Assimp post-processing flags (normals, triangulation, joined
+        vertices, sorted primitive types, optimised graph), the file's up axis honoured and every node transform
+        applied. Throws std::runtime_error naming the
         file if it cannot be read or has no triangles. */
     TriangleMesh loadMesh(const std::string &file);
 

@@ -66,6 +66,14 @@ namespace ompl_ext::environment
         terrain::HeightFieldPtr make(const Eigen::Vector2d &low, const Eigen::Vector2d &high) const;
     };
 
+    /** \brief Benchmark settings a problem file may carry (OMPL.app's `[benchmark]` section). */
+    struct BenchmarkDefaults
+    {
+        std::optional<double> timeLimit;    ///< seconds per run
+        std::optional<double> memoryLimit;  ///< MB
+        std::optional<unsigned int> runCount;
+    };
+
     /** \brief A planning problem (DESIGN §4): space, robot, obstacles, start, goal and optional known lengths.
         Loaded from YAML or an OMPL.app .cfg (see EnvironmentLoader.h) and turned into an og::SimpleSetup. */
     struct Environment
@@ -89,6 +97,7 @@ namespace ompl_ext::environment
         MotionCheck motionCheck{MotionCheck::DISCRETE};
         double resolution{0.0};          ///< state validity checking resolution; 0 = automatic (see makeSimpleSetup)
         double clearance{0.0};           ///< clearance margin δ: a state is valid iff the robot is >= δ from obstacles
+        BenchmarkDefaults benchmark;     ///< from OMPL.app's [benchmark] section, if any
         std::map<std::string, int> lines; ///< line of each top-level key in the file, for messages
 
         /** \brief Space, validity checker (with the clearance margin), motion validator, start and goal. The
