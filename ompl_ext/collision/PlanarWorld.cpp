@@ -148,11 +148,11 @@ namespace ompl_ext::collision
                 return 0.0;
         }
         if (!meshes_.empty())
-            best = std::min(best, meshDistance(body, x, y, yaw));
+            best = std::min(best, meshDistance(body, x, y, yaw, cutoff));
         return best;
     }
 
-    double PlanarWorld::meshDistance(const PlanarBody &body, double x, double y, double yaw) const
+    double PlanarWorld::meshDistance(const PlanarBody &body, double x, double y, double yaw, double cutoff) const
     {
         fcl::CollisionObjectd object(body.geometry, planarTransform(x, y, yaw));
         object.computeAABB();
@@ -160,6 +160,8 @@ namespace ompl_ext::collision
         manager_->collide(&object, &collision, fcl::DefaultCollisionFunction);
         if (collision.result.isCollision())
             return 0.0;
+        if (!(cutoff > 0.0))
+            return std::numeric_limits<double>::infinity();  // only contact was asked about
         fcl::DefaultDistanceData<double> data;
         manager_->distance(&object, &data, fcl::DefaultDistanceFunction);
         return std::max(0.0, data.result.min_distance);

@@ -76,7 +76,7 @@ namespace ompl_ext::collision
 
         void addPiece(ConvexPiece shape);
 
-        double meshDistance(const PlanarBody &body, double x, double y, double yaw) const;
+        double meshDistance(const PlanarBody &body, double x, double y, double yaw, double cutoff) const;
 
         std::vector<PlanarObstacle> obstacles_;
         std::vector<Piece> pieces_;
