@@ -141,12 +141,14 @@ namespace ompl_ext::benchmarks
         {
             const unsigned int samples =
                 samplesPerSegment_ * si_->getStateSpace()->validSegmentCount(path.getState(i), path.getState(i + 1));
-            for (unsigned int k = 1; free && k <= samples; ++k)
+            // The end state itself, not interpolate(…, 1), which on SO(2) can return +π for -π.
+            for (unsigned int k = 1; free && k < samples; ++k)
             {
                 si_->getStateSpace()->interpolate(path.getState(i), path.getState(i + 1),
                                                   static_cast<double>(k) / samples, x);
                 free = stateIsFree(x);
             }
+            free = free && stateIsFree(path.getState(i + 1));
         }
         si_->freeState(x);
         return free;
