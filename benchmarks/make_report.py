@@ -209,7 +209,7 @@ def obstacle_section(results, out):
                "and motion check; every optimiser gets copies of "
                "the same paths and runs under the environment's own motion check ('check'). Every output is then "
                "re-checked under the strictest check the problem has ('strict': exact segment tests for point "
-               "and disc robots among primitives, else certified conservative advancement), because discrete "
+               "and disc robots among primitives, else certified: the endpoint-clearance bisection rule at the margin δ), because discrete "
                "checks let paths clip corners. Reference = the exact optimum where known (boxes_r2: visibility "
                "graph), else the best known: the shortest output of any method that passes the strict check. "
                "The reference is the global optimum; a raw path in another homotopy class cannot reach it, so "
