@@ -81,6 +81,17 @@ namespace ompl_ext::collision
         return inside;
     }
 
+    bool segmentTouchesPolygon(const std::vector<Eigen::Vector2d> &ccw, const Eigen::Vector2d &a,
+                               const Eigen::Vector2d &b)
+    {
+        if (insidePolygon(a, ccw))
+            return true;
+        for (std::size_t i = 0; i < ccw.size(); ++i)
+            if (segmentsIntersect(a, b, ccw[i], ccw[(i + 1) % ccw.size()]))
+                return true;
+        return false;  // a is outside and no edge is crossed or touched: b is outside too
+    }
+
     ConvexPiece ConvexPiece::transformed(double x, double y, double yaw) const
     {
         const double c = std::cos(yaw), s = std::sin(yaw);

@@ -26,6 +26,11 @@ namespace ompl_ext::collision
         for (const PlanarObstacle &o : obstacles_)
         {
             const std::vector<Eigen::Vector2d> v = outline(o);
+            Eigen::Vector2d low = v.front(), high = v.front();
+            for (const Eigen::Vector2d &p : v)
+                low = low.cwiseMin(p), high = high.cwiseMax(p);
+            boxes_.emplace_back(low, high);
+            outlines_.push_back(v);
             for (std::size_t i = 0; i < v.size(); ++i)
             {
                 const Eigen::Vector2d &prev = v[(i + v.size() - 1) % v.size()], &next = v[(i + 1) % v.size()];
@@ -43,9 +48,15 @@ namespace ompl_ext::collision
 
     bool VisibilityGraph::visible(const Eigen::Vector2d &a, const Eigen::Vector2d &b) const
     {
-        for (const PlanarObstacle &o : obstacles_)
-            if (!(segmentObstacleDistance(o, a, b) > 0.0))
+        const Eigen::Vector2d low = a.cwiseMin(b), high = a.cwiseMax(b);
+        for (std::size_t i = 0; i < obstacles_.size(); ++i)
+        {
+            // A segment whose bounding box misses the obstacle's cannot touch it.
+            if ((low.array() > boxes_[i].second.array()).any() || (high.array() < boxes_[i].first.array()).any())
+                continue;
+            if (segmentTouchesPolygon(outlines_[i], a, b))
                 return false;
+        }
         return true;
     }
 

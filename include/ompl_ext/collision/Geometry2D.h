@@ -39,6 +39,10 @@ namespace ompl_ext::collision
     /** \brief Convex hull (counter-clockwise, no collinear vertices) of \e points by Andrew's monotone chain. */
     std::vector<Eigen::Vector2d> convexHull(std::vector<Eigen::Vector2d> points);
 
+    /** \brief True if segment [a, b] touches or enters the polygon \e ccw (counter-clockwise vertices). */
+    bool segmentTouchesPolygon(const std::vector<Eigen::Vector2d> &ccw, const Eigen::Vector2d &a,
+                               const Eigen::Vector2d &b);
+
     /** \brief Distance from segment [a, b] to a box, circle or polygon obstacle (0 if the segment touches or
         enters it). Throws std::invalid_argument for a mesh. Exact up to rounding. */
     double segmentObstacleDistance(const PlanarObstacle &obstacle, const Eigen::Vector2d &a,
