@@ -50,7 +50,7 @@ namespace ompl_ext::environment
     {
         DISCRETE,   ///< OMPL's resolution-based check (the space's own validator: Discrete/Dubins/ReedsShepp)
         EXACT,      ///< collision::ExactPlanarMotionValidator (point/disc robot, R²/SE(2), primitive obstacles)
-        CERTIFIED   ///< collision::CertifiedMotionValidator (conservative advancement with FCL clearance)
+        CERTIFIED   ///< collision::CertifiedMotionValidator (endpoint-clearance bisection at the margin)
     };
 
     /** \brief The surface of a terrain environment, as written in the file. */
