@@ -1,4 +1,4 @@
-// Writes the project's own environments (DESIGN §4, §5) into a directory: YAML problems, the car mesh, initial
+// Writes the project's own environments (README "Environment files") into a directory: YAML problems, the car mesh, initial
 // paths, and a small OMPL.app-style .cfg with its meshes for testing the loader. Every world is seeded, so
 // running this again reproduces the same geometry (the Collada files also carry a time stamp). The boxes_r2
 // optimum comes from the visibility graph.
@@ -161,7 +161,7 @@ int main(int argc, char **argv)
     const oc::PlanarRobot car = oc::PlanarRobot::fromMesh(oc::loadMesh(carFile));
     const oc::PlanarRobot carBox = oc::PlanarRobot::box(1.0, 0.5);
 
-    // paper_r2 and paper_s2 (DESIGN §5), with the paper's initial paths.
+    // paper_r2 and paper_s2 (the paper's two experiments), with the paper's initial paths.
     {
         oe::Environment env = planar("paper_r2", "r2", {5.0, 3.0});
         env.low = {-1.0, -2.0};
@@ -300,7 +300,7 @@ int main(int argc, char **argv)
         save(env, dir);
     }
 
-    // Terrain (DESIGN §3): each with a long wandering initial trail (the paper's exploring leader) and its
+    // Terrain (README "Uneven terrain"): each with a long wandering initial trail (the paper's exploring leader) and its
     // reference length: exact on the corrugated surface (it unrolls), else the refined grid geodesic.
     {
         const auto terrainEnv = [&](const std::string &name, const oe::TerrainSurface &surface, Vector2d start,

@@ -1,4 +1,4 @@
-// Optimiser comparison v1 (DESIGN §5 (a)): the same raw RRTConnect paths on the obstacle-free problems, each
+// Optimiser comparison v1 (the open-space half of the optimiser comparison): the same raw RRTConnect paths on the obstacle-free problems, each
 // shortened by PathSimplifier's methods and by LocalPursuit, side by side in one run; plus the cost of each
 // optimiser against the input path's size. Writes optimizer_comparison.csv and scaling.csv.
 #include "Problems.h"

@@ -1,4 +1,4 @@
-// Reproduces the paper's two experiments (DESIGN §5 rows paper_r2, paper_s2) with LocalPursuit, one trip at a
+// Reproduces the paper's two experiments (environments/paper_r2.yaml, paper_s2.yaml) with LocalPursuit, one trip at a
 // time, and writes the length of every trip and the paths of the first trips as CSV for make_report.py.
 #include "Problems.h"
 

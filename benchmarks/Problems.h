@@ -13,7 +13,7 @@ namespace ompl_ext::bench
     namespace ob = ompl::base;
     namespace og = ompl::geometric;
 
-    /** An obstacle-free benchmark problem (DESIGN §5): space, start, goal and the known optimal length. */
+    /** An obstacle-free benchmark problem: space, start, goal and the known optimal length. */
     struct Problem
     {
         std::string name;

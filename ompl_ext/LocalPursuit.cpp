@@ -275,10 +275,10 @@ namespace ompl_ext
                     return spliceWhenBlocked();
                 }
                 si->copyState(q, next);
-                if (followerAtTarget && trail.vertexAt(targetArc) < trail.vertexCount())
+                if (const std::size_t vertex = trail.vertexAt(targetArc); followerAtTarget && vertex < trail.vertexCount())
                 {
                     spliceStates = follower.getStateCount();
-                    spliceVertex = trail.vertexAt(targetArc);
+                    spliceVertex = vertex;
                 }
                 targetIsCheckedFromQ = false;
                 if (followerAtTarget && targetArc >= length)

@@ -74,7 +74,7 @@ namespace ompl_ext::environment
         std::optional<unsigned int> runCount;
     };
 
-    /** \brief A planning problem (DESIGN §4): space, robot, obstacles, start, goal and optional known lengths.
+    /** \brief A planning problem (README "Environment files"): space, robot, obstacles, start, goal and optional known lengths.
         Loaded from YAML or an OMPL.app .cfg (see EnvironmentLoader.h) and turned into an og::SimpleSetup. */
     struct Environment
     {
