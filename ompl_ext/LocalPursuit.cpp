@@ -1,11 +1,13 @@
 #include "ompl_ext/LocalPursuit.h"
 
+#include <ompl/base/ScopedState.h>
 #include <ompl/util/Console.h>
 #include <ompl/util/Time.h>
 
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -13,6 +15,30 @@ namespace ompl_ext
 {
     namespace
     {
+        /** The pursuit's tuning constants, in one place as ompl::magic keeps OMPL's. */
+        namespace magic
+        {
+            /** Searches for the farthest trail point in sight, and for the corner where the trail beyond the
+                target comes into view, stop at this fraction of a step. */
+            constexpr double kSearchToleranceFraction = 1e-3;
+            /** How far beyond the target (a fraction of a step) the corner search looks for the trail. */
+            constexpr double kCornerLookAheadFraction = 0.01;
+            /** A step cut short at a corner still moves at least this fraction of what it could. */
+            constexpr double kMinCornerFraction = 0.25;
+            /** A trip gives up (NO_PROGRESS) after kStepCapPerStep·⌈L/ε⌉ + kStepCapPerState·(trail states) +
+                kStepCapBase steps: a follower moving forward needs about L/ε plus one per corner. */
+            constexpr std::size_t kStepCapPerStep = 4;
+            constexpr std::size_t kStepCapPerState = 4;
+            constexpr std::size_t kStepCapBase = 16;
+            /** The termination condition is polled every this many steps (it may be costly to evaluate). */
+            constexpr std::size_t kTerminationPollSteps = 8;
+            /** A vertex is on the motion between its neighbours if the detour through it is longer by at most this
+                fraction. */
+            constexpr double kCollinearTolerance = 1e-12;
+            /** The automatic schedule keeps a separation while an iteration shortens the path by this fraction. */
+            constexpr double kKeepSeparationImprovement = 1e-3;
+        }  // namespace magic
+
         /** A path seen as a leader's trail: states with cumulative arc length, queried by arc length. */
         class Trail
         {
@@ -46,16 +72,13 @@ namespace ompl_ext
                 si_->getStateSpace()->interpolate(states_[i], states_[i + 1], (s - arc_[i]) / segment, out);
             }
 
-            /** Index of the trail vertex at arc length exactly \e s, or the number of vertices if none is there. */
+            static constexpr std::size_t kNoVertex = std::numeric_limits<std::size_t>::max();
+
+            /** Index of the trail vertex at arc length exactly \e s, or kNoVertex if none is there. */
             std::size_t vertexAt(double s) const
             {
                 const auto at = std::lower_bound(arc_.begin(), arc_.end(), s);
-                return at != arc_.end() && *at == s ? static_cast<std::size_t>(at - arc_.begin()) : arc_.size();
-            }
-
-            std::size_t vertexCount() const
-            {
-                return states_.size();
+                return at != arc_.end() && *at == s ? static_cast<std::size_t>(at - arc_.begin()) : kNoVertex;
             }
 
             /** Arc length of the first trail vertex strictly beyond \e s (the length if none). */
@@ -108,186 +131,223 @@ namespace ompl_ext
                 states.push_back(si->cloneState(leaderPath.getState(i)));
         }
 
-        /** One trip of a follower behind a leader that replays \e leaderPath. On REACHED_GOAL \e follower holds
-            the follower's trail, from the leader's first state to exactly its last one. */
-        PursuitOutcome pursue(const ob::SpaceInformationPtr &si, const og::PathGeometric &leaderPath,
-                              double separation, double step, const ob::PlannerTerminationCondition &ptc,
-                              MotionChecker &checkMotion, og::PathGeometric &follower)
+        /** One trip of a follower behind a leader that replays a path, as named steps: retarget (the leader if
+            visible, else the farthest trail point in sight, else a walk along the trail), then one move toward
+            the target. The follower's trail is built in \e follower; its scratch states are owned here. */
+        class Pursuit
         {
-            const Trail trail(si, leaderPath);
-            const double length = trail.length();
-            const double searchTolerance = step * 1e-3;
-            const std::size_t maxSteps =
-                4 * static_cast<std::size_t>(std::ceil(length / step)) + 4 * leaderPath.getStateCount() + 16;
-
-            follower = og::PathGeometric(si);
-            follower.append(leaderPath.getState(0));
-            ob::State *q = si->cloneState(leaderPath.getState(0));     // follower
-            ob::State *leader = si->allocState();
-            ob::State *target = si->cloneState(leaderPath.getState(0));  // point of the trail pursued
-            ob::State *probe = si->allocState();
-            auto release = [&] {
-                for (ob::State *s : {q, leader, target, probe})
-                    si->freeState(s);
-            };
-
-            double leaderArc = std::min(separation, length);
-            double targetArc = 0.0;
-            bool targetIsCheckedFromQ = false;  // checkMotion(q, target) already passed
-            bool followerAtTarget = true;
-            // The last time the follower stood on a trail vertex: its trail's size then, and the vertex.
-            std::size_t spliceStates = 1, spliceVertex = 0;
-            const auto spliceWhenBlocked = [&] {
-                release();
-                spliceOntoTrail(si, leaderPath, spliceStates, spliceVertex, follower);
-                return spliceVertex > 0 ? PursuitOutcome::SPLICED : PursuitOutcome::BLOCKED;
-            };
-            bool targetBehindCorner = false;  // target is the farthest trail point in sight, the leader is not
-            for (std::size_t stepCount = 0;; ++stepCount)
+        public:
+            Pursuit(const ob::SpaceInformationPtr &si, const og::PathGeometric &leaderPath, double separation,
+                    double step, MotionChecker &checkMotion, og::PathGeometric &follower)
+              : si_(si)
+              , leaderPath_(leaderPath)
+              , trail_(si, leaderPath)
+              , length_(trail_.length())
+              , step_(step)
+              , searchTolerance_(step * magic::kSearchToleranceFraction)
+              , checkMotion_(checkMotion)
+              , follower_(follower)
+              , q_(si)
+              , leader_(si)
+              , target_(si)
+              , probe_(si)
+              , leaderArc_(std::min(separation, length_))
             {
-                if (stepCount > maxSteps)
-                {
-                    release();
-                    return PursuitOutcome::NO_PROGRESS;
-                }
-                if (stepCount % 8 == 7 && ptc)
-                {
-                    release();
-                    return PursuitOutcome::INTERRUPTED;
-                }
+                follower_ = og::PathGeometric(si_);
+                follower_.append(leaderPath_.getState(0));
+                si_->copyState(q_.get(), leaderPath_.getState(0));
+                si_->copyState(target_.get(), leaderPath_.getState(0));
+            }
 
-                const bool leaderMoved = leaderArc < length;
-                leaderArc = std::min(leaderArc + step, length);
-
-                // Retarget: the leader if visible, else the farthest reachable point of its trail.
-                if (stepCount == 0 || leaderMoved || targetArc < leaderArc)
+            /** Runs the trip. On REACHED_GOAL the follower's trail goes from the leader's first state
+                to exactly its last one; on SPLICED it ends on the leader's trail. */
+            PursuitOutcome run(const ob::PlannerTerminationCondition &ptc)
+            {
+                const std::size_t maxSteps = magic::kStepCapPerStep * static_cast<std::size_t>(std::ceil(length_ / step_)) +
+                                             magic::kStepCapPerState * leaderPath_.getStateCount() +
+                                             magic::kStepCapBase;
+                for (std::size_t stepCount = 0;; ++stepCount)
                 {
-                    trail.pointAt(leaderArc, leader);
-                    targetBehindCorner = false;
-                    if (checkMotion(q, leader))
-                    {
-                        si->copyState(target, leader);
-                        targetArc = leaderArc;
-                        targetIsCheckedFromQ = true;
-                    }
-                    else
-                    {
-                        double reachable = targetArc;
-                        double blocked = leaderArc;
-                        while (blocked - reachable > searchTolerance)
-                        {
-                            const double mid = 0.5 * (reachable + blocked);
-                            trail.pointAt(mid, probe);
-                            if (checkMotion(q, probe))
-                                reachable = mid;
-                            else
-                                blocked = mid;
-                        }
-                        if (reachable <= targetArc && followerAtTarget)
-                        {
-                            // Standing on the trail with nothing farther in sight: walk the trail itself.
-                            reachable = std::min({leaderArc, targetArc + step, trail.nextVertexArc(targetArc)});
-                            trail.pointAt(reachable, probe);
-                            if (!checkMotion(q, probe))
-                            {
-                                // Points inside a valid motion need not be valid states (with a clearance margin
-                                // only the motion's samples keep it), but the trail's vertices are: head for
-                                // the next one.
-                                reachable = trail.nextVertexArc(targetArc);
-                                trail.pointAt(reachable, probe);
-                                if (!checkMotion(q, probe))
-                                    return spliceWhenBlocked();
-                            }
-                        }
-                        if (reachable > targetArc)
-                        {
-                            trail.pointAt(reachable, target);
-                            targetArc = reachable;
-                            targetIsCheckedFromQ = true;
-                            targetBehindCorner = true;
-                        }
-                    }
-                }
-
-                // Move at most one step toward the target.
-                const double d = si->distance(q, target);
-                // When the target is the farthest trail point in sight, the motion toward it grazes the obstacle
-                // that hides the rest of the trail. Stop where the trail beyond the target comes into view (the
-                // corner), so the next motion bends there: a shorter step keeps the length bound (each step
-                // lowers D by its own length). Returns the fraction of q→target to move: at most maxFraction and
-                // at least a quarter of it, so a follower whose view widens gradually (a rotating body) does not
-                // crawl.
-                const auto cornerFraction = [&](double maxFraction) {
-                    if (!targetBehindCorner || targetArc >= length)
-                        return maxFraction;
-                    trail.pointAt(std::min(length, targetArc + 0.01 * step), leader);
-                    si->getStateSpace()->interpolate(q, target, maxFraction, probe);
-                    if (!checkMotion(probe, leader))
-                        return maxFraction;  // nothing more in sight within this step
-                    double hidden = 0.0, visible = maxFraction;
-                    while ((visible - hidden) * d > searchTolerance)
-                    {
-                        const double mid = 0.5 * (hidden + visible);
-                        si->getStateSpace()->interpolate(q, target, mid, probe);
-                        if (checkMotion(probe, leader))
-                            visible = mid;
-                        else
-                            hidden = mid;
-                    }
-                    return std::max(visible, 0.25 * maxFraction);
-                };
-                ob::State *next = si->allocState();
-                follower.getStates().push_back(next);
-                bool valid = true;
-                const double fraction = d <= step ? cornerFraction(1.0) : 1.0;
-                if (d <= step && fraction >= 1.0)
-                {
-                    si->copyState(next, target);
-                    valid = targetIsCheckedFromQ || checkMotion(q, next);
-                    followerAtTarget = true;
-                }
-                else if (d <= step)
-                {
-                    si->getStateSpace()->interpolate(q, target, fraction, next);
-                    valid = checkMotion(q, next);
-                    followerAtTarget = false;
-                }
-                else
-                {
-                    si->getStateSpace()->interpolate(q, target, cornerFraction(step / d), next);
-                    valid = checkMotion(q, next);
-                    followerAtTarget = false;
-                    if (!valid && (targetIsCheckedFromQ || checkMotion(q, target)))
-                    {
-                        // A discrete motion check can pass q→target and fail part of it (a grazed corner), and
-                        // with a clearance margin the states inside a valid motion need not keep the margin.
-                        // Going the whole way along the geodesic lowers D by as much as it lengthens the
-                        // follower's trail, so the length bound still holds.
-                        si->copyState(next, target);
-                        valid = true;
-                        followerAtTarget = true;
-                    }
-                }
-                if (!valid)
-                {
-                    si->freeState(follower.getStates().back());
-                    follower.getStates().pop_back();
-                    return spliceWhenBlocked();
-                }
-                si->copyState(q, next);
-                if (const std::size_t vertex = trail.vertexAt(targetArc); followerAtTarget && vertex < trail.vertexCount())
-                {
-                    spliceStates = follower.getStateCount();
-                    spliceVertex = vertex;
-                }
-                targetIsCheckedFromQ = false;
-                if (followerAtTarget && targetArc >= length)
-                {
-                    release();
-                    return PursuitOutcome::REACHED_GOAL;
+                    if (stepCount > maxSteps)
+                        return PursuitOutcome::NO_PROGRESS;
+                    if (stepCount % magic::kTerminationPollSteps == magic::kTerminationPollSteps - 1 && ptc)
+                        return PursuitOutcome::INTERRUPTED;
+                    const bool leaderMoved = leaderArc_ < length_;
+                    leaderArc_ = std::min(leaderArc_ + step_, length_);
+                    if ((stepCount == 0 || leaderMoved || targetArc_ < leaderArc_) && !retarget())
+                        return splice();
+                    if (!moveTowardTarget())
+                        return splice();
+                    if (followerAtTarget_ && targetArc_ >= length_)
+                        return PursuitOutcome::REACHED_GOAL;
                 }
             }
-        }
+
+        private:
+            /** Index of the follower's current state. */
+            std::size_t current() const
+            {
+                return follower_.getStateCount() - 1;
+            }
+
+            /** Pursue the trail point at \e arc, which checkMotion has just passed from the follower's state. */
+            void aimAt(double arc, bool behindCorner)
+            {
+                trail_.pointAt(arc, target_.get());
+                targetArc_ = arc;
+                targetCheckedFrom_ = current();
+                targetBehindCorner_ = behindCorner;
+            }
+
+            /** The leader if visible, else the farthest trail point in sight, else (standing on the trail with
+                nothing farther in sight) a walk along the trail. False if the follower can go nowhere. */
+            bool retarget()
+            {
+                targetBehindCorner_ = false;
+                trail_.pointAt(leaderArc_, leader_.get());
+                if (checkMotion_(q_.get(), leader_.get()))
+                {
+                    aimAt(leaderArc_, false);
+                    return true;
+                }
+                const double reachable = farthestVisibleArc();
+                if (reachable > targetArc_)
+                    aimAt(reachable, true);
+                else if (followerAtTarget_)
+                    return walkTrail();
+                return true;
+            }
+
+            /** Bisection for the farthest trail point in [target, leader] that checkMotion passes from the
+                follower, to within the search tolerance; the target's arc if none beyond it. */
+            double farthestVisibleArc()
+            {
+                double reachable = targetArc_;
+                double blocked = leaderArc_;
+                while (blocked - reachable > searchTolerance_)
+                {
+                    const double mid = 0.5 * (reachable + blocked);
+                    trail_.pointAt(mid, probe_.get());
+                    if (checkMotion_(q_.get(), probe_.get()))
+                        reachable = mid;
+                    else
+                        blocked = mid;
+                }
+                return reachable;
+            }
+
+            /** Standing on the trail at the target with nothing farther in sight: walk the trail itself, a step
+                or to its next vertex. Points inside a valid motion need not be valid states (with a clearance
+                margin only the motion's samples keep it), but the trail's vertices are. False if neither passes. */
+            bool walkTrail()
+            {
+                const double nextVertex = trail_.nextVertexArc(targetArc_);
+                const double stepArc = std::min({leaderArc_, targetArc_ + step_, nextVertex});
+                for (const double arc : {stepArc, nextVertex})
+                {
+                    trail_.pointAt(arc, probe_.get());
+                    if (checkMotion_(q_.get(), probe_.get()))
+                    {
+                        aimAt(arc, true);
+                        return true;
+                    }
+                    if (arc >= nextVertex)
+                        break;
+                }
+                return false;
+            }
+
+            /** When the target is the farthest trail point in sight, the motion toward it grazes the obstacle that
+                hides the rest of the trail. Stop where the trail beyond the target comes into view (the corner),
+                so the next motion bends there: a shorter step keeps the length bound (each step lowers D by its own
+                length). Returns the fraction of q→target to move (\e d long): at most \e maxFraction and at least
+                a quarter of it, so a follower whose view widens gradually (a rotating body) does not crawl. */
+            double cornerFraction(double maxFraction, double d)
+            {
+                if (!targetBehindCorner_ || targetArc_ >= length_)
+                    return maxFraction;
+                trail_.pointAt(std::min(length_, targetArc_ + magic::kCornerLookAheadFraction * step_), leader_.get());
+                si_->getStateSpace()->interpolate(q_.get(), target_.get(), maxFraction, probe_.get());
+                if (!checkMotion_(probe_.get(), leader_.get()))
+                    return maxFraction;  // nothing more in sight within this step
+                double hidden = 0.0, visible = maxFraction;
+                while ((visible - hidden) * d > searchTolerance_)
+                {
+                    const double mid = 0.5 * (hidden + visible);
+                    si_->getStateSpace()->interpolate(q_.get(), target_.get(), mid, probe_.get());
+                    if (checkMotion_(probe_.get(), leader_.get()))
+                        visible = mid;
+                    else
+                        hidden = mid;
+                }
+                return std::max(visible, magic::kMinCornerFraction * maxFraction);
+            }
+
+            /** At most one step toward the target, along the space's interpolation. If checkMotion rejects a full
+                step (a discrete check can pass a motion and fail part of it; with a margin the states inside a
+                valid motion need not keep it), the follower goes the whole way to the target if that motion
+                passes: that lowers D by as much as it lengthens the trail, so the length bound holds. Within a step of
+                the target there is no such fallback: a rejected move there blocks the follower (false), and the
+                schedule then tries a shorter separation. */
+            bool moveTowardTarget()
+            {
+                const double d = si_->distance(q_.get(), target_.get());
+                const double fraction = cornerFraction(d <= step_ ? 1.0 : step_ / d, d);
+                ob::State *next = si_->allocState();
+                bool reachesTarget = fraction >= 1.0;
+                if (reachesTarget)
+                    si_->copyState(next, target_.get());
+                else
+                    si_->getStateSpace()->interpolate(q_.get(), target_.get(), fraction, next);
+                if (!(reachesTarget && targetCheckedFrom_ == current()) && !checkMotion_(q_.get(), next))
+                {
+                    if (d <= step_ || !(targetCheckedFrom_ == current() || checkMotion_(q_.get(), target_.get())))
+                    {
+                        si_->freeState(next);
+                        return false;
+                    }
+                    si_->copyState(next, target_.get());
+                    reachesTarget = true;
+                }
+                follower_.getStates().push_back(next);
+                si_->copyState(q_.get(), next);
+                followerAtTarget_ = reachesTarget;
+                if (const std::size_t vertex = trail_.vertexAt(targetArc_); followerAtTarget_ && vertex != Trail::kNoVertex)
+                {
+                    spliceStates_ = follower_.getStateCount();
+                    spliceVertex_ = vertex;
+                }
+                return true;
+            }
+
+            /** Blocked: ends the follower's trail on the leader's from the last trail vertex it stood on. */
+            PursuitOutcome splice()
+            {
+                spliceOntoTrail(si_, leaderPath_, spliceStates_, spliceVertex_, follower_);
+                return spliceVertex_ > 0 ? PursuitOutcome::SPLICED : PursuitOutcome::BLOCKED;
+            }
+
+            const ob::SpaceInformationPtr &si_;
+            const og::PathGeometric &leaderPath_;
+            const Trail trail_;
+            const double length_;
+            const double step_;
+            const double searchTolerance_;
+            MotionChecker &checkMotion_;
+            og::PathGeometric &follower_;
+            ob::ScopedState<> q_;       ///< the follower
+            ob::ScopedState<> leader_;  ///< the leader (scratch in cornerFraction)
+            ob::ScopedState<> target_;  ///< the trail point pursued
+            ob::ScopedState<> probe_;   ///< scratch
+            double leaderArc_;
+            double targetArc_{0.0};
+            std::size_t targetCheckedFrom_{0};  ///< index of the follower state from which checkMotion passed to the target
+            bool followerAtTarget_{true};
+            bool targetBehindCorner_{false};  ///< the target is the farthest trail point in sight, the leader is not
+            // The last time the follower stood on a trail vertex: its trail's size then, and the vertex.
+            std::size_t spliceStates_{1};
+            std::size_t spliceVertex_{0};
+        };
 
         /** Drops vertices made redundant by a valid motion between their neighbours: with \e anyDetour only
             those on (within 1e-12 of) that motion — the follower's repeated steps toward one target — otherwise
@@ -304,7 +364,7 @@ namespace ompl_ext
             {
                 const double viaState = si->distance(kept.back(), states[i]) + si->distance(states[i], states[i + 1]);
                 const double direct = si->distance(kept.back(), states[i + 1]);
-                const bool redundant = anyDetour ? direct <= viaState : viaState - direct <= 1e-12 * viaState;
+                const bool redundant = anyDetour ? direct <= viaState : viaState - direct <= magic::kCollinearTolerance * viaState;
                 if (redundant && checkMotion(kept.back(), states[i + 1]))
                     si->freeState(states[i]);
                 else
@@ -545,8 +605,8 @@ namespace ompl_ext
             record.iteration = iteration;
             record.separation = separation;
             record.step = stepFor(separation);
-            const PursuitOutcome outcome = pursue(si_, reversed ? leader : path, separation, record.step, ptc,
-                                                   checkMotion, follower);
+            const PursuitOutcome outcome =
+                Pursuit(si_, reversed ? leader : path, separation, record.step, checkMotion, follower).run(ptc);
             if (outcome == PursuitOutcome::INTERRUPTED)
                 return finish(Termination::TERMINATION_CONDITION,
                               "the termination condition fired during iteration " + std::to_string(iteration));
@@ -573,11 +633,11 @@ namespace ompl_ext
             }
             // The automatic schedule keeps a separation while it pays (0.1% per iteration), halves it while
             // iterations still improve, and stops once one improves by less than the tolerance or Δ reaches its
-            // floor; a fixed separation runs to tolerance. A spliced trail was blocked on the way: it is kept if
-            // shorter, but like a rejected one it asks for a smaller separation.
+            // floor; a fixed separation runs to tolerance. A spliced trail was blocked on the way: it is
+            // kept if shorter, but like a rejected one it asks for a smaller separation.
             const bool clean = record.accepted && outcome == PursuitOutcome::REACHED_GOAL;
             const double keepSeparationAbove =
-                automatic && separation > minSeparation ? std::max(options_.relativeTolerance, 1e-3)
+                automatic && separation > minSeparation ? std::max(options_.relativeTolerance, magic::kKeepSeparationImprovement)
                                                         : options_.relativeTolerance;
             if (clean && improvement >= keepSeparationAbove)
                 continue;

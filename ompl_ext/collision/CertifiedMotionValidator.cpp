@@ -60,6 +60,40 @@ namespace ompl_ext::collision
             throw ompl::Exception("CertifiedMotionValidator: budgetFactor must be positive");
     }
 
+    CertifiedMotionValidator::~CertifiedMotionValidator()
+    {
+        for (CacheEntry &entry : cache_)
+            if (entry.state != nullptr)
+                si_->freeState(entry.state);
+    }
+
+    double CertifiedMotionValidator::cachedContactDistance(const ob::State *state) const
+    {
+        {
+            std::lock_guard<std::mutex> lock(cacheMutex_);
+            for (const CacheEntry &entry : cache_)
+                if (entry.state != nullptr && si_->equalStates(entry.state, state))
+                    return entry.contactDistance;
+        }
+        const double contact = checker_->contactDistance(state);
+        std::lock_guard<std::mutex> lock(cacheMutex_);
+        CacheEntry &entry = cache_[cacheNext_];
+        cacheNext_ = (cacheNext_ + 1) % cache_.size();
+        if (entry.state == nullptr)
+            entry.state = si_->allocState();
+        si_->copyState(entry.state, state);
+        entry.contactDistance = contact;
+        return contact;
+    }
+
+    bool CertifiedMotionValidator::isValidEnd(const ob::State *state, double contact) const
+    {
+        // A MarginValidityChecker's states are valid iff in bounds with contact distance >= δ and > 0.
+        if (contact > 0.0 && contact >= checker_->margin() && si_->satisfiesBounds(state))
+            return true;
+        return si_->isValid(state);
+    }
+
     unsigned int CertifiedMotionValidator::budget(double sweep) const
     {
         const double margin = checker_->margin();
@@ -73,7 +107,8 @@ namespace ompl_ext::collision
                                                         bool fromStart) const
     {
         MotionCertificate result;
-        if (!si_->isValid(s2))
+        const double c2 = cachedContactDistance(s2);
+        if (!isValidEnd(s2, c2))
         {
             result.status = MotionCertificate::Status::END_INVALID;
             return result;
@@ -86,7 +121,7 @@ namespace ompl_ext::collision
         // it is certified once its sweep is below δ, which bounds the queries by O(B/δ).
         const double rejectBelow = 0.5 * checker_->margin();
         result.queries = 2;
-        std::deque<Interval> open{{0.0, checker_->contactDistance(s1), 1.0, checker_->contactDistance(s2)}};
+        std::deque<Interval> open{{0.0, cachedContactDistance(s1), 1.0, c2}};
         ob::State *work = si_->allocState();
         double certifiedUpTo = 0.0;  // with fromStart: [0, certifiedUpTo] is certified
         result.status = MotionCertificate::Status::CERTIFIED;

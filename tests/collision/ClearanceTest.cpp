@@ -282,6 +282,53 @@ TEST(CertifiedMotionValidator, ReportsWhyAMotionIsRejected)
     w.si->freeState(lastValid.first);
 }
 
+// The validator remembers the contact distances of recent motion ends; answers must be those of a validator that
+// has seen nothing: motions among a small pool of states (so ends repeat, as when a follower checks many motions
+// from where it stands), compared with a fresh validator per motion.
+TEST(CertifiedMotionValidator, RememberedContactDistancesNeverChangeAnAnswer)
+{
+    const CertifiedWorld w = certifiedWorld(oc::PlanarRobot::box(1.0, 0.5), false);
+    const auto sweep = oc::CertifiedMotionValidator::planarSweepBound(w.si, oc::PlanarRobot::box(1.0, 0.5).boundingRadius());
+    ompl::RNG rng(5);
+    std::vector<ob::ScopedState<ob::SE2StateSpace>> pool;
+    while (pool.size() < 8)
+    {
+        ob::ScopedState<ob::SE2StateSpace> s(w.si->getStateSpace());
+        s->setXY(rng.uniformReal(3.0, 9.0), rng.uniformReal(3.0, 9.0));
+        s->setYaw(rng.uniformReal(-M_PI, M_PI));
+        pool.push_back(s);  // valid or not: invalid ends must stay END_INVALID
+    }
+    unsigned int differences = 0, certified = 0;
+    for (int k = 0; k < 2000; ++k)
+    {
+        const auto &a = pool[rng.uniformInt(0, 7)];
+        const auto &b = pool[rng.uniformInt(0, 7)];
+        const bool fromStart = rng.uniformBool();
+        const oc::MotionCertificate remembered = w.validator->certify(a.get(), b.get(), fromStart);
+        const oc::MotionCertificate fresh = oc::CertifiedMotionValidator(w.si, sweep).certify(a.get(), b.get(), fromStart);
+        differences += remembered.status != fresh.status || remembered.certifiedFraction != fresh.certifiedFraction ||
+                       remembered.queries != fresh.queries;
+        certified += remembered.certified();
+    }
+    EXPECT_EQ(differences, 0u);
+    EXPECT_GT(certified, 0u);
+}
+
+// An end state that isValid() accepts is never END_INVALID, even where its contact distance (which includes the
+// distance of its origin to the bounds) is below the margin.
+TEST(CertifiedMotionValidator, EndStatesNearTheBoundsAreValidAsIsValidSays)
+{
+    const CertifiedWorld w = certifiedWorld(oc::PlanarRobot::box(1.0, 0.5), false);
+    ob::ScopedState<ob::SE2StateSpace> a(w.si->getStateSpace()), b(w.si->getStateSpace());
+    a->setXY(29.0, 0.0);
+    a->setYaw(0.0);
+    b->setXY(29.995, 0.0);
+    b->setYaw(0.0);
+    ASSERT_TRUE(w.si->isValid(b.get()));
+    ASSERT_LT(w.checker->contactDistance(b.get()), kMargin);
+    EXPECT_NE(w.validator->certify(a.get(), b.get()).status, oc::MotionCertificate::Status::END_INVALID);
+}
+
 TEST(MarginValidityChecker, ValidIffTheDistanceIsAtLeastTheMargin)
 {
     const CertifiedWorld w = certifiedWorld(oc::PlanarRobot::box(1.0, 0.5), false);

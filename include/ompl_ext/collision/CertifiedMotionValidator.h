@@ -6,7 +6,9 @@
 #include <ompl/base/MotionValidator.h>
 #include <ompl/util/ClassForward.h>
 
+#include <array>
 #include <functional>
+#include <mutex>
 
 namespace ompl_ext::collision
 {
@@ -24,7 +26,7 @@ namespace ompl_ext::collision
         };
         Status status{Status::BUDGET};
         double certifiedFraction{0.0};  ///< the motion is certified collision-free on [0, certifiedFraction]
-        unsigned int queries{0};        ///< contact-distance queries used
+        unsigned int queries{0};        ///< contact distances used (the budget counts these; cached ends included)
 
         bool certified() const
         {
@@ -48,7 +50,11 @@ namespace ompl_ext::collision
         motion whose contact distance stays above δ/2 is certified, within budgetFactor·⌈B/δ⌉ + 16 queries (δ > 0;
         1024 when δ = 0, where a motion that passes too close is rejected as BUDGET). The contact distance includes
         the distance to the bounds, so motions within δ/2 of the edge of the bounds are rejected too. checkMotion() searches breadth-first (midpoints first, so contact is
-        found early); the lastValid overload certifies from the start, so its fraction is a certified prefix. */
+        found early); the lastValid overload certifies from the start, so its fraction is a certified prefix.
+
+        The contact distances of the last few motion ends are remembered (a planner or optimiser checks many
+        motions from one state), so a repeated start or end state costs no query. The cache is guarded by a
+        mutex: an instance may be shared between threads. */
     class CertifiedMotionValidator : public ob::MotionValidator
     {
     public:
@@ -81,10 +87,28 @@ namespace ompl_ext::collision
         /** \brief The sweep bound on ompl_ext::SphereStateSpace: the great-circle angle (clearance in radians). */
         static SweepBound sphereSweepBound(const ob::SpaceInformationPtr &si);
 
+        ~CertifiedMotionValidator() override;
+
     private:
+        /** The contact distance of \e state, from the cache if it holds an equal state. */
+        double cachedContactDistance(const ob::State *state) const;
+
+        /** True if a state with contact distance \e contact is valid; asks the validity checker only when the
+            contact distance alone does not decide (it is below the margin, or the state is out of bounds). */
+        bool isValidEnd(const ob::State *state, double contact) const;
+
+        struct CacheEntry
+        {
+            ob::State *state{nullptr};
+            double contactDistance{0.0};
+        };
+
         SweepBound sweepBound_;
         MarginValidityCheckerPtr checker_;
         unsigned int budgetFactor_;
+        mutable std::mutex cacheMutex_;
+        mutable std::array<CacheEntry, 4> cache_;
+        mutable std::size_t cacheNext_{0};
     };
 }  // namespace ompl_ext::collision
 
