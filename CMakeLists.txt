@@ -5,6 +5,7 @@ option(OMPL_EXT_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(OMPL_EXT_BUILD_BENCHMARKS "Build the benchmark and reproduction programs" ON)
 option(OMPL_EXT_WERROR "Treat warnings in project code as errors" OFF)
 option(OMPL_EXT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(OMPL_EXT_BUILD_FUZZERS "Build the libFuzzer targets (clang; implies the sanitizers)" OFF)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -22,9 +23,13 @@ find_package(assimp REQUIRED)
 # Warnings (and sanitizers) apply to project code only.
 add_library(ompl_ext_warnings INTERFACE)
 target_compile_options(ompl_ext_warnings INTERFACE -Wall -Wextra -Wpedantic $<$<BOOL:${OMPL_EXT_WERROR}>:-Werror>)
-if(OMPL_EXT_SANITIZE)
+if(OMPL_EXT_BUILD_FUZZERS AND NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  message(FATAL_ERROR "OMPL_EXT_BUILD_FUZZERS needs clang (libFuzzer), e.g. CXX=clang++-14")
+endif()
+if(OMPL_EXT_SANITIZE OR OMPL_EXT_BUILD_FUZZERS)
   target_compile_options(ompl_ext_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
-                                                     -fno-sanitize-recover=undefined)
+                                                     -fno-sanitize-recover=undefined
+                                                     $<$<BOOL:${OMPL_EXT_BUILD_FUZZERS}>:-fsanitize=fuzzer-no-link>)
   target_link_options(ompl_ext_warnings INTERFACE -fsanitize=address,undefined)
 endif()
 
@@ -65,12 +70,20 @@ find_package(CLI11 REQUIRED)
 add_executable(ompl_ext_optimize ompl_ext/tools/OptimizeTool.cpp)
 target_link_libraries(ompl_ext_optimize PRIVATE ompl_ext CLI11::CLI11 ompl_ext_warnings)
 
+# The stress campaign (benchmarks/StressCampaign.cpp) is also a test, a seeded slice, so the tests build it too.
+if(OMPL_EXT_BUILD_BENCHMARKS OR OMPL_EXT_BUILD_TESTS)
+  add_executable(ompl_ext_stress benchmarks/StressCampaign.cpp benchmarks/FineCollisionCheck.cpp)
+  target_link_libraries(ompl_ext_stress PRIVATE ompl_ext CLI11::CLI11 ompl_ext_warnings)
+endif()
 if(OMPL_EXT_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
 if(OMPL_EXT_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)
+endif()
+if(OMPL_EXT_BUILD_FUZZERS)
+  add_subdirectory(tests/fuzz)
 endif()
 
 # Installation and package config: find_package(ompl_ext) then link ompl_ext::ompl_ext.

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
 # Installs what ompl_ext needs on Debian 12 (idempotent: apt runs only if a package is missing). Run as root.
+# Extra packages may be named as arguments (scripts/fuzz.sh adds clang and libFuzzer).
 set -euo pipefail
 packages=(
   g++ cmake make git
@@ -7,6 +8,7 @@ packages=(
   libeigen3-dev libgtest-dev libbenchmark-dev libcli11-dev
   libfcl-dev libccd-dev liboctomap-dev libyaml-cpp-dev libassimp-dev
   python3-matplotlib python3-numpy python3-yaml
+  "$@"
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -14,3 +14,6 @@ cmake -S . -B build/sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DOMPL_EXT_WERROR
   -DOMPL_EXT_BUILD_BENCHMARKS=OFF
 cmake --build build/sanitize -j"$jobs"
 (cd build/sanitize && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 ctest --output-on-failure -j"$jobs")
+
+# libFuzzer targets (clang 14, ASan + UBSan), 60 s each: loaders and readers of files users write.
+bash scripts/fuzz.sh 60

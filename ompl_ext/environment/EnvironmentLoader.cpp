@@ -25,9 +25,20 @@ namespace ompl_ext::environment
             {
             }
 
+            /** Throws an EnvironmentError at \e node's line (1 if it has none, as an empty document), naming
+                \e key ("document" for the file as a whole). */
             [[noreturn]] void fail(const YAML::Node &node, const std::string &key, const std::string &problem) const
             {
-                throw EnvironmentError(file_, node.Mark().line + 1, key, problem);
+                throw EnvironmentError(file_, std::max(1, node.Mark().line + 1), key.empty() ? "document" : key,
+                                       problem);
+            }
+
+            /** A mapping's key, which must be a plain string (YAML also allows lists and mappings as keys). */
+            std::string keyName(const YAML::Node &key, const std::string &context) const
+            {
+                if (!key.IsScalar())
+                    fail(key, context.empty() ? "key" : context, "a key must be a plain string, not a list or mapping");
+                return key.Scalar();
             }
 
             void checkKeys(const YAML::Node &map, const std::string &context, const std::set<std::string> &allowed) const
@@ -36,7 +47,7 @@ namespace ompl_ext::environment
                     fail(map, context, "expected a mapping");
                 for (const auto &entry : map)
                 {
-                    const std::string key = entry.first.as<std::string>();
+                    const std::string key = keyName(entry.first, context);
                     if (allowed.count(key) == 0)
                     {
                         std::string list;
@@ -227,7 +238,7 @@ namespace ompl_ext::environment
             const auto only = [&](const std::set<std::string> &keys) {
                 for (const auto &entry : node)
                 {
-                    const std::string key = entry.first.as<std::string>();
+                    const std::string key = in.keyName(entry.first, "robot");
                     if (key != "type" && keys.count(key) == 0)
                         in.fail(entry.first, "robot." + key, "not a parameter of a " + type + " robot");
                 }
@@ -372,59 +383,67 @@ namespace ompl_ext::environment
         {
             throw EnvironmentError(file, e.mark.line + 1, "yaml", e.msg);
         }
-        const YamlReader in(file);
-        Environment env;
-        env.file = file;
-        in.checkKeys(root, "", {"name", "space", "robot", "obstacles", "start", "goal", "optimum", "best_known",
-                                "initial_path", "motion_validation", "resolution", "clearance"});
-        for (const auto &entry : root)
-            env.lines[entry.first.as<std::string>()] = entry.first.Mark().line + 1;
-        env.name = root["name"] ? in.text(root["name"], "name") : fs::path(file).stem().string();
-        readSpace(in, in.require(root, "", "space"), env);
-        if (root["robot"])
-            readRobot(in, root["robot"], env);
-        if (const YAML::Node obstacles = root["obstacles"])
+        // Every yaml-cpp error left (a conversion the reader does not guard) still names the file and line.
+        try
         {
-            if (!obstacles.IsSequence())
-                in.fail(obstacles, "obstacles", "expected a list");
-            for (std::size_t i = 0; i < obstacles.size(); ++i)
-                readObstacle(in, obstacles[i], "obstacles[" + std::to_string(i) + "]", env);
+            const YamlReader in(file);
+            Environment env;
+            env.file = file;
+            in.checkKeys(root, "", {"name", "space", "robot", "obstacles", "start", "goal", "optimum", "best_known",
+                                    "initial_path", "motion_validation", "resolution", "clearance"});
+            for (const auto &entry : root)
+                env.lines[in.keyName(entry.first, "")] = entry.first.Mark().line + 1;
+            env.name = root["name"] ? in.text(root["name"], "name") : fs::path(file).stem().string();
+            readSpace(in, in.require(root, "", "space"), env);
+            if (root["robot"])
+                readRobot(in, root["robot"], env);
+            if (const YAML::Node obstacles = root["obstacles"])
+            {
+                if (!obstacles.IsSequence())
+                    in.fail(obstacles, "obstacles", "expected a list");
+                for (std::size_t i = 0; i < obstacles.size(); ++i)
+                    readObstacle(in, obstacles[i], "obstacles[" + std::to_string(i) + "]", env);
+            }
+            const std::size_t dimension = env.spaceType == "r2" || env.spaceType == "s2" || env.spaceType == "terrain" ? 2 : 3;
+            env.start = in.numbers(in.require(root, "", "start"), "start", dimension);
+            env.goal = in.numbers(in.require(root, "", "goal"), "goal", dimension);
+            if (root["optimum"])
+                env.optimum = in.positive(root["optimum"], "optimum");
+            if (root["best_known"])
+                env.bestKnown = in.positive(root["best_known"], "best_known");
+            if (root["initial_path"])
+                env.initialPath = in.path(root["initial_path"], "initial_path");
+            if (root["resolution"])
+            {
+                env.resolution = in.positive(root["resolution"], "resolution");
+                if (!(env.resolution <= 1.0))
+                    in.fail(root["resolution"], "resolution", "must be in (0, 1]");
+            }
+            if (root["clearance"])
+            {
+                env.clearance = in.number(root["clearance"], "clearance");
+                if (!(env.clearance >= 0.0))
+                    in.fail(root["clearance"], "clearance", "must be finite and >= 0");
+            }
+            env.motionCheck = strictestMotionCheck(env);
+            if (const YAML::Node check = root["motion_validation"])
+            {
+                const std::string value = in.text(check, "motion_validation");
+                if (value == "discrete")
+                    env.motionCheck = MotionCheck::DISCRETE;
+                else if (value == "exact")
+                    env.motionCheck = MotionCheck::EXACT;
+                else if (value == "certified")
+                    env.motionCheck = MotionCheck::CERTIFIED;
+                else
+                    in.fail(check, "motion_validation", "unknown value '" + value + "' (discrete, exact, certified)");
+            }
+            return env;
         }
-        const std::size_t dimension = env.spaceType == "r2" || env.spaceType == "s2" || env.spaceType == "terrain" ? 2 : 3;
-        env.start = in.numbers(in.require(root, "", "start"), "start", dimension);
-        env.goal = in.numbers(in.require(root, "", "goal"), "goal", dimension);
-        if (root["optimum"])
-            env.optimum = in.positive(root["optimum"], "optimum");
-        if (root["best_known"])
-            env.bestKnown = in.positive(root["best_known"], "best_known");
-        if (root["initial_path"])
-            env.initialPath = in.path(root["initial_path"], "initial_path");
-        if (root["resolution"])
+        catch (const YAML::Exception &e)
         {
-            env.resolution = in.positive(root["resolution"], "resolution");
-            if (!(env.resolution <= 1.0))
-                in.fail(root["resolution"], "resolution", "must be in (0, 1]");
+            throw EnvironmentError(file, e.mark.line + 1, "yaml", e.msg);
         }
-        if (root["clearance"])
-        {
-            env.clearance = in.number(root["clearance"], "clearance");
-            if (!(env.clearance >= 0.0))
-                in.fail(root["clearance"], "clearance", "must be finite and >= 0");
-        }
-        env.motionCheck = strictestMotionCheck(env);
-        if (const YAML::Node check = root["motion_validation"])
-        {
-            const std::string value = in.text(check, "motion_validation");
-            if (value == "discrete")
-                env.motionCheck = MotionCheck::DISCRETE;
-            else if (value == "exact")
-                env.motionCheck = MotionCheck::EXACT;
-            else if (value == "certified")
-                env.motionCheck = MotionCheck::CERTIFIED;
-            else
-                in.fail(check, "motion_validation", "unknown value '" + value + "' (discrete, exact, certified)");
-        }
-        return env;
     }
 
     void saveYamlEnvironment(const Environment &env, const std::string &file)
@@ -572,6 +591,7 @@ namespace ompl_ext::environment
         std::map<std::string, IniEntry> problem, benchmark;
         std::string section, row;
         int line = 0;
+        int problemLine = 1;  // of the [problem] header: where a missing key is reported
         while (std::getline(in, row))
         {
             ++line;
@@ -584,7 +604,9 @@ namespace ompl_ext::environment
                     throw EnvironmentError(file, line, text, "malformed section header");
                 section = text.substr(1, text.size() - 2);
                 if (section != "problem" && section != "benchmark" && section != "planner")
-                    throw EnvironmentError(file, line, section, "unknown section (problem, benchmark, planner)");
+                    throw EnvironmentError(file, line, "[" + section + "]", "unknown section (problem, benchmark, planner)");
+                if (section == "problem")
+                    problemLine = line;
                 continue;
             }
             const auto eq = text.find('=');
@@ -622,7 +644,7 @@ namespace ompl_ext::environment
         const auto get = [&](const std::string &key) -> const IniEntry & {
             const auto it = problem.find(key);
             if (it == problem.end())
-                throw EnvironmentError(file, 0, "problem." + key, "missing");
+                throw EnvironmentError(file, problemLine, "problem." + key, "missing");
             return it->second;
         };
         const auto parse = [&](const IniEntry &e, const std::string &key) {

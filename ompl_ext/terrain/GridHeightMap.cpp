@@ -86,6 +86,19 @@ namespace ompl_ext::terrain
             }
             if (header[2] > 65535)
                 throw loadError(file, "PGM maxval " + std::to_string(header[2]) + " exceeds 65535");
+            // The pixels must fit in what is left of the file (a byte or two each in P5, at least a digit and a
+            // separator in P2): checked before anything is allocated for them.
+            const std::streamoff headerEnd = in.tellg();
+            in.seekg(0, std::ios::end);
+            const auto remaining = static_cast<unsigned long long>(std::max<std::streamoff>(in.tellg() - headerEnd, 0));
+            in.seekg(headerEnd);
+            const unsigned long long minimumBytes = magic == "P5" ? (header[2] < 256 ? 1ull : 2ull) : 1ull;
+            if (header[0] > 1000000 || header[1] > 1000000 ||
+                static_cast<unsigned long long>(header[0]) * static_cast<unsigned long long>(header[1]) * minimumBytes >
+                    remaining + 1)
+                throw loadError(file, "the header's " + std::to_string(header[0]) + " x " + std::to_string(header[1]) +
+                                          " pixels do not fit in the file's " + std::to_string(remaining) +
+                                          " bytes of pixel data");
             cols = static_cast<int>(header[0]);
             rows = static_cast<int>(header[1]);
             const std::size_t count = static_cast<std::size_t>(cols) * static_cast<std::size_t>(rows);

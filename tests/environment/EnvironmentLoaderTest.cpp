@@ -280,6 +280,14 @@ INSTANTIATE_TEST_SUITE_P(
                 "space: {type: dubins, bounds: {low: [0, 0], high: [10, 10]}, turning_radius: 1}\n"
                 "start: [1, 1, 0]\ngoal: [5, 5, 0]\nmotion_validation: exact\n",
                 "4: motion_validation: ExactPlanarMotionValidator needs R"},
+        // Keys that are lists or mappings (from mutated files): yaml-cpp's own "bad conversion" named no key.
+        BadFile{"list_as_key", kValidHeader + "[a, b]: 1\nstart: [1, 1]\ngoal: [2, 2]\n", "4: key: a key must be a plain string"},
+        BadFile{"map_as_robot_key", "name: t\nspace: {type: r2, bounds: {low: [0, 0], high: [10, 10]}}\n"
+                                    "robot: {type: point, {x: 1}: 2}\nstart: [1, 1]\ngoal: [2, 2]\n",
+                "3: robot: a key must be a plain string"},
+        BadFile{"map_as_space_key", "name: t\nspace: {type: r2, [1]: 2, bounds: {low: [0, 0], high: [10, 10]}}\n"
+                                    "start: [1, 1]\ngoal: [2, 2]\n",
+                "2: space: a key must be a plain string"},
         BadFile{"clearance_negative", kValidHeader + "start: [1, 1]\ngoal: [2, 2]\nclearance: -0.1\n",
                 "6: clearance: must be finite and >= 0"},
         BadFile{"clearance_nan", kValidHeader + "start: [1, 1]\ngoal: [2, 2]\nclearance: .nan\n", "6: clearance:"},
@@ -296,7 +304,11 @@ INSTANTIATE_TEST_SUITE_P(
         BadFile{"cfg_unknown_key", "[problem]\nworld = w.dae\nrobot = r.dae\ncolour = red\n", "4: problem.colour: unknown key"},
         BadFile{"cfg_3d", "[problem]\nworld = w.dae\nrobot = r.dae\nstart.z = 1\n", "4: problem.start.z: 3D problems"},
         BadFile{"cfg_missing_mesh", "[problem]\nworld = nowhere.dae\nrobot = nowhere.dae\n", "3: problem.robot: cannot read mesh"},
-        BadFile{"cfg_bad_section", "[problem]\nworld = w.dae\n[extras]\nx = 1\n", "3: extras: unknown section"},
+        BadFile{"cfg_bad_section", "[problem]\nworld = w.dae\n[extras]\nx = 1\n", "3: [extras]: unknown section"},
+        // Found by fuzzing (tests/fuzz): an empty section name, an empty or scalar document named no key.
+        BadFile{"cfg_empty_section", "[problem]\nworld = w.dae\n[]\n", "3: []: unknown section"},
+        BadFile{"empty_yaml", "", "1: document: expected a mapping"},
+        BadFile{"scalar_yaml", "hello\n", "1: document: expected a mapping"},
         BadFile{"terrain_without_surface", "space: {type: terrain, bounds: {low: [0, 0], high: [10, 10]}}\n"
                                            "start: [1, 1]\ngoal: [5, 5]\n", "1: space.surface: missing"},
         BadFile{"terrain_unknown_surface",

@@ -303,8 +303,11 @@ TEST(TerrainStateSpace, BadHeightMapsGiveClearErrors)
     expectLoadError(writeFile("nan.csv", rows + "1,2,nan,4,5\n"), "line 6: value 3 is not finite");
     expectLoadError(writeFile("word.csv", rows + "1,2,x,4,5\n"), "'x' is not a number");
     expectLoadError(writeFile("small.csv", "1,2,3\n4,5,6\n7,8,9\n"), "at least 4 x 4");
-    expectLoadError(writeFile("short.pgm", "P5\n8 8\n65535\n" + std::string(20, '\x01')), "expected 128 bytes");
+    expectLoadError(writeFile("short.pgm", "P5\n8 8\n65535\n" + std::string(20, '\x01')), "8 x 8 pixels do not fit");
     expectLoadError(writeFile("text.pgm", "P7\n"), "not a PGM file");
+    // Found by fuzzing: a header promising more pixels than the file holds was allocated first (13 GB).
+    expectLoadError(writeFile("huge.pgm", "P5\n100000 100000\n255\n" + std::string(64, '\x01')), "do not fit");
+    expectLoadError(writeFile("huge_ascii.pgm", "P2\n60000 60000\n255\n1 2 3\n"), "do not fit");
     expectLoadError(writeFile("map.png", "x"), "unknown format");
     // A well-formed 16-bit PGM loads, big-endian, scaled.
     std::string pixels;

@@ -1,0 +1,48 @@
+#!/usr/bin/env bash
+# Builds the libFuzzer targets (clang 14, ASan + UBSan; tests/fuzz/) and runs each for SECONDS (default 60),
+# two at a time, from corpora seeded with the repository's own files. A crash, a hang, or an error that does not
+# name its file (and, for environment files, line and key) fails the run and leaves the input in
+# build/fuzz/artifacts/. Writes build/fuzz/summary.csv: target, seconds, executions, corpus size, failed.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+seconds=${1:-60}
+bash scripts/install-deps.sh clang-14 libfuzzer-14-dev
+jobs=${JOBS:-2}
+targets=(FuzzEnvironmentYaml FuzzOmplAppConfig FuzzInitialPath FuzzHeightMap)
+CXX=clang++-14 cmake -S . -B build/fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DOMPL_EXT_BUILD_FUZZERS=ON \
+  -DOMPL_EXT_BUILD_TESTS=OFF -DOMPL_EXT_BUILD_BENCHMARKS=OFF
+cmake --build build/fuzz -j"$jobs" --target "${targets[@]}"
+
+corpus=build/fuzz/corpus
+mkdir -p build/fuzz/artifacts "${targets[@]/#/$corpus/}"
+cp environments/*.yaml "$corpus/FuzzEnvironmentYaml/"
+cp tests/data/*.cfg "$corpus/FuzzOmplAppConfig/"
+cp environments/*.path "$corpus/FuzzInitialPath/"
+# Height maps: the first byte chooses the format (even: CSV, odd: PGM).
+for f in environments/*.csv; do { printf 0; cat "$f"; } > "$corpus/FuzzHeightMap/$(basename "$f")"; done
+printf '1P2\n4 4\n255\n0 10 20 30\n10 20 30 40\n20 30 40 50\n30 40 50 60\n' > "$corpus/FuzzHeightMap/ascii.pgm"
+{ printf '1P5\n4 4\n255\n'; printf '\x00\x10\x20\x30\x10\x20\x30\x40\x20\x30\x40\x50\x30\x40\x50\x60'; } \
+  > "$corpus/FuzzHeightMap/binary.pgm"
+
+run() {
+  local target=$1 log=build/fuzz/$1.log status=0
+  ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 "build/fuzz/tests/fuzz/$target" \
+    -max_total_time="$seconds" -timeout=20 -rss_limit_mb=4096 -print_final_stats=1 \
+    -artifact_prefix="build/fuzz/artifacts/$target-" "$corpus/$target" > "$log" 2>&1 || status=$?
+  local executions
+  executions=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo 0)
+  echo "$target,$seconds,$executions,$(ls "$corpus/$target" | wc -l),$([ "$status" = 0 ] && echo 0 || echo 1)" \
+    > "build/fuzz/$target.summary"
+  if [ "$status" != 0 ]; then echo "fuzz: $target failed (status $status); see $log"; tail -30 "$log"; fi
+  return "$status"
+}
+pids=()
+failed=0
+for target in "${targets[@]}"; do
+  run "$target" & pids+=($!)
+  if [ ${#pids[@]} -ge "$jobs" ]; then wait "${pids[0]}" || failed=1; pids=("${pids[@]:1}"); fi
+done
+for pid in "${pids[@]}"; do wait "$pid" || failed=1; done
+{ echo "target,seconds,executions,corpus,failed"; cat build/fuzz/*.summary; } > build/fuzz/summary.csv
+cat build/fuzz/summary.csv
+exit "$failed"
