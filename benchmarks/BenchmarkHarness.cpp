@@ -13,6 +13,8 @@
 #include "ompl_ext/environment/EnvironmentLoader.h"
 
 #include <CLI/CLI.hpp>
+#include <ompl/geometric/planners/informedtrees/ABITstar.h>
+#include <ompl/geometric/planners/informedtrees/AITstar.h>
 #include <ompl/geometric/planners/informedtrees/BITstar.h>
 #include <ompl/geometric/planners/rrt/InformedRRTstar.h>
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
@@ -44,7 +46,7 @@ namespace
     /** The planners the harness knows: command-line name → the name in the logs. */
     const std::map<std::string, std::string> kPlannerNames{
         {"rrtconnect", "RRTConnect"},         {"rrtstar", "RRTstar"},
-        {"informedrrtstar", "InformedRRTstar"}, {"bitstar", "BITstar"},
+        {"informedrrtstar", "InformedRRTstar"}, {"bitstar", "BITstar"}, {"abitstar", "ABITstar"}, {"aitstar", "AITstar"},
         {"localpursuit", "LocalPursuitPlanner"}, {"localpursuit_simplify", "LocalPursuitPlanner_simplify"}};
 
     ob::PlannerPtr makeOmplPlanner(const std::string &name, const ob::SpaceInformationPtr &si)
@@ -55,15 +57,17 @@ namespace
             return std::make_shared<og::RRTstar>(si);
         if (name == "informedrrtstar")
             return std::make_shared<og::InformedRRTstar>(si);
-        if (name == "bitstar")
+        if (name == "bitstar" || name == "abitstar" || name == "aitstar")
         {
-            auto bit = std::make_shared<og::BITstar>(si);
-            // BIT*'s vertex and edge counts are read from its own data structures while it plans, which is not
-            // thread-safe under the benchmark's progress thread: keep only its best cost.
-            auto &properties = const_cast<ob::Planner::PlannerProgressProperties &>(bit->getPlannerProgressProperties());
+            ob::PlannerPtr tree = name == "bitstar"    ? ob::PlannerPtr(std::make_shared<og::BITstar>(si))
+                                  : name == "abitstar" ? ob::PlannerPtr(std::make_shared<og::ABITstar>(si))
+                                                       : ob::PlannerPtr(std::make_shared<og::AITstar>(si));
+            // These planners' vertex and edge counts are read from their own data structures while they plan,
+            // which is not thread-safe under the benchmark's progress thread: keep only the best cost.
+            auto &properties = const_cast<ob::Planner::PlannerProgressProperties &>(tree->getPlannerProgressProperties());
             for (auto it = properties.begin(); it != properties.end();)
                 it = it->first.rfind("best cost", 0) == 0 ? std::next(it) : properties.erase(it);
-            return bit;
+            return tree;
         }
         if (name == "localpursuit" || name == "localpursuit_simplify")
         {
@@ -82,8 +86,8 @@ namespace
         return planner;
     }
 
-    const std::vector<std::string> kPlanners{"rrtconnect", "rrtstar", "informedrrtstar", "bitstar", "localpursuit",
-                                             "localpursuit_simplify"};
+    const std::vector<std::string> kPlanners{"rrtconnect", "rrtstar",  "informedrrtstar",     "bitstar",
+                                             "abitstar",   "aitstar",  "localpursuit", "localpursuit_simplify"};
 
     /** One planner's block of an OMPL log. */
     struct PlannerBlock
@@ -359,6 +363,15 @@ int main(int argc, char **argv)
                     env.motionCheck = oe::strictestMotionCheck(env);
                 og::SimpleSetupPtr setup = env.makeSimpleSetup();
                 ompl::tools::Benchmark benchmark(*setup, problem);
+                // The settings the report states, stored in the log (and by ompl_benchmark_statistics in the
+                // experiments table).
+                std::ostringstream interval, margin;
+                interval << progressInterval;
+                margin << std::setprecision(17) << env.clearance;
+                benchmark.addExperimentParameter("jobs", "INTEGER", std::to_string(jobs));
+                benchmark.addExperimentParameter("progress_interval", "REAL", interval.str());
+                benchmark.addExperimentParameter("motion_check", "TEXT", oe::toString(env.motionCheck));
+                benchmark.addExperimentParameter("clearance", "REAL", margin.str());
                 const ob::PlannerPtr planner = makePlanner(u.planner, setup->getSpaceInformation());
                 for (const auto &[name, value] : plannerParams[u.planner])
                     planner->params().setParam(name, value);

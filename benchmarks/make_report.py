@@ -324,6 +324,24 @@ def cost_curves(db):
     return curves, limits
 
 
+def experiment_settings(db):
+    """The settings ompl_ext_benchmark stores with each experiment (jobs, progress_interval, motion_check,
+    clearance), as {column: sorted distinct values}; empty for columns a database does not have."""
+    import sqlite3
+    con = sqlite3.connect(db)
+    columns = {row[1] for row in con.execute("PRAGMA table_info(experiments)")}
+    settings = {}
+    for column in ("jobs", "progress_interval", "motion_check", "clearance"):
+        if column in columns:
+            settings[column] = sorted({row[0] for row in con.execute(f"SELECT {column} FROM experiments")},
+                                      key=str)
+    return settings
+
+
+def describe(values):
+    return " / ".join(f"{v:g}" if isinstance(v, float) else str(v) for v in values) if values else "unknown"
+
+
 def reference_cost(problem, planners):
     """The environment's exact optimum if it records one, else the best cost any planner reached."""
     finals = [min((c for _, c in run), default=math.inf) for runs in planners.values() for run in runs]
@@ -343,14 +361,17 @@ def planner_section(results, out):
     if not os.path.exists(db):
         return
     curves, limits = cost_curves(db)
+    settings = experiment_settings(db)
     out.append("## Planners at equal time budgets\n")
     out.append("`ompl_ext_benchmark` runs every planner in its own process per run under `ompl::tools::Benchmark` "
-               "(two runs at a time, `--jobs 2`, one per core), "
-               "all under the same, strictest motion check each problem has (`--motion-check strict`: exact on "
-               "boxes_r2, certified on the SE(2) and Dubins worlds), so no planner gains by clipping corners; "
-               "`ompl_benchmark_statistics` turns the logs into "
-               "`results/benchmark.db` (opens in Planner Arena). Cost at budget t = the best cost the planner had "
-               "reported by t (its 'best cost' progress property, sampled every 0.05 s; RRTConnect: its solution "
+               f"(`--jobs {describe(settings.get('jobs'))}` runs at a time), "
+               "all under the same motion check and clearance per problem (checks: "
+               f"{describe(settings.get('motion_check'))}; δ: {describe(settings.get('clearance'))}; the strictest "
+               "check each problem has: exact on boxes_r2, certified on the SE(2) and Dubins worlds), so no planner "
+               "gains by clipping corners; `ompl_benchmark_statistics` turns the logs into "
+               f"`{db}` (opens in Planner Arena). Cost at budget t = the best cost the planner had "
+               "reported by t (its 'best cost' progress property, sampled every "
+               f"{describe(settings.get('progress_interval'))} s; RRTConnect: its solution "
                "after OMPL's default simplification, when that was ready). Reference = the environment's exact "
                "optimum where known, else the best cost any planner reached. Entries: median cost / reference over "
                "runs (unsolved runs count as infinite), and the share of runs solved by t. `LocalPursuitPlanner_simplify` "
@@ -368,7 +389,7 @@ def planner_section(results, out):
                    f"{limit:g} s per run)\n")
         out.append("| planner | " + " | ".join(f"t = {b:g} s" for b in budgets) + " |")
         out.append("|---|" + "---:|" * len(budgets))
-        grid = np.linspace(0.0, limit, 101)
+        grid = np.geomspace(0.01, limit, 101)
         for planner, runs in planners.items():
             cells = []
             for b in budgets:
@@ -387,7 +408,9 @@ def planner_section(results, out):
             within.append((problem, planner, statistics.median(first), sum(f < math.inf for f in first), len(first)))
         out.append("")
         ax.set_title(problem, fontsize=8)
-        ax.set_xlabel("time [s]", fontsize=8)
+        ax.set_xscale("log")
+        ax.set_xlim(0.01, limit)
+        ax.set_xlabel("time [s] (log)", fontsize=8)
         ax.set_ylim(0.99, 1.4)
         ax.tick_params(labelsize=7)
     axes[0][0].set_ylabel("best cost / reference (median, quartiles)", fontsize=8)
@@ -412,34 +435,40 @@ def median_ratio(runs, t, reference):
     return statistics.median(cost_at(run, t) / reference for run in runs)
 
 
+# The asymptotically optimal rivals; OMPL names BIT* and ABIT* kBITstar and kABITstar (k-nearest, the default).
+COMPETITORS = ("RRTstar", "InformedRRTstar", "BITstar", "kBITstar", "ABITstar", "kABITstar", "AITstar")
+
+
 def headline_table(curves, limits, out):
     """LocalPursuitPlanner against the best of the asymptotically optimal planners at 0.1, 1 and 10 s."""
-    competitors = ("RRTstar", "InformedRRTstar", "BITstar", "kBITstar")
     budgets = [b for b in (0.1, 1.0, 10.0) if all(b <= limit + 1e-9 for limit in limits.values())]
     names = {p for planners in curves.values() for p in planners}
-    if "LocalPursuitPlanner" not in names or not names.intersection(competitors) or not budgets:
+    if "LocalPursuitPlanner" not in names or not names.intersection(COMPETITORS) or not budgets:
         return
-    out.append("Headline: median cost / reference of LocalPursuitPlanner (LPP) and of the best of RRT*, Informed "
-               "RRT* and BIT* at each budget (that planner named), and whether LPP at 1 s is below all three at "
-               f"{budgets[-1]:g} s.\n")
+    last = budgets[-1]
+    out.append("Headline: median cost / reference of LocalPursuitPlanner (LPP) and of the best of the asymptotically "
+               "optimal planners (" + ", ".join(p for p in COMPETITORS if p in names) + ") at each budget (that "
+               f"planner named); the ratio of LPP's median at 1 s to the best of them at {last:g} s; and whether LPP "
+               f"at 1 s is at or below every one of them at {last:g} s.\n")
     out.append("| problem | " + " | ".join(f"LPP {b:g} s | best other {b:g} s" for b in budgets) +
-               f" | LPP 1 s < all at {budgets[-1]:g} s |")
-    out.append("|---|" + "---:|---:|" * len(budgets) + "---|")
+               f" | LPP 1 s / best other {last:g} s | LPP 1 s <= all at {last:g} s |")
+    out.append("|---|" + "---:|---:|" * len(budgets) + "---:|---|")
     fmt = lambda v: f"{v:.4f}" if v < math.inf else "–"
     for problem in sorted(curves):
         planners = curves[problem]
-        if "LocalPursuitPlanner" not in planners or not any(p in planners for p in competitors):
+        if "LocalPursuitPlanner" not in planners or not any(p in planners for p in COMPETITORS):
             continue
         reference = reference_cost(problem, planners)
         cells = []
         for b in budgets:
             lpp = median_ratio(planners["LocalPursuitPlanner"], b, reference)
-            others = {p: median_ratio(planners[p], b, reference) for p in competitors if p in planners}
+            others = {p: median_ratio(planners[p], b, reference) for p in COMPETITORS if p in planners}
             best = min(others, key=others.get)
             cells += [fmt(lpp), f"{fmt(others[best])} ({best})"]
         lpp1 = median_ratio(planners["LocalPursuitPlanner"], 1.0, reference)
-        last = [median_ratio(planners[p], budgets[-1], reference) for p in competitors if p in planners]
-        cells.append("yes" if lpp1 < min(last) else "no")
+        at_last = [median_ratio(planners[p], last, reference) for p in COMPETITORS if p in planners]
+        cells.append(f"{lpp1 / min(at_last):.4f}" if min(at_last) < math.inf and lpp1 < math.inf else "–")
+        cells.append("yes" if lpp1 <= min(at_last) else "no")
         out.append(f"| {problem} | " + " | ".join(cells) + " |")
     out.append("")
 
@@ -657,7 +686,7 @@ def terrain_section(results, out):
     db = os.path.join(results, "terrain_benchmark.db")
     if os.path.exists(db):
         curves, limits = cost_curves(db)
-        out.append("Planners at equal time (`ompl_ext_benchmark`, `results/terrain_benchmark.db`): median final cost "
+        out.append("Planners at equal time (`ompl_ext_benchmark`, `" + db + "`): median final cost "
                    "/ reference, and median time to get within 5% and 0.5% of it (runs that never do count as "
                    "infinite):\n")
         out.append("| problem | planner | final / ref | time to 5% [s] | time to 0.5% [s] | runs |")
@@ -823,6 +852,36 @@ def write_animation(results, trails):
                 + "\n".join(svg) + "\n</body></html>\n")
 
 
+def stress_section(results, out):
+    """ompl_ext_stress: randomised runs per space, every output re-checked independently."""
+    path = os.path.join(results, "stress.csv")
+    if not os.path.exists(path):
+        return
+    with open(path) as f:
+        rows = list(csv.DictReader(f))
+    total = lambda key: sum(int(r[key]) for r in rows)
+    out.append("## Reliability at scale (`ompl_ext_stress`)\n")
+    out.append(f"{total('runs')} randomised optimisations: random worlds (boxes, circles, polygons, caps, balls), random "
+               "valid input paths (raw RRTConnect paths and random valid polylines, some densely interpolated), "
+               "random Options in their documented ranges, and random termination conditions (none within 0.5 s, "
+               "short time limits, and ones that fire after a number of polls, mid-iteration). Every output is "
+               "re-checked independently of the optimiser's validator: FCL solids at 8 samples per resolution "
+               "step (planar, Dubins, Reeds-Shepp, S², terrain), closed-form segment–ball distances (R^n, SE(3)). "
+               "'invalid' counts outputs that fail it under a sound check (exact, certified, or discrete at the "
+               "automatic resolution for a margin δ > 0); 'invalid, unsound check' those under OMPL's discrete "
+               "check with δ = 0, which guarantees only its samples (a taut path may graze an obstacle between "
+               "them), and 'of them, input invalid' how many of all invalid outputs had an input that already "
+               "failed the independent check. 'rejected input' counts valid inputs the optimiser refused.\n")
+    out.append("| space | runs | longer | invalid | endpoint changed | crashed | exceptions | rejected input | "
+               "invalid, unsound check | of them, input invalid | optimiser time [s] |")
+    out.append("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
+    for r in rows:
+        out.append(f"| {r['space']} | {r['runs']} | {r['longer']} | {r['invalid']} | {r['endpoint_changed']} | "
+                   f"{r['crashed']} | {r['exceptions']} | {r['rejected_input']} | {r['invalid_unsound_check']} | "
+                   f"{r['invalid_inputs']} | {float(r['seconds']):.2f} |")
+    out.append("")
+
+
 def main():
     if len(sys.argv) != 3:
         sys.exit(__doc__)
@@ -840,6 +899,7 @@ def main():
     scaling_section(results, out)
     terrain_section(results, out)
     formation_section(results, out)
+    stress_section(results, out)
     with open(os.path.join(results, "REPORT.md"), "w") as f:
         f.write("\n".join(out) + "\n")
     print(f"wrote {os.path.join(results, 'REPORT.md')}")

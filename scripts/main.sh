@@ -1,43 +1,71 @@
 #!/usr/bin/env bash
 # Installs missing dependencies, builds, runs the paper reproductions, the optimiser comparisons (open space,
 # among obstacles, on terrain), the planner benchmarks, the terrain scenario and the formation simulation, and
-# writes results/ (CSV, OMPL logs, Planner Arena databases, REPORT.md, PNG plots, formation.html).
+# writes a report (CSV, OMPL logs, Planner Arena databases, REPORT.md, PNG plots, formation.html).
+#
+#   bash scripts/main.sh          quick: fewer runs and shorter budgets, into build/results-quick/
+#   bash scripts/main.sh --full   the full campaign, into results/ (what the repository holds)
 set -euo pipefail
 cd "$(dirname "$0")/.."
+mode=quick
+case "${1:-}" in
+  "") ;;
+  --full) mode=full ;;
+  *) echo "usage: bash scripts/main.sh [--full]" >&2; exit 2 ;;
+esac
+if [ "$mode" = full ]; then
+  out=results command="bash scripts/main.sh --full"
+  compare_runs=20 obstacle_runs=20 certified_runs=20 terrain_runs=10
+  bench_runs=5 bench_time=10 terrain_bench_runs=5 terrain_bench_time=5
+  terrain_bench_worlds=(environments/terrain_*.yaml)
+  stress_runs=100000
+else
+  out=build/results-quick command="bash scripts/main.sh"
+  compare_runs=5 obstacle_runs=5 certified_runs=5 terrain_runs=3
+  bench_runs=3 bench_time=1 terrain_bench_runs=2 terrain_bench_time=1
+  # Not the height map: ompl::tools::Benchmark's state-space property estimates take 20 s per run there.
+  terrain_bench_worlds=(environments/terrain_corrugated.yaml environments/terrain_hills.yaml)
+  stress_runs=2000
+fi
 bash scripts/install-deps.sh
 jobs=${JOBS:-2}
 cmake -S . -B build/release -DCMAKE_BUILD_TYPE=Release -DOMPL_EXT_BUILD_TESTS=OFF
 cmake --build build/release -j"$jobs"
-mkdir -p results
-./build/release/benchmarks/ompl_ext_paper --out results
-./build/release/benchmarks/ompl_ext_compare --out results --runs 20 --seed 1
-./build/release/benchmarks/ompl_ext_compare_obstacles --out results/obstacle_comparison.csv --runs 20 --seed 1 \
-  environments/boxes_r2.yaml environments/maze_se2.yaml environments/bugtrap_se2.yaml \
+mkdir -p "$out"
+./build/release/benchmarks/ompl_ext_paper --out "$out"
+./build/release/benchmarks/ompl_ext_compare --out "$out" --runs "$compare_runs" --seed 1
+./build/release/benchmarks/ompl_ext_compare_obstacles --out "$out/obstacle_comparison.csv" --runs "$obstacle_runs" \
+  --seed 1 environments/boxes_r2.yaml environments/maze_se2.yaml environments/bugtrap_se2.yaml \
   environments/random_polygons_se2.yaml environments/barriers_se2.yaml environments/dubins_barriers.yaml \
   environments/s2_caps.yaml
-# The rigid-body SE(2) worlds again with certified motion checks for every optimiser, on the same 20 raw paths.
-./build/release/benchmarks/ompl_ext_compare_obstacles --out results/obstacle_comparison_certified.csv --runs 20 \
-  --seed 1 --time 5 --motion-check certified environments/maze_se2.yaml environments/bugtrap_se2.yaml \
-  environments/random_polygons_se2.yaml environments/barriers_se2.yaml
+# The rigid-body SE(2) worlds again with certified motion checks for every optimiser, on the same raw paths.
+./build/release/benchmarks/ompl_ext_compare_obstacles --out "$out/obstacle_comparison_certified.csv" \
+  --runs "$certified_runs" --seed 1 --time 5 --motion-check certified environments/maze_se2.yaml \
+  environments/bugtrap_se2.yaml environments/random_polygons_se2.yaml environments/barriers_se2.yaml
 # Planners at equal time budgets, all under each problem's strictest motion check: one .log per problem, then
 # the Planner Arena database.
-rm -rf results/logs results/benchmark.db
-./build/release/benchmarks/ompl_ext_benchmark --out results/logs --runs 5 --time 10 --jobs "$jobs" --seed 1 \
-  --motion-check strict \
+rm -rf "$out/logs" "$out/benchmark.db"
+./build/release/benchmarks/ompl_ext_benchmark --out "$out/logs" --runs "$bench_runs" --time "$bench_time" \
+  --jobs "$jobs" --seed 1 --motion-check strict \
   environments/boxes_r2.yaml environments/maze_se2.yaml environments/bugtrap_se2.yaml \
   environments/random_polygons_se2.yaml environments/barriers_se2.yaml environments/dubins_barriers.yaml
-ompl_benchmark_statistics results/logs/*.log -d results/benchmark.db
+ompl_benchmark_statistics "$out"/logs/*.log -d "$out/benchmark.db"
 # Uneven terrain: the paper's scenario (trips from long trails), optimisers on the same raw paths, planners at
 # equal time, and the cost of one geodesic solve.
-./build/release/benchmarks/ompl_ext_terrain --out results environments/terrain_*.yaml
-./build/release/benchmarks/ompl_ext_compare_obstacles --out results/terrain_comparison.csv --runs 10 --seed 1 \
-  environments/terrain_*.yaml
-rm -rf results/logs_terrain results/terrain_benchmark.db
-./build/release/benchmarks/ompl_ext_benchmark environments/terrain_*.yaml --out results/logs_terrain --runs 5 --time 5 \
-  --jobs "$jobs" --seed 1 --planners rrtconnect rrtstar informedrrtstar bitstar localpursuit
-ompl_benchmark_statistics results/logs_terrain/*.log -d results/terrain_benchmark.db
-./build/release/benchmarks/ompl_ext_terrain_distance --benchmark_out=results/terrain_distance.json \
+./build/release/benchmarks/ompl_ext_terrain --out "$out" environments/terrain_*.yaml
+./build/release/benchmarks/ompl_ext_compare_obstacles --out "$out/terrain_comparison.csv" --runs "$terrain_runs" \
+  --seed 1 environments/terrain_*.yaml
+rm -rf "$out/logs_terrain" "$out/terrain_benchmark.db"
+./build/release/benchmarks/ompl_ext_benchmark "${terrain_bench_worlds[@]}" --out "$out/logs_terrain" \
+  --runs "$terrain_bench_runs" --time "$terrain_bench_time" --jobs "$jobs" --seed 1 \
+  --planners rrtconnect rrtstar informedrrtstar bitstar abitstar aitstar localpursuit
+ompl_benchmark_statistics "$out"/logs_terrain/*.log -d "$out/terrain_benchmark.db"
+./build/release/benchmarks/ompl_ext_terrain_distance --benchmark_out="$out/terrain_distance.json" \
   --benchmark_out_format=json
 # The robots themselves: the paper's 3 robots and 7 trips, the Δ / N / turn-rate sweeps, a run among obstacles.
-./build/release/benchmarks/ompl_ext_formation --out results
-/usr/bin/python3 benchmarks/make_report.py results "bash scripts/main.sh"
+./build/release/benchmarks/ompl_ext_formation --out "$out"
+# The guarantees at scale: randomised runs on every kind of space, each output re-checked independently.
+./build/release/ompl_ext_stress --runs "$stress_runs" --jobs "$jobs" --seed 1 --out "$out/stress.csv" \
+  || echo "ompl_ext_stress found failures: see $out/stress.csv and the report"
+/usr/bin/python3 benchmarks/make_report.py "$out" "$command"
+echo "main job ($mode) done: the report is $out/REPORT.md"
