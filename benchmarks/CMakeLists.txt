@@ -25,6 +25,13 @@ if(OMPL_EXT_BUILD_TESTS)
                    ${PROJECT_SOURCE_DIR}/environments/boxes_r2.yaml)
 endif()
 if(OMPL_EXT_BUILD_TESTS)
+  # Sharding on a real single-node Slurm (skipped, with the reason, where Slurm cannot start).
+  add_test(NAME BenchmarkHarness.ShardsOnSlurm
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/slurm/test_slurm.py $<TARGET_FILE:ompl_ext_benchmark>
+                   ${PROJECT_SOURCE_DIR}/environments/boxes_r2.yaml)
+  set_tests_properties(BenchmarkHarness.ShardsOnSlurm PROPERTIES SKIP_RETURN_CODE 77 RUN_SERIAL TRUE TIMEOUT 600)
+endif()
+if(OMPL_EXT_BUILD_TESTS)
   add_test(NAME Report.PlannerTableFromAFixedLog
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_report.py ${PROJECT_SOURCE_DIR})
 endif()

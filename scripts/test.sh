@@ -3,7 +3,7 @@
 # optimised: Eigen-heavy terrain tests take minutes each in a Debug build).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bash scripts/install-deps.sh
+bash scripts/install-deps.sh slurm-wlm munge   # slurm: the sharding test runs a single-node Slurm
 jobs=${JOBS:-2}
 
 cmake -S . -B build/werror -DCMAKE_BUILD_TYPE=RelWithDebInfo -DOMPL_EXT_WERROR=ON
