@@ -882,6 +882,25 @@ def stress_section(results, out):
     out.append("")
 
 
+def fuzz_section(results, out):
+    """scripts/fuzz.sh's summary: executions per libFuzzer target and whether it failed."""
+    path = os.path.join(results, "fuzz.csv")
+    if not os.path.exists(path):
+        return
+    with open(path) as f:
+        rows = list(csv.DictReader(f))
+    out.append("## Fuzzing (`scripts/fuzz.sh`)\n")
+    out.append("libFuzzer (clang 14, ASan + UBSan) on the readers of files users write, from corpora seeded with "
+               "`environments/`. A target fails on a crash, a hang (20 s), memory above 4 GB, or an error that "
+               "does not name its file (environment files: file, line and key).\n")
+    out.append("| target | seconds | executions | corpus | failed |")
+    out.append("|---|---:|---:|---:|---:|")
+    for r in rows:
+        out.append(f"| {r['target']} | {r['seconds']} | {r['executions']} | {r['corpus']} | "
+                   f"{'yes' if r['failed'] == '1' else 'no'} |")
+    out.append("")
+
+
 def main():
     if len(sys.argv) != 3:
         sys.exit(__doc__)
@@ -900,6 +919,7 @@ def main():
     terrain_section(results, out)
     formation_section(results, out)
     stress_section(results, out)
+    fuzz_section(results, out)
     with open(os.path.join(results, "REPORT.md"), "w") as f:
         f.write("\n".join(out) + "\n")
     print(f"wrote {os.path.join(results, 'REPORT.md')}")
