@@ -857,8 +857,7 @@ def stress_section(results, out):
     path = os.path.join(results, "stress.csv")
     if not os.path.exists(path):
         return
-    with open(path) as f:
-        rows = list(csv.DictReader(f))
+    rows = read(path)
     total = lambda key: sum(int(r[key]) for r in rows)
     out.append("## Reliability at scale (`ompl_ext_stress`)\n")
     out.append(f"{total('runs')} randomised optimisations: random worlds (boxes, circles, polygons, caps, balls), random "
@@ -887,8 +886,7 @@ def fuzz_section(results, out):
     path = os.path.join(results, "fuzz.csv")
     if not os.path.exists(path):
         return
-    with open(path) as f:
-        rows = list(csv.DictReader(f))
+    rows = read(path)
     out.append("## Fuzzing (`scripts/fuzz.sh`)\n")
     out.append("libFuzzer (clang 14, ASan + UBSan) on the readers of files users write, from corpora seeded with "
                "`environments/`. A target fails on a crash, a hang (20 s), memory above 4 GB, or an error that "
