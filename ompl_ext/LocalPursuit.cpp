@@ -94,16 +94,19 @@ namespace ompl_ext
             std::vector<double> arc_;
         };
 
-        /** Counts the motion checks of one run. */
+        /** Counts the motion checks of one run. While \e reversed (pursuing the reversed path), it checks each
+            motion in the direction the returned path takes it: a symmetric distance does not make the curve
+            from b to a the curve from a to b reversed (Reeds-Shepp words tie). */
         struct MotionChecker
         {
             const ob::SpaceInformationPtr &si;
             unsigned long count{0};
+            bool reversed{false};
 
             bool operator()(const ob::State *a, const ob::State *b)
             {
                 ++count;
-                return si->checkMotion(a, b);
+                return reversed ? si->checkMotion(b, a) : si->checkMotion(a, b);
             }
         };
 
@@ -596,6 +599,7 @@ namespace ompl_ext
 
             const ompl::time::point iterationStart = ompl::time::now();
             const bool reversed = options_.alternateDirection && iteration % 2 == 0;
+            checkMotion.reversed = reversed;
             if (reversed)
             {
                 leader = path;
@@ -619,6 +623,7 @@ namespace ompl_ext
                 record.states = follower.getStateCount();
                 record.accepted = record.length <= length;
             }
+            checkMotion.reversed = false;
             record.seconds = ompl::time::seconds(ompl::time::now() - iterationStart);
             summary.iterations.push_back(record);
 

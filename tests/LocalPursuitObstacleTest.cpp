@@ -7,7 +7,10 @@
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
 #include <ompl/util/RandomNumbers.h>
 
+#include <algorithm>
 #include <filesystem>
+#include <utility>
+#include <vector>
 
 namespace
 {
@@ -164,5 +167,75 @@ TEST(LocalPursuitAmongObstacles, ReachesTheVisibilityGraphOptimumOnBoxWorlds)
         EXPECT_GE(path.length(), optimum * (1 - 1e-5)) << "a valid path cannot beat the optimum";
         EXPECT_LT(path.length(), 1.001 * optimum) << "seed " << seed << ": " << summary.briefReport();
         expectValid(si, path);
+    }
+}
+
+namespace
+{
+    /** Passes checks to \e inner and remembers each motion it was asked about, in the order asked. */
+    class RecordingMotionValidator : public ob::MotionValidator
+    {
+    public:
+        RecordingMotionValidator(const ob::SpaceInformationPtr &si, ob::MotionValidatorPtr inner)
+          : ob::MotionValidator(si), inner_(std::move(inner))
+        {
+        }
+
+        bool checkMotion(const ob::State *s1, const ob::State *s2) const override
+        {
+            record(s1, s2);
+            return inner_->checkMotion(s1, s2);
+        }
+
+        bool checkMotion(const ob::State *s1, const ob::State *s2, std::pair<ob::State *, double> &lastValid) const override
+        {
+            record(s1, s2);
+            return inner_->checkMotion(s1, s2, lastValid);
+        }
+
+        /** True if the motion from \e s1 to \e s2 was checked in that direction. */
+        bool wasChecked(const ob::State *s1, const ob::State *s2) const
+        {
+            return std::any_of(asked_.begin(), asked_.end(), [&](const auto &motion) {
+                return si_->equalStates(motion.first.get(), s1) && si_->equalStates(motion.second.get(), s2);
+            });
+        }
+
+    private:
+        void record(const ob::State *s1, const ob::State *s2) const
+        {
+            asked_.emplace_back(ob::ScopedState<>(si_->getStateSpace(), s1), ob::ScopedState<>(si_->getStateSpace(), s2));
+        }
+
+        ob::MotionValidatorPtr inner_;
+        mutable std::vector<std::pair<ob::ScopedState<>, ob::ScopedState<>>> asked_;
+    };
+}  // namespace
+
+// Shuttling pursues the reversed path every other iteration. A Reeds-Shepp curve from b to a need not be the
+// one from a to b reversed (its words tie), so every motion of the result must have been checked in the
+// direction the result takes it.
+TEST(LocalPursuitShuttle, ChecksEveryMotionInTheDirectionOfTheResult)
+{
+    for (std::uint_fast32_t seed : {1u, 2u, 3u})
+    {
+        ompl::RNG::setSeed(seed);
+        oe::Environment env = bundled("barriers_se2");
+        env.spaceType = "reedsshepp";
+        env.turningRadius = 1.0;
+        env.motionCheck = oe::MotionCheck::DISCRETE;
+        auto setup = env.makeSimpleSetup();
+        const ob::SpaceInformationPtr &si = setup->getSpaceInformation();
+        const og::PathGeometric input = rawPath(setup);
+        auto recording = std::make_shared<RecordingMotionValidator>(si, si->getMotionValidator());
+        si->setMotionValidator(recording);
+        og::PathGeometric path = input;
+        LocalPursuit::Options options;
+        options.alternateDirection = true;
+        options.maxIterations = 6;
+        LocalPursuit(si, options).optimize(path, ob::timedPlannerTerminationCondition(10.0));
+        EXPECT_LE(path.length(), input.length());
+        for (std::size_t i = 0; i + 1 < path.getStateCount(); ++i)
+            EXPECT_TRUE(recording->wasChecked(path.getState(i), path.getState(i + 1))) << "seed " << seed << ", motion " << i;
     }
 }
