@@ -49,6 +49,7 @@ add_library(ompl_ext
   ompl_ext/environment/Environment.cpp
   ompl_ext/environment/EnvironmentLoader.cpp
   ompl_ext/formation/FormationSimulator.cpp
+  ompl_ext/spaces/CurveBoundsMotionValidator.cpp
   ompl_ext/spaces/DubinsStateSpace.cpp
   ompl_ext/spaces/SphereStateSpace.cpp
   ompl_ext/spaces/TerrainStateSpace.cpp

@@ -1,5 +1,6 @@
 #include "Problems.h"
 
+#include "ompl_ext/spaces/CurveBoundsMotionValidator.h"
 #include "ompl_ext/spaces/DubinsStateSpace.h"
 #include "ompl_ext/spaces/SphereStateSpace.h"
 
@@ -37,7 +38,8 @@ namespace ompl_ext::bench
             space->setBounds(planarBounds(-2.0, 6.0, -3.0, 4.0));
             auto si = boundedSpaceInformation(space);
             if (name == "dubins_open")
-                si->setMotionValidator(std::make_shared<ob::DubinsMotionValidator>(si));
+                si->setMotionValidator(
+                    std::make_shared<CurveBoundsMotionValidator>(si, std::make_shared<ob::DubinsMotionValidator>(si)));
             si->setup();
             ob::ScopedState<ob::SE2StateSpace> start(space), goal(space);
             start->setXY(0.0, 0.0);

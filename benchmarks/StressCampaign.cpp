@@ -10,6 +10,7 @@
 
 #include "ompl_ext/LocalPursuit.h"
 #include "ompl_ext/environment/Environment.h"
+#include "ompl_ext/environment/EnvironmentLoader.h"
 
 #include <CLI/CLI.hpp>
 #include <ompl/base/goals/GoalState.h>
@@ -25,6 +26,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -69,11 +71,18 @@ namespace
         ob::SpaceInformationPtr si;
         ob::ProblemDefinitionPtr pdef;
         std::function<bool(const og::PathGeometric &)> independentlyValid;
-        /** False for OMPL's discrete check with no margin: it guarantees its samples only, so a taut path may
-            graze an obstacle between them. Every other check here is sound (exact, certified, or discrete at the
-            automatic resolution for a margin δ > 0). */
+        /** As environment::motionCheckIsSound; the R^n and SE(3) ball worlds' discrete checks have a margin that
+            covers their sampling gap. */
         bool soundCheck{true};
+        /** The space, world seed, check and margin, for --explain. */
+        std::string description;
+        /** The world as an environment file (worlds made from one), for --explain. */
+        const oe::Environment *environment{nullptr};
     };
+
+    /** Set by --explain: a folder where every invalid output under a sound check is written, with its input and
+        (for worlds made from an environment) the world as YAML. */
+    std::string explainFolder;
 
     /** Random Options in their documented ranges. */
     LocalPursuit::Options randomOptions(ompl::RNG &rng, double length, bool symmetric)
@@ -155,6 +164,22 @@ namespace
         return true;
     }
 
+    /** Writes a failure of run \e run in \e w to explainFolder and says so on stderr. */
+    void explain(const World &w, unsigned int run, const og::PathGeometric &input, const og::PathGeometric &output)
+    {
+        std::string name = w.description + " run " + std::to_string(run);
+        std::replace_if(name.begin(), name.end(), [](char c) { return !std::isalnum(static_cast<unsigned char>(c)); }, '_');
+        const std::string stem = explainFolder + "/" + name;
+        std::ofstream inputFile(stem + ".input.path"), outputFile(stem + ".output.path");
+        inputFile << std::setprecision(17);
+        outputFile << std::setprecision(17);
+        input.printAsMatrix(inputFile);
+        output.printAsMatrix(outputFile);
+        if (w.environment != nullptr)
+            oe::saveYamlEnvironment(*w.environment, stem + ".yaml");
+        std::cerr << "invalid output: " << w.description << ", run " << run << ": " << stem << ".*\n";
+    }
+
     /** Runs \e runs random optimisations in \e w. */
     Tally runWorld(ompl::RNG &rng, const World &w, unsigned int runs)
     {
@@ -195,6 +220,8 @@ namespace
             {
                 ++(w.soundCheck ? tally.invalid : tally.invalidUnsound);
                 tally.invalidInputs += w.independentlyValid(input) ? 0 : 1;
+                if (!explainFolder.empty() && w.soundCheck)
+                    explain(w, r, input, path);
             }
         }
         return tally;
@@ -288,7 +315,10 @@ namespace
                 // 8 samples per resolution step of the validator: finer than it, and affordable at 10⁵ runs.
                 auto fine = std::make_shared<benchmarks::FineCollisionCheck>(env, world.si, 8);
                 world.independentlyValid = [fine](const og::PathGeometric &p) { return fine->pathIsFree(p); };
-                world.soundCheck = env.motionCheck != oe::MotionCheck::DISCRETE || env.clearance > 0.0;
+                world.soundCheck = oe::motionCheckIsSound(env);
+                world.environment = &env;
+                world.description = "check " + oe::toString(env.motionCheck) + ", clearance " +
+                                    std::to_string(env.clearance);
                 return true;
             }
             catch (const oe::EnvironmentError &)
@@ -433,6 +463,7 @@ namespace
                 world = ballWorld(rng, 3, true);
             else
                 made = randomEnvironmentWorld(rng, space, env, world);
+            world.description = space + " world seed " + std::to_string(seed) + ", " + world.description;
             if (made)
                 tally = runWorld(rng, world, runs);
             FILE *out = fdopen(fds[1], "w");
@@ -506,6 +537,9 @@ int main(int argc, char **argv)
     app.add_option("--seed", seed, "seed; world w of a space is seeded from it")->capture_default_str();
     app.add_option("--spaces", spaces, "spaces to run")->check(CLI::IsMember(kSpaces))->capture_default_str();
     app.add_option("--out", out, "CSV file to write")->capture_default_str();
+    app.add_option("--explain", explainFolder,
+                   "folder to write every invalid output under a sound check to, with its input and world")
+        ->check(CLI::ExistingDirectory);
     CLI11_PARSE(app, argc, argv);
 
     std::ofstream csv(out);

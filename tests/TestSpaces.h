@@ -1,6 +1,7 @@
 #ifndef OMPL_EXT_TESTS_TEST_SPACES_
 #define OMPL_EXT_TESTS_TEST_SPACES_
 
+#include "ompl_ext/spaces/CurveBoundsMotionValidator.h"
 #include "ompl_ext/spaces/DubinsStateSpace.h"
 #include "ompl_ext/spaces/SphereStateSpace.h"
 
@@ -46,7 +47,7 @@ namespace ompl_ext::test
         else if (name == "dubins")
             space = std::make_shared<DubinsStateSpace>(1.0);
         else if (name == "reedsshepp")
-            space = std::make_shared<ob::ReedsSheppStateSpace>(1.0);
+            space = std::make_shared<ReedsSheppStateSpace>(1.0);
         else
             throw std::invalid_argument("unknown test space " + name);
         space->setBounds(bounds);
@@ -60,9 +61,11 @@ namespace ompl_ext::test
         const ob::SpaceInformation *raw = si.get();
         si->setStateValidityChecker([raw](const ob::State *s) { return raw->satisfiesBounds(s); });
         if (name == "dubins")
-            si->setMotionValidator(std::make_shared<ob::DubinsMotionValidator>(si));
+            si->setMotionValidator(std::make_shared<CurveBoundsMotionValidator>(
+                si, std::make_shared<ob::DubinsMotionValidator>(si)));
         else if (name == "reedsshepp")
-            si->setMotionValidator(std::make_shared<ob::ReedsSheppMotionValidator>(si));
+            si->setMotionValidator(std::make_shared<CurveBoundsMotionValidator>(
+                si, std::make_shared<ob::ReedsSheppMotionValidator>(si)));
         si->setup();
         return si;
     }

@@ -6,6 +6,7 @@
 #include "ompl_ext/collision/CertifiedMotionValidator.h"
 #include "ompl_ext/collision/ExactPlanarMotionValidator.h"
 #include "ompl_ext/collision/PlanarValidityChecker.h"
+#include "ompl_ext/spaces/CurveBoundsMotionValidator.h"
 #include "ompl_ext/spaces/DubinsStateSpace.h"
 #include "ompl_ext/spaces/SphereStateSpace.h"
 #include "ompl_ext/spaces/TerrainStateSpace.h"
@@ -145,6 +146,11 @@ namespace ompl_ext::environment
         return MotionCheck::CERTIFIED;
     }
 
+    bool motionCheckIsSound(const Environment &env)
+    {
+        return env.motionCheck != MotionCheck::DISCRETE || (env.clearance > 0.0 && env.resolution <= 0.0);
+    }
+
     collision::PlanarWorldPtr makeWorld(const Environment &environment)
     {
         auto world = std::make_shared<collision::PlanarWorld>();
@@ -268,6 +274,8 @@ namespace ompl_ext::environment
         {
             throw EnvironmentError(file, lineOf(*this, "motion_validation"), "motion_validation", e.what());
         }
+        if (spaceType == "dubins" || spaceType == "reedsshepp")
+            si->setMotionValidator(std::make_shared<CurveBoundsMotionValidator>(si, si->getMotionValidator()));
         si->setup();
 
         ob::ScopedState<> s(space), g(space);

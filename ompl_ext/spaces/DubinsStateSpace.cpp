@@ -7,6 +7,7 @@
 #include <limits>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace ompl_ext
 {
@@ -16,6 +17,58 @@ namespace ompl_ext
         using Segment = ob::DubinsStateSpace::DubinsPathSegmentType;
 
         constexpr double kTwoPi = 2.0 * M_PI;
+
+        /** A piece of a car's curve: its turn (+1 left, -1 right, 0 straight, signed by the gear) and length. */
+        struct Piece
+        {
+            int turn;
+            double length;
+        };
+
+        /** The fractions of a curve of \e pieces (total length \e total, starting at heading \e heading) at which
+            its position can be extreme: the joints of the pieces and, on arcs, where the heading is a multiple
+            of π/2. Between two of them, both coordinates are monotone. */
+        std::vector<double> extremeFractions(double heading, const std::vector<Piece> &pieces, double total)
+        {
+            constexpr double kQuarter = 0.5 * M_PI;
+            std::vector<double> fractions;
+            double done = 0.0;
+            for (const Piece &piece : pieces)
+            {
+                if (piece.turn != 0)
+                {
+                    double u = piece.turn > 0 ? std::ceil(heading / kQuarter) * kQuarter - heading
+                                              : heading - std::floor(heading / kQuarter) * kQuarter;
+                    for (; u < piece.length; u += kQuarter)
+                        fractions.push_back((done + u) / total);
+                    heading += piece.turn * piece.length;
+                }
+                done += piece.length;
+                fractions.push_back(done / total);
+            }
+            return fractions;
+        }
+
+        /** Walks \e fractions (increasing) of the curve from \e from to \e to, evaluated by \e at, and says if
+            \e inBounds holds at both ends and at all of them. \e lastInside, if not null, receives the last
+            fraction before the first that fails (1 if none does). */
+        template <typename At, typename InBounds>
+        bool firstExit(const ob::State *from, const ob::State *to, const std::vector<double> &fractions, At &&at,
+                       InBounds &&inBounds, double *lastInside)
+        {
+            double last = 0.0;
+            bool inside = inBounds(from);
+            for (std::size_t i = 0; inside && i < fractions.size(); ++i)
+            {
+                const double t = std::min(fractions[i], 1.0);
+                inside = inBounds(t < 1.0 ? at(t) : to);
+                if (inside)
+                    last = t;
+            }
+            if (lastInside != nullptr)
+                *lastInside = inside ? 1.0 : last;
+            return inside;
+        }
         /** End-pose tolerance of a word, in turning radii (OMPL's DUBINS_EPS). */
         constexpr double kEndTolerance = 1e-6;
 
@@ -227,6 +280,56 @@ namespace ompl_ext
             firstTime = false;
         }
         interpolate(from, path, t, state);
+    }
+
+    bool DubinsStateSpace::curveSatisfiesBounds(const ob::State *from, const ob::State *to, double *lastInside) const
+    {
+        bool firstTime = true;
+        DubinsPath path;
+        ob::State *state = allocState();
+        interpolate(from, to, 0.5, firstTime, path, state);  // the curve, now in path
+        std::vector<double> fractions{1.0};
+        if (path.length() > 0.0)
+        {
+            // Interpolation walks a reversed path from its end, backwards: pieces in reverse order, turns flipped.
+            std::vector<Piece> pieces;
+            for (int k = 0; k < 3; ++k)
+            {
+                const int i = path.reverse_ ? 2 - k : k;
+                const int turn = path.type_[i] == DUBINS_LEFT ? 1 : path.type_[i] == DUBINS_RIGHT ? -1 : 0;
+                pieces.push_back({path.reverse_ ? -turn : turn, path.length_[i]});
+            }
+            fractions = extremeFractions(from->as<StateType>()->getYaw(), pieces, path.length());
+        }
+        const bool inside = firstExit(
+            from, to, fractions, [&](double t) { interpolate(from, to, t, firstTime, path, state); return state; },
+            [this](const ob::State *s) { return satisfiesBounds(s); }, lastInside);
+        freeState(state);
+        return inside;
+    }
+
+    bool ReedsSheppStateSpace::curveSatisfiesBounds(const ob::State *from, const ob::State *to,
+                                                    double *lastInside) const
+    {
+        const ReedsSheppPath path = reedsShepp(from, to);
+        std::vector<double> fractions{1.0};
+        if (path.length() > 0.0)
+        {
+            std::vector<Piece> pieces;
+            for (int i = 0; i < 5; ++i)
+            {
+                const int turn = path.type_[i] == RS_LEFT ? 1 : path.type_[i] == RS_RIGHT ? -1 : 0;
+                pieces.push_back({path.length_[i] < 0.0 ? -turn : turn, std::abs(path.length_[i])});
+            }
+            fractions = extremeFractions(from->as<StateType>()->getYaw(), pieces, path.length());
+        }
+        ob::State *state = allocState();
+        const bool inside = firstExit(
+            from, to, fractions,
+            [&](double t) { ob::ReedsSheppStateSpace::interpolate(from, path, t, state); return state; },
+            [this](const ob::State *s) { return satisfiesBounds(s); }, lastInside);
+        freeState(state);
+        return inside;
     }
 
     unsigned int curveSegmentCount(const ob::StateSpace &space, double length)

@@ -1,5 +1,7 @@
 #include "ompl_ext/spaces/DubinsStateSpace.h"
 
+#include "ompl_ext/spaces/CurveBoundsMotionValidator.h"
+
 #include "StateSpaceInvariants.h"
 
 #include <gtest/gtest.h>
@@ -8,7 +10,9 @@
 #include <ompl/util/RandomNumbers.h>
 
 #include <array>
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace
 {
@@ -162,4 +166,144 @@ TEST(DubinsStateSpace, RejectsBadTurningRadius)
     EXPECT_THROW(ompl_ext::DubinsStateSpace(0.0), ompl::Exception);
     EXPECT_THROW(ompl_ext::DubinsStateSpace(-1.0), ompl::Exception);
     EXPECT_THROW(ompl_ext::DubinsStateSpace(std::nan("")), ompl::Exception);
+}
+
+namespace
+{
+    /** Position of \e space's curve from \e a to \e b, most outside its bounds over \e samples samples (> 0:
+        outside), and whether every sample up to fraction \e upTo is inside. */
+    template <typename Path, typename Space>
+    double worstExcursion(const Space &space, const ob::State *a, const ob::State *b, double upTo,
+                          bool &insideUpTo, unsigned int samples = 2000)
+    {
+        bool firstTime = true;
+        Path path;
+        const ob::RealVectorBounds &bounds = space.getBounds();
+        ob::State *s = space.allocState();
+        double worst = -std::numeric_limits<double>::infinity();
+        insideUpTo = true;
+        for (unsigned int k = 0; k <= samples; ++k)
+        {
+            const double t = static_cast<double>(k) / samples;
+            space.interpolate(a, b, t, firstTime, path, s);
+            const auto *se2 = s->as<ob::SE2StateSpace::StateType>();
+            const double out = std::max({bounds.low[0] - se2->getX(), se2->getX() - bounds.high[0],
+                                         bounds.low[1] - se2->getY(), se2->getY() - bounds.high[1]});
+            worst = std::max(worst, out);
+            if (t <= upTo && out > 0.0)
+                insideUpTo = false;
+        }
+        space.freeState(s);
+        return worst;
+    }
+
+    /** Random motions between poses near the bounds [0, 4]²: the closed-form check agrees with dense sampling
+        (to 1e-4, above the sampling gap), and the curve stays inside up to the fraction it reports. Returns how
+        many motions leave the bounds. */
+    template <typename Path, typename Space>
+    unsigned int expectCurveBoundsAgreeWithSampling(const std::shared_ptr<Space> &space, std::uint_fast32_t seed)
+    {
+        ob::RealVectorBounds bounds(2);
+        bounds.setLow(0.0);
+        bounds.setHigh(4.0);
+        space->setBounds(bounds);
+        ompl::RNG rng(seed);
+        ob::ScopedState<> a(space), b(space);
+        unsigned int leaving = 0;
+        for (int run = 0; run < 300; ++run)
+        {
+            for (ob::ScopedState<> *q : {&a, &b})
+            {
+                const double near = rng.uniformReal(0.0, 0.3);
+                (*q)[0] = rng.uniformBool() ? near : rng.uniformReal(0.0, 4.0);
+                (*q)[1] = rng.uniformBool() ? near : 4.0 - near;
+                (*q)[2] = rng.uniformReal(-M_PI, M_PI);
+            }
+            double lastInside = -1.0;
+            const bool inside = space->curveSatisfiesBounds(a.get(), b.get(), &lastInside);
+            bool sampledInsideUpTo = true;
+            const double worst = worstExcursion<Path>(*space, a.get(), b.get(), lastInside, sampledInsideUpTo);
+            if (worst > 1e-4)
+            {
+                EXPECT_FALSE(inside) << "run " << run << ": leaves the bounds by " << worst;
+            }
+            if (worst < -1e-4)
+            {
+                EXPECT_TRUE(inside) << "run " << run << ": inside by " << -worst;
+            }
+            EXPECT_EQ(inside, lastInside == 1.0);
+            EXPECT_TRUE(sampledInsideUpTo) << "run " << run << ": outside before fraction " << lastInside;
+            leaving += worst > 1e-4 ? 1 : 0;
+        }
+        return leaving;
+    }
+}  // namespace
+
+// A car's curve between two poses inside the bounds can leave them in mid-arc: found so by the stress campaign,
+// where OMPL's sampled checks accepted such motions.
+TEST(DubinsStateSpace, CurveBoundsAgreeWithDenseSampling)
+{
+    for (std::uint_fast32_t seed : {1u, 2u, 3u})
+    {
+        using Path = ob::DubinsStateSpace::DubinsPath;
+        EXPECT_GT(expectCurveBoundsAgreeWithSampling<Path>(std::make_shared<ompl_ext::DubinsStateSpace>(0.7), seed), 20u);
+        EXPECT_GT(expectCurveBoundsAgreeWithSampling<Path>(std::make_shared<ompl_ext::DubinsStateSpace>(0.7, true), seed),
+                  20u);
+    }
+}
+
+TEST(ReedsSheppStateSpace, CurveBoundsAgreeWithDenseSampling)
+{
+    for (std::uint_fast32_t seed : {1u, 2u, 3u})
+        EXPECT_GT(expectCurveBoundsAgreeWithSampling<ob::ReedsSheppStateSpace::ReedsSheppPath>(
+                      std::make_shared<ompl_ext::ReedsSheppStateSpace>(0.7), seed),
+                  20u);
+}
+
+// OMPL's sampled Dubins check accepts motions whose curve leaves the bounds between samples; wrapped, they are
+// rejected, and the last valid state it reports is reached inside the bounds.
+TEST(CurveBoundsMotionValidator, RejectsCurvesThatLeaveTheBoundsBetweenSamples)
+{
+    auto space = std::make_shared<ompl_ext::DubinsStateSpace>(0.7);
+    ob::RealVectorBounds bounds(2);
+    bounds.setLow(0.0);
+    bounds.setHigh(4.0);
+    space->setBounds(bounds);
+    auto si = std::make_shared<ob::SpaceInformation>(space);
+    const ob::SpaceInformation *raw = si.get();
+    si->setStateValidityChecker([raw](const ob::State *s) { return raw->satisfiesBounds(s); });
+    auto sampled = std::make_shared<ob::DubinsMotionValidator>(si);
+    si->setMotionValidator(std::make_shared<ompl_ext::CurveBoundsMotionValidator>(si, sampled));
+    si->setStateValidityCheckingResolution(0.05);
+    si->setup();
+    EXPECT_THROW(ompl_ext::CurveBoundsMotionValidator(std::make_shared<ob::SpaceInformation>(
+                                                          std::make_shared<ob::SE2StateSpace>()),
+                                                      sampled),
+                 ompl::Exception);
+    ompl::RNG rng(5);
+    ob::ScopedState<> a(space), b(space), last(space);
+    unsigned int caught = 0;
+    for (int run = 0; run < 2000; ++run)
+    {
+        for (ob::ScopedState<> *q : {&a, &b})
+        {
+            (*q)[0] = rng.uniformReal(0.0, 4.0);
+            (*q)[1] = rng.uniformReal(0.0, 0.05);
+            (*q)[2] = rng.uniformReal(-M_PI, M_PI);
+        }
+        bool insideUpTo = true;
+        const double worst = worstExcursion<ob::DubinsStateSpace::DubinsPath>(*space, a.get(), b.get(), 1.0, insideUpTo);
+        std::pair<ob::State *, double> lastValid{last.get(), -1.0};
+        const bool accepted = si->checkMotion(a.get(), b.get(), lastValid);
+        if (accepted)
+        {
+            EXPECT_LE(worst, 1e-4) << "run " << run;
+            continue;
+        }
+        caught += sampled->checkMotion(a.get(), b.get()) ? 1 : 0;
+        worstExcursion<ob::DubinsStateSpace::DubinsPath>(*space, a.get(), b.get(), lastValid.second, insideUpTo);
+        EXPECT_TRUE(insideUpTo) << "run " << run << ": outside before fraction " << lastValid.second;
+        EXPECT_TRUE(si->satisfiesBounds(last.get()));
+    }
+    EXPECT_GT(caught, 0u);
 }

@@ -126,6 +126,13 @@ namespace ompl_ext::environment
         there: their motions are not chart lines or arc-length curves), certified otherwise. It is also the default when a file names none. */
     MotionCheck strictestMotionCheck(const Environment &environment);
 
+    /** \brief True if every motion that \e environment's motion check accepts is valid all along, not only at the
+        states it looks at: the exact and certified checks, and the discrete check at the automatic resolution
+        with a margin δ > 0 (no point of the robot then moves more than δ between samples; car curves are also
+        checked against the bounds in closed form). False for a discrete check at δ = 0 or at a resolution the
+        file sets: a taut path may then graze an obstacle between samples. */
+    bool motionCheckIsSound(const Environment &environment);
+
     /** \brief The world of a planar environment (its obstacles in FCL). */
     collision::PlanarWorldPtr makeWorld(const Environment &environment);
 

@@ -38,6 +38,12 @@ namespace ompl_ext
             segment; OMPL issue #811). */
         unsigned int validSegmentCount(const ob::State *state1, const ob::State *state2) const override;
 
+        /** \brief True if the position stays in the bounds along the whole curve from \e from to \e to, not only
+            at samples: checked where it is extreme (on each arc, where the heading is a multiple of π/2) and at
+            the joints of its pieces. \e lastInside, if not null, receives the fraction up to which the curve
+            is known to stay in the bounds: 1 if it does, else the last of those points before it leaves them. */
+        bool curveSatisfiesBounds(const ob::State *from, const ob::State *to, double *lastInside = nullptr) const;
+
         /** \brief Shortest Dubins path from \e state1 to \e state2 (lengths in turning radii). Hides the
             non-virtual base version, which can abort. */
         DubinsPath dubins(const ob::State *state1, const ob::State *state2) const;
@@ -62,6 +68,9 @@ namespace ompl_ext
         using ob::ReedsSheppStateSpace::ReedsSheppStateSpace;
 
         unsigned int validSegmentCount(const ob::State *state1, const ob::State *state2) const override;
+
+        /** \brief As DubinsStateSpace::curveSatisfiesBounds. */
+        bool curveSatisfiesBounds(const ob::State *from, const ob::State *to, double *lastInside = nullptr) const;
     };
 
     /** \brief Segments of a discrete check of a curve of length \e length on \e space: ⌈factor · length /

@@ -1,0 +1,63 @@
+#include "ompl_ext/spaces/CurveBoundsMotionValidator.h"
+
+#include "ompl_ext/spaces/DubinsStateSpace.h"
+
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/util/Exception.h>
+
+namespace ompl_ext
+{
+    namespace
+    {
+        std::function<bool(const ob::State *, const ob::State *, double *)> curveCheck(const ob::StateSpace *space)
+        {
+            if (const auto *dubins = dynamic_cast<const DubinsStateSpace *>(space))
+                return [dubins](const ob::State *a, const ob::State *b, double *last) {
+                    return dubins->curveSatisfiesBounds(a, b, last);
+                };
+            if (const auto *reedsShepp = dynamic_cast<const ReedsSheppStateSpace *>(space))
+                return [reedsShepp](const ob::State *a, const ob::State *b, double *last) {
+                    return reedsShepp->curveSatisfiesBounds(a, b, last);
+                };
+            throw ompl::Exception("CurveBoundsMotionValidator needs ompl_ext::DubinsStateSpace or "
+                                  "ompl_ext::ReedsSheppStateSpace, got '" + space->getName() + "'");
+        }
+    }  // namespace
+
+    CurveBoundsMotionValidator::CurveBoundsMotionValidator(const ob::SpaceInformationPtr &si,
+                                                           ob::MotionValidatorPtr inner)
+      : ob::MotionValidator(si), inner_(std::move(inner)), curveSatisfiesBounds_(curveCheck(si->getStateSpace().get()))
+    {
+        if (!inner_)
+            throw ompl::Exception("CurveBoundsMotionValidator: no inner motion validator");
+    }
+
+    bool CurveBoundsMotionValidator::checkMotion(const ob::State *s1, const ob::State *s2) const
+    {
+        const bool valid = curveSatisfiesBounds_(s1, s2, nullptr) && inner_->checkMotion(s1, s2);
+        valid ? ++valid_ : ++invalid_;
+        return valid;
+    }
+
+    bool CurveBoundsMotionValidator::checkMotion(const ob::State *s1, const ob::State *s2,
+                                                 std::pair<ob::State *, double> &lastValid) const
+    {
+        double inside = 1.0;
+        const bool curveInside = curveSatisfiesBounds_(s1, s2, &inside);
+        if (!inner_->checkMotion(s1, s2, lastValid))
+        {
+            lastValid.second = std::min(lastValid.second, inside);
+        }
+        else if (curveInside)
+        {
+            ++valid_;
+            return true;
+        }
+        else
+            lastValid.second = inside;
+        ++invalid_;
+        if (lastValid.first != nullptr)
+            si_->getStateSpace()->interpolate(s1, s2, lastValid.second, lastValid.first);
+        return false;
+    }
+}  // namespace ompl_ext
