@@ -1,11 +1,13 @@
 #!/usr/bin/env bash
-# Builds the libFuzzer targets (clang 14, ASan + UBSan; tests/fuzz/) and runs each for SECONDS (default 60),
-# two at a time, from corpora seeded with the repository's own files. A crash, a hang, or an error that does not
-# name its file (and, for environment files, line and key) fails the run and leaves the input in
-# build/fuzz/artifacts/. Writes build/fuzz/summary.csv: target, seconds, executions, corpus size, failed.
+# Builds the libFuzzer targets (clang 14, ASan + UBSan; tests/fuzz/) and runs each for SECONDS (default 60) or,
+# if RUNS is given, until it has executed RUNS inputs (SECONDS then caps it), two at a time, from corpora seeded
+# with the repository's own files. A crash, a hang, or an error that does not name its file (and, for
+# environment files, line and key) fails the run and leaves the input in build/fuzz/artifacts/. Writes
+# build/fuzz/summary.csv: target, seconds it ran, executions, corpus size, failed.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-60}
+runs=${2:--1}
 bash scripts/install-deps.sh clang-14 libfuzzer-14-dev
 jobs=${JOBS:-2}
 targets=(FuzzEnvironmentYaml FuzzOmplAppConfig FuzzInitialPath FuzzHeightMap)
@@ -25,13 +27,13 @@ printf '1P2\n4 4\n255\n0 10 20 30\n10 20 30 40\n20 30 40 50\n30 40 50 60\n' > "$
   > "$corpus/FuzzHeightMap/binary.pgm"
 
 run() {
-  local target=$1 log=build/fuzz/$1.log status=0
+  local target=$1 log=build/fuzz/$1.log status=0 start=$SECONDS
   ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 "build/fuzz/tests/fuzz/$target" \
-    -max_total_time="$seconds" -timeout=20 -rss_limit_mb=4096 -print_final_stats=1 \
+    -max_total_time="$seconds" -runs="$runs" -timeout=20 -rss_limit_mb=4096 -print_final_stats=1 \
     -artifact_prefix="build/fuzz/artifacts/$target-" "$corpus/$target" > "$log" 2>&1 || status=$?
   local executions
   executions=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo 0)
-  echo "$target,$seconds,$executions,$(ls "$corpus/$target" | wc -l),$([ "$status" = 0 ] && echo 0 || echo 1)" \
+  echo "$target,$((SECONDS - start)),$executions,$(ls "$corpus/$target" | wc -l),$([ "$status" = 0 ] && echo 0 || echo 1)" \
     > "build/fuzz/$target.summary"
   if [ "$status" != 0 ]; then echo "fuzz: $target failed (status $status); see $log"; tail -30 "$log"; fi
   return "$status"
