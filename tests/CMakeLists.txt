@@ -15,7 +15,8 @@ add_executable(ompl_ext_tests
   terrain/TerrainTest.cpp
 )
 target_include_directories(ompl_ext_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(ompl_ext_tests PRIVATE OMPL_EXT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(ompl_ext_tests PRIVATE OMPL_EXT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                                  $<$<BOOL:${OMPL_EXT_SANITIZE}>:OMPL_EXT_SANITIZED_BUILD>)
 target_link_libraries(ompl_ext_tests PRIVATE ompl_ext::ompl_ext GTest::gtest ompl_ext_warnings)
 gtest_discover_tests(ompl_ext_tests DISCOVERY_TIMEOUT 60)
 

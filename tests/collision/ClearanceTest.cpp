@@ -1,6 +1,7 @@
 // The clearance margin: distances that are lower bounds near contact, sound certification within its query
 // budget, and discrete Dubins / Reeds-Shepp checks that sample the whole curve.
 
+#include "TestScale.h"
 #include "collision/ReferenceGeometry.h"
 
 #include "ompl_ext/collision/CertifiedMotionValidator.h"
@@ -204,7 +205,8 @@ class CertifiedSoundness : public ::testing::TestWithParam<std::tuple<bool, std:
 
 // 10⁴ random motions per robot type (half on SE(2), half on Dubins), many ending near contact: a certified motion
 // never has a state in contact under dense exact sampling (1000 samples), and every motion that dense sampling
-// finds at least 1.05·δ from obstacles (ends included) is certified within budget(B) queries.
+// finds at least 1.05·δ from obstacles (ends included) is certified within budget(B) queries. Under sanitizers,
+// which look for memory and undefined-behaviour errors rather than rare geometry, a tenth of them.
 TEST_P(CertifiedSoundness, SoundAndCompleteAtTheMarginWithinItsBudget)
 {
     const bool dubins = std::get<0>(GetParam());
@@ -216,7 +218,8 @@ TEST_P(CertifiedSoundness, SoundAndCompleteAtTheMarginWithinItsBudget)
             ob::ScopedState<ob::SE2StateSpace> a(w.si->getStateSpace()), b(w.si->getStateSpace()),
                 x(w.si->getStateSpace());
             unsigned int certified = 0, farMotions = 0, unsoundMotions = 0, missed = 0, overBudget = 0;
-            for (int k = 0; k < 5000; ++k)
+            const int motions = ompl_ext::test::scaledForSanitizers(5000);
+            for (int k = 0; k < motions; ++k)
             {
                 do
                 {
@@ -251,8 +254,8 @@ TEST_P(CertifiedSoundness, SoundAndCompleteAtTheMarginWithinItsBudget)
             EXPECT_EQ(unsoundMotions, 0u) << (dubins ? "dubins" : "se2");
             EXPECT_EQ(missed, 0u) << farMotions << " motions at least 1.05 δ from obstacles";
             EXPECT_EQ(overBudget, 0u);
-            EXPECT_GT(certified, 500u);
-            EXPECT_GT(farMotions, 500u);
+            EXPECT_GT(certified, static_cast<unsigned int>(motions / 10));
+            EXPECT_GT(farMotions, static_cast<unsigned int>(motions / 10));
         }
     }
 }
