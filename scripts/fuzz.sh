@@ -38,13 +38,12 @@ run() {
   if [ "$status" != 0 ]; then echo "fuzz: $target failed (status $status); see $log"; tail -30 "$log"; fi
   return "$status"
 }
-pids=()
 failed=0
-for target in "${targets[@]}"; do
-  run "$target" & pids+=($!)
-  if [ ${#pids[@]} -ge "$jobs" ]; then wait "${pids[0]}" || failed=1; pids=("${pids[@]:1}"); fi
+for target in "${targets[@]}"; do   # the next target starts as soon as any running one ends
+  if [ "$(jobs -rp | wc -l)" -ge "$jobs" ]; then wait -n || failed=1; fi
+  run "$target" &
 done
-for pid in "${pids[@]}"; do wait "$pid" || failed=1; done
+while [ "$(jobs -rp | wc -l)" -gt 0 ]; do wait -n || failed=1; done
 { echo "target,seconds,executions,corpus,failed"; cat build/fuzz/*.summary; } > build/fuzz/summary.csv
 cat build/fuzz/summary.csv
 exit "$failed"
