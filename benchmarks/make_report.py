@@ -878,6 +878,10 @@ def stress_section(results, out):
         out.append(f"| {r['space']} | {r['runs']} | {r['longer']} | {r['invalid']} | {r['endpoint_changed']} | "
                    f"{r['crashed']} | {r['exceptions']} | {r['rejected_input']} | {r['invalid_unsound_check']} | "
                    f"{r['invalid_inputs']} | {float(r['seconds']):.2f} |")
+    counts = ["runs", "longer", "invalid", "endpoint_changed", "crashed", "exceptions", "rejected_input",
+              "invalid_unsound_check", "invalid_inputs"]
+    out.append("| **all** | " + " | ".join(str(total(k)) for k in counts) +
+               f" | {sum(float(r['seconds']) for r in rows):.2f} |")
     out.append("")
 
 

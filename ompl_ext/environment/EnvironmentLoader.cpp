@@ -122,7 +122,11 @@ namespace ompl_ext::environment
                 fs::path p(text(node, key));
                 if (p.is_relative())
                     p = fs::path(file_).parent_path() / p;
-                if (!fs::exists(p))
+                std::error_code error;  // e.g. a name too long for the file system
+                const bool exists = fs::exists(p, error);
+                if (error)
+                    fail(node, key, "file '" + p.string() + "' cannot be looked up: " + error.message());
+                if (!exists)
                     fail(node, key, "file '" + p.string() + "' does not exist");
                 return p.string();
             }
@@ -372,8 +376,9 @@ namespace ompl_ext::environment
 
     Environment loadYamlEnvironment(const std::string &file)
     {
-        if (!fs::exists(file))
-            throw EnvironmentError(file, 0, "file", "does not exist");
+        std::error_code error;
+        if (!fs::exists(file, error))
+            throw EnvironmentError(file, 0, "file", error ? "cannot be looked up: " + error.message() : "does not exist");
         YAML::Node root;
         try
         {

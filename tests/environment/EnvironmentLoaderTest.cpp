@@ -308,6 +308,8 @@ INSTANTIATE_TEST_SUITE_P(
         // Found by fuzzing (tests/fuzz): an empty section name, an empty or scalar document named no key.
         BadFile{"cfg_empty_section", "[problem]\nworld = w.dae\n[]\n", "3: []: unknown section"},
         BadFile{"empty_yaml", "", "1: document: expected a mapping"},
+        BadFile{"file_name_too_long", kValidHeader + "start: [1, 1]\ngoal: [2, 2]\ninitial_path: " + std::string(5000, 'p') + "\n",
+                "6: initial_path: file"},
         BadFile{"scalar_yaml", "hello\n", "1: document: expected a mapping"},
         BadFile{"terrain_without_surface", "space: {type: terrain, bounds: {low: [0, 0], high: [10, 10]}}\n"
                                            "start: [1, 1]\ngoal: [5, 5]\n", "1: space.surface: missing"},
