@@ -64,8 +64,12 @@ namespace ompl_ext
         if (cache.space == this && cache.from == from && cache.to == to)
             return cache;
         const double chart = (to - from).norm();
-        const auto pieces = std::clamp<std::size_t>(static_cast<std::size_t>(std::ceil(chart / segmentLength_)), 1,
-                                                    options_.maxSegments);
+        // Clamped before the conversion: a chart length beyond what a size_t holds (or NaN) must not overflow.
+        const double wanted = std::ceil(chart / segmentLength_);
+        const std::size_t pieces = !(wanted > 1.0) ? 1
+                                   : wanted >= static_cast<double>(options_.maxSegments)
+                                       ? options_.maxSegments
+                                       : static_cast<std::size_t>(wanted);
         std::vector<Eigen::Vector2d> line(pieces + 1);
         for (std::size_t i = 0; i <= pieces; ++i)
             line[i] = from + (to - from) * (static_cast<double>(i) / static_cast<double>(pieces));

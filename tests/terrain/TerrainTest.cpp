@@ -251,6 +251,20 @@ TEST(TerrainStateSpace, SanityChecksPass)
     }
 }
 
+// Found by fuzzing: a corrugation of frequency 10^113 asks for more chart pieces than a size_t holds; the count is
+// clamped to maxSegments before conversion (undefined behaviour before, which the sanitizer build reports).
+TEST(TerrainStateSpace, AbsurdlyFineSurfacesStayDefined)
+{
+    auto space = std::make_shared<TerrainStateSpace>(std::make_shared<terrain::CorrugatedSurface>(1.0, 1e113, kLow, kHigh));
+    space->setup();
+    ob::ScopedState<> a(space), b(space);
+    a[0] = 1.0;
+    a[1] = 1.0;
+    b[0] = 4.0;
+    b[1] = 9.0;
+    EXPECT_GE(space->distance(a.get(), b.get()), (Eigen::Vector2d(4.0, 9.0) - Eigen::Vector2d(1.0, 1.0)).norm());
+}
+
 TEST(TerrainStateSpace, GridHeightMapIsSmoothAndMatchesItsSamples)
 {
     // A bicubic map of a smooth function: heights at the samples exact, gradient close to the function's.
