@@ -44,20 +44,20 @@ namespace ompl_ext
     {
         double inside = 1.0;
         const bool curveInside = curveSatisfiesBounds_(s1, s2, &inside);
-        if (!inner_->checkMotion(s1, s2, lastValid))
-        {
-            lastValid.second = std::min(lastValid.second, inside);
-        }
-        else if (curveInside)
+        const bool innerValid = inner_->checkMotion(s1, s2, lastValid);
+        if (innerValid && curveInside)
         {
             ++valid_;
             return true;
         }
-        else
-            lastValid.second = inside;
         ++invalid_;
-        if (lastValid.first != nullptr)
-            si_->getStateSpace()->interpolate(s1, s2, lastValid.second, lastValid.first);
+        // The earlier of the two last valid points; inner's state stands if it is the earlier.
+        if (innerValid || inside < lastValid.second)
+        {
+            lastValid.second = inside;
+            if (lastValid.first != nullptr)
+                si_->getStateSpace()->interpolate(s1, s2, inside, lastValid.first);
+        }
         return false;
     }
 }  // namespace ompl_ext

@@ -267,27 +267,30 @@ namespace ompl_ext
                     copyState(state, from);
                 return;
             }
-            path = dubins(from, to);
-            if (isSymmetric_)
-            {
-                DubinsPath reverse = dubins(to, from);
-                if (reverse.length() < path.length())
-                {
-                    reverse.reverse_ = true;
-                    path = reverse;
-                }
-            }
+            path = curve(from, to);
             firstTime = false;
         }
         interpolate(from, path, t, state);
     }
 
+    DubinsStateSpace::DubinsPath DubinsStateSpace::curve(const ob::State *from, const ob::State *to) const
+    {
+        DubinsPath path = dubins(from, to);
+        if (isSymmetric_)
+        {
+            DubinsPath reverse = dubins(to, from);
+            if (reverse.length() < path.length())
+            {
+                reverse.reverse_ = true;
+                path = reverse;
+            }
+        }
+        return path;
+    }
+
     bool DubinsStateSpace::curveSatisfiesBounds(const ob::State *from, const ob::State *to, double *lastInside) const
     {
-        bool firstTime = true;
-        DubinsPath path;
-        ob::State *state = allocState();
-        interpolate(from, to, 0.5, firstTime, path, state);  // the curve, now in path
+        const DubinsPath path = curve(from, to);
         std::vector<double> fractions{1.0};
         if (path.length() > 0.0)
         {
@@ -301,8 +304,9 @@ namespace ompl_ext
             }
             fractions = extremeFractions(from->as<StateType>()->getYaw(), pieces, path.length());
         }
+        ob::State *state = allocState();
         const bool inside = firstExit(
-            from, to, fractions, [&](double t) { interpolate(from, to, t, firstTime, path, state); return state; },
+            from, to, fractions, [&](double t) { interpolate(from, path, t, state); return state; },
             [this](const ob::State *s) { return satisfiesBounds(s); }, lastInside);
         freeState(state);
         return inside;

@@ -56,6 +56,10 @@ namespace ompl_ext
 
     protected:
         using ob::DubinsStateSpace::interpolate;
+
+        /** \brief The curve interpolation follows from \e from to \e to: dubins(from, to), or with \e isSymmetric
+            the reversed dubins(to, from) if that is shorter. */
+        DubinsPath curve(const ob::State *from, const ob::State *to) const;
     };
 
     OMPL_CLASS_FORWARD(ReedsSheppStateSpace);
