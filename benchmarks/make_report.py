@@ -895,11 +895,11 @@ def fuzz_section(results, out):
     out.append("libFuzzer (clang 14, ASan + UBSan) on the readers of files users write, from corpora seeded with "
                "`environments/`. A target fails on a crash, a hang (20 s), memory above 4 GB, or an error that "
                "does not name its file (environment files: file, line and key).\n")
-    out.append("| target | seconds | executions | corpus | failed |")
-    out.append("|---|---:|---:|---:|---:|")
+    out.append("| target | seconds | executions | corpus | failed | commit |")
+    out.append("|---|---:|---:|---:|---:|---|")
     for r in rows:
         out.append(f"| {r['target']} | {r['seconds']} | {r['executions']} | {r['corpus']} | "
-                   f"{'yes' if r['failed'] == '1' else 'no'} |")
+                   f"{'yes' if r['failed'] == '1' else 'no'} | {r.get('commit') or 'not recorded'} |")
     out.append("")
 
 

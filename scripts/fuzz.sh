@@ -3,20 +3,23 @@
 # if RUNS is given, until it has executed RUNS inputs (SECONDS then caps it), two at a time, from corpora seeded
 # with the repository's own files. A crash, a hang, or an error that does not name its file (and, for
 # environment files, line and key) fails the run and leaves the input in build/fuzz/artifacts/. Writes
-# build/fuzz/summary.csv: target, seconds it ran, executions, corpus size, failed.
+# build/fuzz/summary.csv: target, seconds it ran, executions, corpus size, failed, and the commit it ran at.
+# FUZZ_TARGETS="A B" runs only those targets (default: all four).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-60}
 runs=${2:--1}
 bash scripts/install-deps.sh clang-14 libfuzzer-14-dev
 jobs=${JOBS:-2}
-targets=(FuzzEnvironmentYaml FuzzOmplAppConfig FuzzInitialPath FuzzHeightMap)
+all_targets=(FuzzEnvironmentYaml FuzzOmplAppConfig FuzzInitialPath FuzzHeightMap)
+read -r -a targets <<< "${FUZZ_TARGETS:-${all_targets[*]}}"
+commit=$(git rev-parse --short HEAD 2>/dev/null || echo unknown)
 CXX=clang++-14 cmake -S . -B build/fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DOMPL_EXT_BUILD_FUZZERS=ON \
   -DOMPL_EXT_BUILD_TESTS=OFF -DOMPL_EXT_BUILD_BENCHMARKS=OFF
 cmake --build build/fuzz -j"$jobs" --target "${targets[@]}"
 
 corpus=build/fuzz/corpus
-mkdir -p build/fuzz/artifacts "${targets[@]/#/$corpus/}"
+mkdir -p build/fuzz/artifacts "${all_targets[@]/#/$corpus/}"
 cp environments/*.yaml "$corpus/FuzzEnvironmentYaml/"
 cp tests/data/*.cfg "$corpus/FuzzOmplAppConfig/"
 cp environments/*.path "$corpus/FuzzInitialPath/"
@@ -33,7 +36,7 @@ run() {
     -artifact_prefix="build/fuzz/artifacts/$target-" "$corpus/$target" > "$log" 2>&1 || status=$?
   local executions
   executions=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo 0)
-  echo "$target,$((SECONDS - start)),$executions,$(ls "$corpus/$target" | wc -l),$([ "$status" = 0 ] && echo 0 || echo 1)" \
+  echo "$target,$((SECONDS - start)),$executions,$(ls "$corpus/$target" | wc -l),$([ "$status" = 0 ] && echo 0 || echo 1),$commit" \
     > "build/fuzz/$target.summary"
   if [ "$status" != 0 ]; then echo "fuzz: $target failed (status $status); see $log"; tail -30 "$log"; fi
   return "$status"
@@ -44,6 +47,6 @@ for target in "${targets[@]}"; do   # the next target starts as soon as any runn
   run "$target" &
 done
 while [ "$(jobs -rp | wc -l)" -gt 0 ]; do wait -n || failed=1; done
-{ echo "target,seconds,executions,corpus,failed"; cat build/fuzz/*.summary; } > build/fuzz/summary.csv
+{ echo "target,seconds,executions,corpus,failed,commit"; for t in "${targets[@]}"; do cat "build/fuzz/$t.summary"; done; } > build/fuzz/summary.csv
 cat build/fuzz/summary.csv
 exit "$failed"
