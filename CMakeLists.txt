@@ -14,11 +14,13 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
+# The core needs only OMPL, Eigen and Boost; FCL and Assimp are the collision component's, yaml-cpp the
+# environment component's.
 include(cmake/FindOmplTarget.cmake)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(fcl 0.7 REQUIRED)
-find_package(yaml-cpp REQUIRED)
 find_package(assimp REQUIRED)
+find_package(yaml-cpp REQUIRED)
 
 # Warnings (and sanitizers) apply to project code only.
 add_library(ompl_ext_warnings INTERFACE)
@@ -33,38 +35,61 @@ if(OMPL_EXT_SANITIZE OR OMPL_EXT_BUILD_FUZZERS)
   target_link_options(ompl_ext_warnings INTERFACE -fsanitize=address,undefined)
 endif()
 
-add_library(ompl_ext
-  ompl_ext/LocalPursuit.cpp
-  ompl_ext/LocalPursuitPlanner.cpp
-  ompl_ext/collision/CertifiedMotionValidator.cpp
-  ompl_ext/collision/ExactPlanarMotionValidator.cpp
-  ompl_ext/collision/Geometry2D.cpp
-  ompl_ext/collision/MarginValidityChecker.cpp
-  ompl_ext/collision/MeshLoader.cpp
-  ompl_ext/collision/PlanarValidityChecker.cpp
-  ompl_ext/collision/PlanarWorld.cpp
-  ompl_ext/collision/Shapes.cpp
-  ompl_ext/collision/SphereCapValidityChecker.cpp
-  ompl_ext/collision/VisibilityGraph.cpp
-  ompl_ext/environment/Environment.cpp
-  ompl_ext/environment/EnvironmentLoader.cpp
-  ompl_ext/formation/FormationSimulator.cpp
-  ompl_ext/spaces/CurveBoundsMotionValidator.cpp
-  ompl_ext/spaces/DubinsStateSpace.cpp
-  ompl_ext/spaces/SphereStateSpace.cpp
-  ompl_ext/spaces/TerrainStateSpace.cpp
-  ompl_ext/terrain/Geodesic.cpp
-  ompl_ext/terrain/GridGeodesic.cpp
-  ompl_ext/terrain/GridHeightMap.cpp
-  ompl_ext/terrain/HeightField.cpp
-)
+# Three components, each a library of its own (find_package(ompl_ext COMPONENTS ...)):
+#   core:        local pursuit, its planner, the state spaces, terrain and the formation simulator;
+#   collision:   FCL validity checkers, certified and exact motion checks, meshes (Assimp);
+#   environment: YAML environments and OMPL.app .cfg problems (yaml-cpp).
+function(ompl_ext_component name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;PUBLIC;PRIVATE" ${ARGN})
+  add_library(ompl_ext_${name} ${ARG_SOURCES})
+  add_library(ompl_ext::${name} ALIAS ompl_ext_${name})
+  set_target_properties(ompl_ext_${name} PROPERTIES EXPORT_NAME ${name} POSITION_INDEPENDENT_CODE ON)
+  target_compile_features(ompl_ext_${name} PUBLIC cxx_std_17)
+  target_include_directories(ompl_ext_${name} PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+    $<INSTALL_INTERFACE:include>)
+  target_link_libraries(ompl_ext_${name} PUBLIC ${ARG_PUBLIC} PRIVATE ${ARG_PRIVATE} $<BUILD_INTERFACE:ompl_ext_warnings>)
+endfunction()
+
+ompl_ext_component(core
+  SOURCES
+    ompl_ext/LocalPursuit.cpp
+    ompl_ext/LocalPursuitPlanner.cpp
+    ompl_ext/formation/FormationSimulator.cpp
+    ompl_ext/spaces/CurveBoundsMotionValidator.cpp
+    ompl_ext/spaces/DubinsStateSpace.cpp
+    ompl_ext/spaces/SphereStateSpace.cpp
+    ompl_ext/spaces/TerrainStateSpace.cpp
+    ompl_ext/terrain/Geodesic.cpp
+    ompl_ext/terrain/GridGeodesic.cpp
+    ompl_ext/terrain/GridHeightMap.cpp
+    ompl_ext/terrain/HeightField.cpp
+  PUBLIC ompl::ompl Eigen3::Eigen)
+ompl_ext_component(collision
+  SOURCES
+    ompl_ext/collision/CertifiedMotionValidator.cpp
+    ompl_ext/collision/ExactPlanarMotionValidator.cpp
+    ompl_ext/collision/Geometry2D.cpp
+    ompl_ext/collision/MarginValidityChecker.cpp
+    ompl_ext/collision/MeshLoader.cpp
+    ompl_ext/collision/PlanarValidityChecker.cpp
+    ompl_ext/collision/PlanarWorld.cpp
+    ompl_ext/collision/Shapes.cpp
+    ompl_ext/collision/SphereCapValidityChecker.cpp
+    ompl_ext/collision/VisibilityGraph.cpp
+  PUBLIC ompl_ext_core fcl
+  PRIVATE assimp::assimp)
+ompl_ext_component(environment
+  SOURCES
+    ompl_ext/environment/Environment.cpp
+    ompl_ext/environment/EnvironmentLoader.cpp
+  PUBLIC ompl_ext_collision
+  PRIVATE yaml-cpp)
+
+# All three at once, as before the split.
+add_library(ompl_ext INTERFACE)
 add_library(ompl_ext::ompl_ext ALIAS ompl_ext)
-target_compile_features(ompl_ext PUBLIC cxx_std_17)
-target_include_directories(ompl_ext PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:include>)
-target_link_libraries(ompl_ext PUBLIC ompl::ompl Eigen3::Eigen fcl PRIVATE yaml-cpp assimp::assimp $<BUILD_INTERFACE:ompl_ext_warnings>)
-set_target_properties(ompl_ext PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_link_libraries(ompl_ext INTERFACE ompl_ext_core ompl_ext_collision ompl_ext_environment)
 
 # The command-line tool a user tries first.
 find_package(CLI11 REQUIRED)
@@ -87,19 +112,23 @@ if(OMPL_EXT_BUILD_FUZZERS)
   add_subdirectory(tests/fuzz)
 endif()
 
-# Installation and package config: find_package(ompl_ext) then link ompl_ext::ompl_ext.
+# Installation and package config: find_package(ompl_ext [COMPONENTS core collision environment]) then link
+# ompl_ext::core, ompl_ext::collision, ompl_ext::environment, or ompl_ext::ompl_ext for all three.
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
+set(OMPL_EXT_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/ompl_ext)
 install(TARGETS ompl_ext_optimize RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(TARGETS ompl_ext EXPORT ompl_extTargets
-  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
-  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+foreach(component core collision environment)
+  install(TARGETS ompl_ext_${component} EXPORT ompl_ext_${component}Targets
+    ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+    LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  install(EXPORT ompl_ext_${component}Targets NAMESPACE ompl_ext:: DESTINATION ${OMPL_EXT_CMAKE_DIR})
+endforeach()
 install(DIRECTORY include/ompl_ext DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(EXPORT ompl_extTargets NAMESPACE ompl_ext:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ompl_ext)
 configure_package_config_file(cmake/ompl_extConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/ompl_extConfig.cmake
-  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ompl_ext)
+  INSTALL_DESTINATION ${OMPL_EXT_CMAKE_DIR})
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/ompl_extConfigVersion.cmake
   COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/ompl_extConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/ompl_extConfigVersion.cmake
   cmake/FindOmplTarget.cmake
-  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ompl_ext)
+  DESTINATION ${OMPL_EXT_CMAKE_DIR})

@@ -44,10 +44,14 @@ namespace
     namespace oe = ompl_ext::environment;
 
     /** The planners the harness knows: command-line name → the name in the logs. */
-    const std::map<std::string, std::string> kPlannerNames{
-        {"rrtconnect", "RRTConnect"},         {"rrtstar", "RRTstar"},
-        {"informedrrtstar", "InformedRRTstar"}, {"bitstar", "BITstar"}, {"abitstar", "ABITstar"}, {"aitstar", "AITstar"},
-        {"localpursuit", "LocalPursuitPlanner"}, {"localpursuit_simplify", "LocalPursuitPlanner_simplify"}};
+    const std::map<std::string, std::string> kPlannerNames{{"rrtconnect", "RRTConnect"},
+                                                           {"rrtstar", "RRTstar"},
+                                                           {"informedrrtstar", "InformedRRTstar"},
+                                                           {"bitstar", "BITstar"},
+                                                           {"abitstar", "ABITstar"},
+                                                           {"aitstar", "AITstar"},
+                                                           {"localpursuit", "LocalPursuitPlanner"},
+                                                           {"localpursuit_simplify", "LocalPursuitPlanner_simplify"}};
 
     ob::PlannerPtr makeOmplPlanner(const std::string &name, const ob::SpaceInformationPtr &si)
     {
@@ -59,12 +63,13 @@ namespace
             return std::make_shared<og::InformedRRTstar>(si);
         if (name == "bitstar" || name == "abitstar" || name == "aitstar")
         {
-            ob::PlannerPtr tree = name == "bitstar"    ? ob::PlannerPtr(std::make_shared<og::BITstar>(si))
-                                  : name == "abitstar" ? ob::PlannerPtr(std::make_shared<og::ABITstar>(si))
-                                                       : ob::PlannerPtr(std::make_shared<og::AITstar>(si));
+            ob::PlannerPtr tree = name == "bitstar"  ? ob::PlannerPtr(std::make_shared<og::BITstar>(si)) :
+                                  name == "abitstar" ? ob::PlannerPtr(std::make_shared<og::ABITstar>(si)) :
+                                                       ob::PlannerPtr(std::make_shared<og::AITstar>(si));
             // These planners' vertex and edge counts are read from their own data structures while they plan,
             // which is not thread-safe under the benchmark's progress thread: keep only the best cost.
-            auto &properties = const_cast<ob::Planner::PlannerProgressProperties &>(tree->getPlannerProgressProperties());
+            auto &properties =
+                const_cast<ob::Planner::PlannerProgressProperties &>(tree->getPlannerProgressProperties());
             for (auto it = properties.begin(); it != properties.end();)
                 it = it->first.rfind("best cost", 0) == 0 ? std::next(it) : properties.erase(it);
             return tree;
@@ -86,14 +91,14 @@ namespace
         return planner;
     }
 
-    const std::vector<std::string> kPlanners{"rrtconnect", "rrtstar",  "informedrrtstar",     "bitstar",
-                                             "abitstar",   "aitstar",  "localpursuit", "localpursuit_simplify"};
+    const std::vector<std::string> kPlanners{"rrtconnect", "rrtstar", "informedrrtstar", "bitstar",
+                                             "abitstar",   "aitstar", "localpursuit",    "localpursuit_simplify"};
 
     /** One planner's block of an OMPL log. */
     struct PlannerBlock
     {
         std::string name;
-        std::vector<std::string> header;          ///< common properties and the run property names
+        std::vector<std::string> header;  ///< common properties and the run property names
         std::vector<std::string> propertyNames;
         std::vector<std::string> runs;
         std::vector<std::string> progressHeader;  ///< "N progress properties..." and their names
@@ -285,11 +290,10 @@ int main(int argc, char **argv)
                         std::ostringstream list;
                         for (const std::string &k : known)
                             list << " " << k;
-                        std::cerr << "ompl_ext_benchmark: --param " << planner << "." << name << "=" << value
-                                  << ": "
-                                  << (probe->params().hasParam(name)
-                                          ? planner + " rejects value '" + value + "' for '" + name + "'"
-                                          : planner + " has no parameter '" + name + "'; it has:" + list.str())
+                        std::cerr << "ompl_ext_benchmark: --param " << planner << "." << name << "=" << value << ": "
+                                  << (probe->params().hasParam(name) ?
+                                          planner + " rejects value '" + value + "' for '" + name + "'" :
+                                          planner + " has no parameter '" + name + "'; it has:" + list.str())
                                   << "\n";
                         _exit(2);
                     }
@@ -323,8 +327,9 @@ int main(int argc, char **argv)
         for (const std::string &planner : planners)
             for (unsigned int run = 0; run < runs; ++run, ++unit)
                 if (unit % shard.count == shard.index)
-                    units.push_back({planner, run, unit,
-                                     (scratch / (problem + "." + planner + "." + std::to_string(run) + ".log")).string()});
+                    units.push_back(
+                        {planner, run, unit,
+                         (scratch / (problem + "." + planner + "." + std::to_string(run) + ".log")).string()});
 
         // Run the units, at most `jobs` processes at a time.
         std::map<std::string, std::vector<std::pair<unsigned int, std::string>>> unitLogs;  // planner → (run, log)
@@ -341,8 +346,8 @@ int main(int argc, char **argv)
             {
                 crashes[u.planner].push_back(u.run);
                 std::cerr << problem << ": " << u.planner << " run " << u.run << " crashed ("
-                          << (WIFSIGNALED(status) ? "signal " + std::to_string(WTERMSIG(status))
-                                                  : "exit " + std::to_string(WEXITSTATUS(status)))
+                          << (WIFSIGNALED(status) ? "signal " + std::to_string(WTERMSIG(status)) :
+                                                    "exit " + std::to_string(WEXITSTATUS(status)))
                           << "), recorded as a failed run\n";
             }
         };
@@ -379,8 +384,8 @@ int main(int argc, char **argv)
                 if (abortUnit != nullptr && u.planner + "/" + std::to_string(u.run) == abortUnit)
                     std::abort();
                 // OMPL's simplification is recorded for RRTConnect only ("simplified solution length").
-                const ompl::tools::Benchmark::Request request(timeLimit, memoryLimit, 1, progressInterval, false,
-                                                             false, u.planner == "rrtconnect");
+                const ompl::tools::Benchmark::Request request(timeLimit, memoryLimit, 1, progressInterval, false, false,
+                                                              u.planner == "rrtconnect");
                 benchmark.benchmark(request);
                 // The run's final path, for the report's pictures (printAsMatrix rows).
                 if (setup->getProblemDefinition()->hasExactSolution())
@@ -441,10 +446,15 @@ int main(int argc, char **argv)
             std::cerr << problem << ": every run crashed; no log written\n";
             continue;
         }
-        const std::string target = (fs::path(out) / (problem + (shard.count > 1 ? ".shard" + std::to_string(shard.index) : std::string()) + ".log")).string();
+        const std::string target =
+            (fs::path(out) /
+             (problem + (shard.count > 1 ? ".shard" + std::to_string(shard.index) : std::string()) + ".log"))
+                .string();
         std::ofstream merged(target);
         for (const std::string &line : header)
-            merged << (line.find(" runs per planner") != std::string::npos ? std::to_string(runs) + " runs per planner" : line)
+            merged << (line.find(" runs per planner") != std::string::npos ?
+                           std::to_string(runs) + " runs per planner" :
+                           line)
                    << "\n";
         merged << blocks.size() << " planners\n";
         for (const PlannerBlock &block : blocks)
@@ -473,7 +483,8 @@ int main(int argc, char **argv)
             {
                 const fs::path path = fs::path(file).replace_extension(".path");
                 if (fs::exists(path))
-                    fs::copy_file(path, fs::path(out) / "paths" / path.filename(), fs::copy_options::overwrite_existing);
+                    fs::copy_file(path, fs::path(out) / "paths" / path.filename(),
+                                  fs::copy_options::overwrite_existing);
             }
     }
     fs::remove_all(scratch);

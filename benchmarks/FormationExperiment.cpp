@@ -138,9 +138,9 @@ int main(int argc, char **argv)
         options.maxTurnRate = turnRate;
         const auto summary = of::FormationSimulator(si, options).run(initial);
         double afterSeven = summary.trips.size() >= 7 ? summary.trips[6].trailLengths.back() / optimum : 0.0;
-        sweep << robots << ',' << separation << ',' << (kinematics == of::Kinematics::UNICYCLE ? "unicycle" : "holonomic")
-              << ',' << turnRate << ',' << tripsToWithin(summary, optimum, 0.01) << ',' << afterSeven << ','
-              << summary.collisions << '\n';
+        sweep << robots << ',' << separation << ','
+              << (kinematics == of::Kinematics::UNICYCLE ? "unicycle" : "holonomic") << ',' << turnRate << ','
+              << tripsToWithin(summary, optimum, 0.01) << ',' << afterSeven << ',' << summary.collisions << '\n';
     };
     for (const unsigned int robots : {2u, 3u, 5u})
         for (const double separation : {0.1, 0.25, 0.5, 1.0, 2.0})
@@ -161,7 +161,8 @@ int main(int argc, char **argv)
         og::PathGeometric raw = ws->getSolutionPath();
         raw.interpolate();
         std::ofstream out(fs::path(outDir) / "formation_obstacles.csv");
-        out << "problem,kinematics,sensing_range,trip,newest_trail,reference,lost_sight_steps,min_separation,collisions\n";
+        out << "problem,kinematics,sensing_range,trip,newest_trail,reference,lost_sight_steps,min_separation,"
+               "collisions\n";
         for (const auto kinematics : {of::Kinematics::HOLONOMIC, of::Kinematics::UNICYCLE})
         {
             of::FormationSimulator::Options options;
@@ -170,7 +171,8 @@ int main(int argc, char **argv)
             options.timeStep = dt;
             options.trips = 10;
             options.kinematics = kinematics;
-            options.maxTurnRate = kinematics == of::Kinematics::UNICYCLE ? 8.0 : std::numeric_limits<double>::infinity();
+            options.maxTurnRate =
+                kinematics == of::Kinematics::UNICYCLE ? 8.0 : std::numeric_limits<double>::infinity();
             options.sensingRange = 2.0;
             const auto summary = of::FormationSimulator(ws->getSpaceInformation(), options).run(raw);
             for (const auto &trip : summary.trips)

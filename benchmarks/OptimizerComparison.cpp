@@ -1,6 +1,6 @@
-// Optimiser comparison v1 (the open-space half of the optimiser comparison): the same raw RRTConnect paths on the obstacle-free problems, each
-// shortened by PathSimplifier's methods and by LocalPursuit, side by side in one run; plus the cost of each
-// optimiser against the input path's size. Writes optimizer_comparison.csv and scaling.csv.
+// Optimiser comparison v1 (the open-space half of the optimiser comparison): the same raw RRTConnect paths on the
+// obstacle-free problems, each shortened by PathSimplifier's methods and by LocalPursuit, side by side in one run; plus
+// the cost of each optimiser against the input path's size. Writes optimizer_comparison.csv and scaling.csv.
 #include "Problems.h"
 
 #include "ompl_ext/LocalPursuit.h"
@@ -184,10 +184,10 @@ int main(int argc, char **argv)
             {
                 og::PathGeometric result(problem.si);
                 const Timing timing = timeOptimizer(optimize, raw, repeats, result);
-                out << problem.name << ',' << run << ',' << name << ',' << raw.length() << ','
-                    << raw.getStateCount() << ',' << result.length() << ',' << result.getStateCount() << ','
-                    << problem.optimum << ',' << timing.seconds << ',' << timing.inputCheckSeconds << ','
-                    << allMotionsValid(problem.si, result) << '\n';
+                out << problem.name << ',' << run << ',' << name << ',' << raw.length() << ',' << raw.getStateCount()
+                    << ',' << result.length() << ',' << result.getStateCount() << ',' << problem.optimum << ','
+                    << timing.seconds << ',' << timing.inputCheckSeconds << ',' << allMotionsValid(problem.si, result)
+                    << '\n';
             }
         }
         std::cout << problem.name << ": " << runs << " raw paths compared" << std::endl;

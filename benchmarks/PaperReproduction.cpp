@@ -78,8 +78,8 @@ int main(int argc, char **argv)
         const LocalPursuit pursuit(p.si, options);
 
         og::PathGeometric path = p.initial;
-        lengths << p.name << ",0," << e.separation << ',' << options.step << ',' << path.length() << ','
-                << p.optimum << ',' << path.length() / p.optimum << ',' << path.getStateCount() << ",0\n";
+        lengths << p.name << ",0," << e.separation << ',' << options.step << ',' << path.length() << ',' << p.optimum
+                << ',' << path.length() / p.optimum << ',' << path.getStateCount() << ",0\n";
         writePath(paths, p.name, 0, path);
         for (unsigned int trip = 1; trip <= trips; ++trip)
         {
@@ -101,8 +101,8 @@ int main(int argc, char **argv)
             if (trip <= drawnTrips)
                 writePath(paths, p.name, trip, path);
         }
-        std::cout << p.name << ": initial " << p.initial.length() << ", after " << trips << " trips "
-                  << path.length() << " (optimum " << p.optimum << ")" << std::endl;
+        std::cout << p.name << ": initial " << p.initial.length() << ", after " << trips << " trips " << path.length()
+                  << " (optimum " << p.optimum << ")" << std::endl;
     }
     return 0;
 }

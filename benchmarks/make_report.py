@@ -209,7 +209,8 @@ def obstacle_section(results, out):
                "and motion check; every optimiser gets copies of "
                "the same paths and runs under the environment's own motion check ('check'). Every output is then "
                "re-checked under the strictest check the problem has ('strict': exact segment tests for point "
-               "and disc robots among primitives, else certified: the endpoint-clearance bisection rule at the margin δ), because discrete "
+               "and disc robots among primitives, else certified: the endpoint-clearance bisection rule at the margin "
+               "δ), because discrete "
                "checks let paths clip corners. Reference = the exact optimum where known (boxes_r2: visibility "
                "graph), else the best known: the shortest output of any method that passes the strict check. "
                "The reference is the global optimum; a raw path in another homotopy class cannot reach it, so "
@@ -246,7 +247,8 @@ def obstacle_section(results, out):
             per_motion = statistics.median(int(r["motion_checks"]) / max(1, int(r["final_states"]) - 1) for r in g)
             out.append(f"| {p} | {g[0].get('clearance', '0')} | {g[0]['strict_check']} | {m} | "
                        f"{statistics.median(ratio):.4f} | {max(ratio):.4f} | "
-                       f"{sum(int(r['valid']) for r in g)}/{len(g)} | {sum(int(r['valid_strict']) for r in g)}/{len(g)} | "
+                       f"{sum(int(r['valid']) for r in g)}/{len(g)} | "
+                       f"{sum(int(r['valid_strict']) for r in g)}/{len(g)} | "
                        f"{sum(int(r.get('valid_fine', 0)) for r in g)}/{len(g)} | "
                        f"{1e3 * statistics.median(float(r['seconds']) for r in g):.2f} | {relative:.2f} | {to_smax} | "
                        f"{statistics.median(int(r['motion_checks']) for r in g):.0f} | {per_motion:.1f} |")
@@ -374,7 +376,8 @@ def planner_section(results, out):
                f"{describe(settings.get('progress_interval'))} s; RRTConnect: its solution "
                "after OMPL's default simplification, when that was ready). Reference = the environment's exact "
                "optimum where known, else the best cost any planner reached. Entries: median cost / reference over "
-               "runs (unsolved runs count as infinite), and the share of runs solved by t. `LocalPursuitPlanner_simplify` "
+               "runs (unsolved runs count as infinite), and the share of runs solved by t. "
+               "`LocalPursuitPlanner_simplify` "
                "is RRTConnect + simplifyMax + pursuit.\n")
     headline_table(curves, limits, out)
     figure_problems = sorted(curves)
@@ -396,7 +399,8 @@ def planner_section(results, out):
                 costs = [cost_at(run, b) / reference for run in runs]
                 solved = sum(c < math.inf for c in costs)
                 median = statistics.median(costs)
-                cells.append(f"{median:.4f} ({solved}/{len(runs)})" if median < math.inf else f"– ({solved}/{len(runs)})")
+                shown = f"{median:.4f}" if median < math.inf else "–"
+                cells.append(f"{shown} ({solved}/{len(runs)})")
             out.append(f"| {planner} | " + " | ".join(cells) + " |")
             ratios = np.array([[cost_at(run, t) / reference for t in grid] for run in runs])
             median = np.median(ratios, axis=0)
@@ -488,7 +492,8 @@ def success_and_final_plots(results, curves, limits, out):
         axes[0][column].set_ylim(-0.05, 1.05)
         axes[0][column].tick_params(labelsize=7)
         data = [[c / reference for c in v if c < math.inf] or [math.nan] for v in finals.values()]
-        axes[1][column].boxplot(data, labels=[p.replace("LocalPursuitPlanner", "LPP").replace("InformedRRTstar", "IRRT*")
+        axes[1][column].boxplot(data, labels=[p.replace("LocalPursuitPlanner", "LPP")
+                                              .replace("InformedRRTstar", "IRRT*")
                                               .replace("RRTstar", "RRT*").replace("RRTConnect", "RRTC")
                                               for p in finals], showfliers=False)
         axes[1][column].tick_params(labelsize=6, axis="x", rotation=60)
@@ -605,7 +610,8 @@ def terrain_section(results, out):
     out.append("`ompl_ext_terrain`: local pursuit with a fixed separation Δ = 1 m along the surface and ε = Δ/10, "
                "shuttling, from the file's wandering exploration trail and from the chart-straight line (what "
                "odometry alone would drive; not a geodesic). L_k / reference after trip k:\n")
-    out.append("| problem | initial trail | L0 | trip 1 | trip 5 | trip 10 | trip 20 | last | trips to 1% | trips to 0.5% |")
+    out.append("| problem | initial trail | L0 | trip 1 | trip 5 | trip 10 | trip 20 | last | trips to 1% "
+               "| trips to 0.5% |")
     out.append("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|")
     for (problem, initial), g in sorted(rows.items()):
         ratio = {int(r["trip"]): float(r["length"]) / float(r["reference"]) for r in g}
@@ -692,7 +698,8 @@ def terrain_section(results, out):
         out.append("| problem | planner | final / ref | time to 5% [s] | time to 0.5% [s] | runs |")
         out.append("|---|---|---:|---:|---:|---:|")
         for problem in sorted(curves):
-            reference = optimum_from_environment(problem, ("optimum:", "best_known:")) or reference_cost(problem, curves[problem])
+            reference = (optimum_from_environment(problem, ("optimum:", "best_known:"))
+                         or reference_cost(problem, curves[problem]))
             for planner, runs in curves[problem].items():
                 final = statistics.median(min((c for _, c in run), default=math.inf) / reference for run in runs)
                 reach = lambda tol: statistics.median(next((t for t, c in run if c <= (1 + tol) * reference), math.inf)
@@ -745,7 +752,8 @@ def formation_section(results, out):
         optimum = float(u["optimum"])
         out.append(f"| {trip} | {float(u['length']) / optimum:.4f} | "
                    f"{float(h['length']) / optimum:.4f} | {float(h['path_level']) / optimum:.4f} | "
-                   f"{float(u['min_separation']):.3f} |" if h else f"| {trip} | {float(u['length']) / optimum:.4f} | | | |")
+                   f"{float(u['min_separation']):.3f} |"
+                   if h else f"| {trip} | {float(u['length']) / optimum:.4f} | | | |")
     collisions = {r["kinematics"]: r["collisions"] for r in trails}
     out.append("")
     out.append(f"Collisions (recorded positions and motions failing an independent check): unicycles "
@@ -783,7 +791,8 @@ def formation_section(results, out):
     out.append("|---:|---:|---|---:|---:|---:|")
     for r in sweep:
         out.append(f"| {r['robots']} | {r['separation']} | {r['kinematics']} | {r['max_turn_rate']} | "
-                   f"{r['trips_to_1pct'] if r['trips_to_1pct'] != '0' else '–'} | {float(r['ratio_after_7_trips']):.4f} |")
+                   f"{r['trips_to_1pct'] if r['trips_to_1pct'] != '0' else '–'} | "
+                   f"{float(r['ratio_after_7_trips']):.4f} |")
     out.append("")
     fig, (left, right) = plt.subplots(1, 2, figsize=(9, 3.4))
     for robots in sorted({r["robots"] for r in sweep if r["kinematics"] == "holonomic"}, key=int):
@@ -842,7 +851,8 @@ def write_animation(results, trails):
         own = [r for r in rows if r["robot"] == robot and float(r["time"]) in keep]
         xs = ";".join(f"{sx(float(r['x'])):.1f}" for r in own)
         ys = ";".join(f"{sy(float(r['y'])):.1f}" for r in own)
-        svg.append(f'<circle r="6" fill="{colours[i % len(colours)]}"><animate attributeName="cx" dur="{duration:.1f}s" '
+        svg.append(f'<circle r="6" fill="{colours[i % len(colours)]}">'
+                   f'<animate attributeName="cx" dur="{duration:.1f}s" '
                    f'repeatCount="indefinite" values="{xs}"/><animate attributeName="cy" dur="{duration:.1f}s" '
                    f'repeatCount="indefinite" values="{ys}"/></circle>')
     svg.append('<text x="20" y="570" font-family="sans-serif" font-size="13">paper_r2: 3 unicycles, 0.5 m apart, '
@@ -860,7 +870,8 @@ def stress_section(results, out):
     rows = read(path)
     total = lambda key: sum(int(r[key]) for r in rows)
     out.append("## Reliability at scale (`ompl_ext_stress`)\n")
-    out.append(f"{total('runs')} randomised optimisations: random worlds (boxes, circles, polygons, caps, balls), random "
+    out.append(f"{total('runs')} randomised optimisations: random worlds (boxes, circles, polygons, caps, balls), "
+               "random "
                "valid input paths (raw RRTConnect paths and random valid polylines, some densely interpolated), "
                "random Options in their documented ranges, and random termination conditions (none within 0.5 s, "
                "short time limits, and ones that fire after a number of polls, mid-iteration). Every output is "

@@ -166,9 +166,9 @@ namespace ompl_ext
                 to exactly its last one; on SPLICED it ends on the leader's trail. */
             PursuitOutcome run(const ob::PlannerTerminationCondition &ptc)
             {
-                const std::size_t maxSteps = magic::kStepCapPerStep * static_cast<std::size_t>(std::ceil(length_ / step_)) +
-                                             magic::kStepCapPerState * leaderPath_.getStateCount() +
-                                             magic::kStepCapBase;
+                const std::size_t maxSteps =
+                    magic::kStepCapPerStep * static_cast<std::size_t>(std::ceil(length_ / step_)) +
+                    magic::kStepCapPerState * leaderPath_.getStateCount() + magic::kStepCapBase;
                 for (std::size_t stepCount = 0;; ++stepCount)
                 {
                     if (stepCount > maxSteps)
@@ -315,7 +315,8 @@ namespace ompl_ext
                 follower_.getStates().push_back(next);
                 si_->copyState(q_.get(), next);
                 followerAtTarget_ = reachesTarget;
-                if (const std::size_t vertex = trail_.vertexAt(targetArc_); followerAtTarget_ && vertex != Trail::kNoVertex)
+                if (const std::size_t vertex = trail_.vertexAt(targetArc_);
+                    followerAtTarget_ && vertex != Trail::kNoVertex)
                 {
                     spliceStates_ = follower_.getStateCount();
                     spliceVertex_ = vertex;
@@ -344,7 +345,8 @@ namespace ompl_ext
             ob::ScopedState<> probe_;   ///< scratch
             double leaderArc_;
             double targetArc_{0.0};
-            std::size_t targetCheckedFrom_{0};  ///< index of the follower state from which checkMotion passed to the target
+            std::size_t targetCheckedFrom_{0};  ///< index of the follower state from which checkMotion passed to the
+                                                ///< target
             bool followerAtTarget_{true};
             bool targetBehindCorner_{false};  ///< the target is the farthest trail point in sight, the leader is not
             // The last time the follower stood on a trail vertex: its trail's size then, and the vertex.
@@ -356,8 +358,8 @@ namespace ompl_ext
             those on (within 1e-12 of) that motion — the follower's repeated steps toward one target — otherwise
             every vertex whose neighbours are joined by a valid motion (a greedy shortcut pass). By the triangle
             inequality neither lengthens the path. */
-        void dropRedundantStates(const ob::SpaceInformationPtr &si, og::PathGeometric &path,
-                                 MotionChecker &checkMotion, bool anyDetour)
+        void dropRedundantStates(const ob::SpaceInformationPtr &si, og::PathGeometric &path, MotionChecker &checkMotion,
+                                 bool anyDetour)
         {
             std::vector<ob::State *> &states = path.getStates();
             if (states.size() < 3)
@@ -367,7 +369,8 @@ namespace ompl_ext
             {
                 const double viaState = si->distance(kept.back(), states[i]) + si->distance(states[i], states[i + 1]);
                 const double direct = si->distance(kept.back(), states[i + 1]);
-                const bool redundant = anyDetour ? direct <= viaState : viaState - direct <= magic::kCollinearTolerance * viaState;
+                const bool redundant =
+                    anyDetour ? direct <= viaState : viaState - direct <= magic::kCollinearTolerance * viaState;
                 if (redundant && checkMotion(kept.back(), states[i + 1]))
                     si->freeState(states[i]);
                 else
@@ -483,8 +486,8 @@ namespace ompl_ext
         for (const auto &it : iterations)
             out << std::setw(6) << it.iteration << std::setw(12) << std::setprecision(5) << it.separation
                 << std::setw(12) << it.step << std::setw(16) << std::setprecision(10) << it.length << std::setw(8)
-                << it.states << std::setw(10) << (it.accepted ? "yes" : "no") << std::setw(12)
-                << std::setprecision(4) << it.seconds << "\n";
+                << it.states << std::setw(10) << (it.accepted ? "yes" : "no") << std::setw(12) << std::setprecision(4)
+                << it.seconds << "\n";
         return out.str();
     }
 
@@ -642,8 +645,9 @@ namespace ompl_ext
             // kept if shorter, but like a rejected one it asks for a smaller separation.
             const bool clean = record.accepted && outcome == PursuitOutcome::REACHED_GOAL;
             const double keepSeparationAbove =
-                automatic && separation > minSeparation ? std::max(options_.relativeTolerance, magic::kKeepSeparationImprovement)
-                                                        : options_.relativeTolerance;
+                automatic && separation > minSeparation ?
+                    std::max(options_.relativeTolerance, magic::kKeepSeparationImprovement) :
+                    options_.relativeTolerance;
             if (clean && improvement >= keepSeparationAbove)
                 continue;
             if (automatic && separation > minSeparation && !(clean && improvement < options_.relativeTolerance))
@@ -652,8 +656,8 @@ namespace ompl_ext
                 continue;
             }
             return finish(Termination::CONVERGED,
-                          record.accepted ? "relative improvement below tolerance"
-                                          : "the last iteration was rejected (its follower was blocked or its trail "
+                          record.accepted ? "relative improvement below tolerance" :
+                                            "the last iteration was rejected (its follower was blocked or its trail "
                                             "was longer) and the separation cannot shrink further");
         }
         return finish(Termination::MAX_ITERATIONS, "reached maxIterations = " + std::to_string(options_.maxIterations));

@@ -38,10 +38,9 @@ namespace ompl_ext
         pursuit_.setOptions(options);
 
         params_.declareParam<std::string>(
-            "seed_planner", [this](const std::string &name) { setSeedPlanner(name); },
-            [this] { return seedPlanner_; });
-        params_.declareParam<bool>("simplify_seed", [this](bool v) { setSimplifySeed(v); },
-                                   [this] { return simplifySeed_; });
+            "seed_planner", [this](const std::string &name) { setSeedPlanner(name); }, [this] { return seedPlanner_; });
+        params_.declareParam<bool>(
+            "simplify_seed", [this](bool v) { setSimplifySeed(v); }, [this] { return simplifySeed_; });
         for (const auto &[name, param] : pursuit_.params().getParams())
             if (name != "alternate_direction")
                 params_.add(param);
@@ -86,9 +85,9 @@ namespace ompl_ext
     ob::PlannerStatus LocalPursuitPlanner::solve(const ob::PlannerTerminationCondition &ptc)
     {
         checkValidity();
-        const ob::OptimizationObjectivePtr objective =
-            pdef_->hasOptimizationObjective() ? pdef_->getOptimizationObjective()
-                                              : std::make_shared<ob::PathLengthOptimizationObjective>(si_);
+        const ob::OptimizationObjectivePtr objective = pdef_->hasOptimizationObjective() ?
+                                                           pdef_->getOptimizationObjective() :
+                                                           std::make_shared<ob::PathLengthOptimizationObjective>(si_);
         // The seed planners get a problem of their own, so only pursued paths reach pdef_.
         auto seedProblem = std::make_shared<ob::ProblemDefinition>(si_);
         for (unsigned int i = 0; i < pdef_->getStartStateCount(); ++i)

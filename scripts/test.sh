@@ -3,7 +3,7 @@
 # fuzzes the file readers for 60 s per target. CI (.ci/run) then runs the tests again under ASan + UBSan.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bash scripts/install-deps.sh slurm-wlm munge   # slurm: the sharding test runs a single-node Slurm
+bash scripts/install-deps.sh slurm-wlm munge clang-format   # a single-node Slurm for the sharding test; the style test
 jobs=${JOBS:-2}
 
 cmake -S . -B build/werror -DCMAKE_BUILD_TYPE=RelWithDebInfo -DOMPL_EXT_WERROR=ON

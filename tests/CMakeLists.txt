@@ -1,26 +1,46 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-add_executable(ompl_ext_tests
-  main.cpp
-  LocalPursuitObstacleTest.cpp
-  LocalPursuitPlannerTest.cpp
-  LocalPursuitTest.cpp
-  collision/ClearanceTest.cpp
-  collision/PlanarCheckerTest.cpp
-  environment/EnvironmentLoaderTest.cpp
-  formation/FormationSimulatorTest.cpp
-  spaces/DubinsStateSpaceTest.cpp
-  spaces/SphereStateSpaceTest.cpp
-  terrain/TerrainTest.cpp
-)
-target_include_directories(ompl_ext_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(ompl_ext_tests PRIVATE OMPL_EXT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                                                  $<$<BOOL:${OMPL_EXT_SANITIZE}>:OMPL_EXT_SANITIZED_BUILD>)
-target_link_libraries(ompl_ext_tests PRIVATE ompl_ext::ompl_ext GTest::gtest ompl_ext_warnings)
-gtest_discover_tests(ompl_ext_tests DISCOVERY_TIMEOUT 60)
+# One test binary per folder, each linked to the component it tests.
+function(ompl_ext_test_binary name library)
+  add_executable(${name} main.cpp ${ARGN})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE OMPL_EXT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                             $<$<BOOL:${OMPL_EXT_SANITIZE}>:OMPL_EXT_SANITIZED_BUILD>)
+  target_link_libraries(${name} PRIVATE ${library} GTest::gtest ompl_ext_warnings)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+ompl_ext_test_binary(ompl_ext_pursuit_tests ompl_ext::ompl_ext
+  LocalPursuitObstacleTest.cpp LocalPursuitPlannerTest.cpp LocalPursuitTest.cpp)
+ompl_ext_test_binary(ompl_ext_collision_tests ompl_ext::collision collision/ClearanceTest.cpp collision/PlanarCheckerTest.cpp)
+ompl_ext_test_binary(ompl_ext_environment_tests ompl_ext::environment environment/EnvironmentLoaderTest.cpp)
+ompl_ext_test_binary(ompl_ext_formation_tests ompl_ext::ompl_ext formation/FormationSimulatorTest.cpp)
+ompl_ext_test_binary(ompl_ext_spaces_tests ompl_ext::core spaces/DubinsStateSpaceTest.cpp spaces/SphereStateSpaceTest.cpp)
+ompl_ext_test_binary(ompl_ext_terrain_tests ompl_ext::core terrain/TerrainTest.cpp)
 
 # A seeded slice of the stress campaign: every output never longer, independently valid, endpoints kept.
 add_test(NAME StressCampaign.SeededSlice
          COMMAND ompl_ext_stress --runs 1000 --runs-per-world 25 --seed 7 --out ${CMAKE_CURRENT_BINARY_DIR}/stress_slice.csv)
 set_tests_properties(StressCampaign.SeededSlice PROPERTIES TIMEOUT 900)
+
+# Each component, installed, builds and runs in a downstream project (tests/consumer). Not in sanitizer builds:
+# the installed libraries would need the sanitizer runtime in the consumer too.
+if(NOT OMPL_EXT_SANITIZE)
+  set(consumer_prefix ${CMAKE_CURRENT_BINARY_DIR}/consumer/install)
+  add_test(NAME Consumer.Install COMMAND ${CMAKE_COMMAND} --install ${PROJECT_BINARY_DIR} --prefix ${consumer_prefix})
+  set_tests_properties(Consumer.Install PROPERTIES FIXTURES_SETUP installed_package)
+  foreach(component core collision environment)
+    add_test(NAME Consumer.${component}
+             COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer -DPREFIX=${consumer_prefix}
+                     -DBINARY_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer/${component} -DCOMPONENT=${component}
+                     -DARGUMENT=${PROJECT_SOURCE_DIR}/environments/boxes_r2.yaml
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
+    set_tests_properties(Consumer.${component} PROPERTIES FIXTURES_REQUIRED installed_package TIMEOUT 600)
+  endforeach()
+endif()
+
+# The code style (.clang-format, 120 columns); skipped where clang-format is not installed.
+add_test(NAME Style.ClangFormatAndColumns
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_style.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(Style.ClangFormatAndColumns PROPERTIES SKIP_RETURN_CODE 77)

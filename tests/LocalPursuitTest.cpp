@@ -43,7 +43,8 @@ namespace
     {
         ASSERT_TRUE(summary.isSolutionUsable()) << summary.message;
         EXPECT_TRUE(si->equalStates(input.getState(0), output.getState(0)));
-        EXPECT_TRUE(si->equalStates(input.getState(input.getStateCount() - 1), output.getState(output.getStateCount() - 1)));
+        EXPECT_TRUE(
+            si->equalStates(input.getState(input.getStateCount() - 1), output.getState(output.getStateCount() - 1)));
         EXPECT_TRUE(allMotionsValid(si, output));
         EXPECT_LE(output.length(), input.length());
         EXPECT_NEAR(summary.finalLength, output.length(), 1e-12);
@@ -79,7 +80,8 @@ TEST_P(LocalPursuitSpaces, SpaceSatisfiesPursuitAssumptions)
                         "exceeds t * distance(a, b) for some pairs (measured up to 80% on the curve-length check), "
                         "so its distance is not the length of its own curves; pursuit on it relies on the "
                         "rejection of lengthening iterations";
-    test::expectStateSpaceInvariants(si_, [&](ob::State *s) { test::randomState(si_, rng_, s); }, 300, 1e-6);
+    test::expectStateSpaceInvariants(
+        si_, [&](ob::State *s) { test::randomState(si_, rng_, s); }, 300, 1e-6);
 }
 
 TEST_P(LocalPursuitSpaces, FixedSeparationNeverLengthensAndStaysValid)
@@ -148,8 +150,7 @@ TEST_P(LocalPursuitSpaces, IsDeterministic)
 }
 
 INSTANTIATE_TEST_SUITE_P(SpacesAndSeeds, LocalPursuitSpaces,
-                         ::testing::Combine(::testing::ValuesIn(test::spaceNames()),
-                                            ::testing::Values(11u, 12u, 13u)),
+                         ::testing::Combine(::testing::ValuesIn(test::spaceNames()), ::testing::Values(11u, 12u, 13u)),
                          [](const auto &info) {
                              return std::get<0>(info.param) + "_seed" + std::to_string(std::get<1>(info.param));
                          });

@@ -32,8 +32,7 @@ namespace ompl_ext::test
             {
                 EXPECT_NEAR(ab, space->distance(b.get(), a.get()), 1e-12 * (1.0 + ab));
             }
-            EXPECT_LE(space->distance(a.get(), c.get()),
-                      ab + space->distance(b.get(), c.get()) + 1e-9 * (1.0 + ab));
+            EXPECT_LE(space->distance(a.get(), c.get()), ab + space->distance(b.get(), c.get()) + 1e-9 * (1.0 + ab));
 
             space->interpolate(a.get(), b.get(), 0.0, x.get());
             EXPECT_NEAR(space->distance(x.get(), a.get()), 0.0, 1e-12 * (1.0 + ab));

@@ -61,11 +61,11 @@ namespace ompl_ext::test
         const ob::SpaceInformation *raw = si.get();
         si->setStateValidityChecker([raw](const ob::State *s) { return raw->satisfiesBounds(s); });
         if (name == "dubins")
-            si->setMotionValidator(std::make_shared<CurveBoundsMotionValidator>(
-                si, std::make_shared<ob::DubinsMotionValidator>(si)));
+            si->setMotionValidator(
+                std::make_shared<CurveBoundsMotionValidator>(si, std::make_shared<ob::DubinsMotionValidator>(si)));
         else if (name == "reedsshepp")
-            si->setMotionValidator(std::make_shared<CurveBoundsMotionValidator>(
-                si, std::make_shared<ob::ReedsSheppMotionValidator>(si)));
+            si->setMotionValidator(
+                std::make_shared<CurveBoundsMotionValidator>(si, std::make_shared<ob::ReedsSheppMotionValidator>(si)));
         si->setup();
         return si;
     }

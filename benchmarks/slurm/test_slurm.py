@@ -147,7 +147,8 @@ def main():
         print(f"Slurm: 2 array tasks and the merge completed; {runs} runs, RRTConnect's equal to an unsharded run")
         return 0
     finally:
-        subprocess.run(["scancel", "--user=root"], capture_output=True, env=env)
+        if shutil.which("scancel"):  # absent where Slurm is not installed (the test is then skipped)
+            subprocess.run(["scancel", "--user=root"], capture_output=True, env=env)
         for daemon in reversed(started):
             pid_file = os.path.join(tmp, daemon + ".pid")
             if os.path.exists(pid_file):  # ours (munged, if we started it, is the only one: pkill)

@@ -103,8 +103,7 @@ namespace ompl_ext::collision
         return queries < 1e9 ? static_cast<unsigned int>(queries) : 1000000000u;
     }
 
-    MotionCertificate CertifiedMotionValidator::certify(const ob::State *s1, const ob::State *s2,
-                                                        bool fromStart) const
+    MotionCertificate CertifiedMotionValidator::certify(const ob::State *s1, const ob::State *s2, bool fromStart) const
     {
         MotionCertificate result;
         const double c2 = cachedContactDistance(s2);
@@ -188,7 +187,7 @@ namespace ompl_ext::collision
     }
 
     CertifiedMotionValidator::SweepBound CertifiedMotionValidator::planarSweepBound(const ob::SpaceInformationPtr &si,
-                                                                                   double boundingRadius)
+                                                                                    double boundingRadius)
     {
         const ob::StateSpacePtr space = si->getStateSpace();
         const double r = boundingRadius;

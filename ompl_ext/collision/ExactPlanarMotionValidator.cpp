@@ -19,7 +19,8 @@ namespace ompl_ext::collision
                               (space->getType() == ob::STATE_SPACE_REAL_VECTOR && space->getDimension() == 2);
         if (!straight)
             throw ompl::Exception("ExactPlanarMotionValidator needs R² or plain SE(2) (straight-line position "
-                                  "interpolation), got '" + space->getName() + "'; use CertifiedMotionValidator");
+                                  "interpolation), got '" +
+                                  space->getName() + "'; use CertifiedMotionValidator");
         const PlanarRobot &robot = checker_->robot();
         if (robot.type != PlanarRobot::Type::POINT && robot.type != PlanarRobot::Type::DISC)
             throw ompl::Exception("ExactPlanarMotionValidator needs a point or disc robot; use "

@@ -152,8 +152,7 @@ namespace ompl_ext::collision
         return hull;
     }
 
-    double segmentObstacleDistance(const PlanarObstacle &obstacle, const Eigen::Vector2d &a,
-                                   const Eigen::Vector2d &b)
+    double segmentObstacleDistance(const PlanarObstacle &obstacle, const Eigen::Vector2d &a, const Eigen::Vector2d &b)
     {
         if (const auto *circle = std::get_if<Circle>(&obstacle))
             return std::max(0.0, pointSegmentDistance(circle->center, a, b) - circle->radius);

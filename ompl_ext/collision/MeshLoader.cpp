@@ -42,9 +42,9 @@ namespace ompl_ext::collision
         Assimp::Importer importer;
         // OMPL.app's import (RigidBodyGeometry): these post-processing steps and Assimp's default properties, so
         // Collada's up axis is honoured (OMPL.app's SketchUp exports are Z_UP) and node transforms are kept.
-        const aiScene *scene = importer.ReadFile(file, aiProcess_GenNormals | aiProcess_Triangulate |
-                                                           aiProcess_JoinIdenticalVertices | aiProcess_SortByPType |
-                                                           aiProcess_OptimizeGraph);
+        const aiScene *scene =
+            importer.ReadFile(file, aiProcess_GenNormals | aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
+                                        aiProcess_SortByPType | aiProcess_OptimizeGraph);
         if (scene == nullptr || scene->mRootNode == nullptr)
             throw std::runtime_error("cannot read mesh '" + file + "': " + importer.GetErrorString());
         TriangleMesh mesh;
@@ -59,10 +59,10 @@ namespace ompl_ext::collision
     {
         aiScene scene;
         scene.mRootNode = new aiNode();
-        scene.mMaterials = new aiMaterial *[1]{new aiMaterial()};
+        scene.mMaterials = new aiMaterial *[1] { new aiMaterial() };
         scene.mNumMaterials = 1;
         auto *out = new aiMesh();
-        scene.mMeshes = new aiMesh *[1]{out};
+        scene.mMeshes = new aiMesh *[1] { out };
         scene.mNumMeshes = 1;
         scene.mRootNode->mMeshes = new unsigned int[1]{0};
         scene.mRootNode->mNumMeshes = 1;
@@ -71,9 +71,9 @@ namespace ompl_ext::collision
         out->mNumVertices = static_cast<unsigned int>(mesh.vertices.size());
         out->mVertices = new aiVector3D[out->mNumVertices];
         for (unsigned int i = 0; i < out->mNumVertices; ++i)
-            out->mVertices[i] = aiVector3D(static_cast<ai_real>(mesh.vertices[i].x()),
-                                           static_cast<ai_real>(mesh.vertices[i].y()),
-                                           static_cast<ai_real>(mesh.vertices[i].z()));
+            out->mVertices[i] =
+                aiVector3D(static_cast<ai_real>(mesh.vertices[i].x()), static_cast<ai_real>(mesh.vertices[i].y()),
+                           static_cast<ai_real>(mesh.vertices[i].z()));
         out->mNumFaces = static_cast<unsigned int>(mesh.triangles.size());
         out->mFaces = new aiFace[out->mNumFaces];
         for (unsigned int f = 0; f < out->mNumFaces; ++f)

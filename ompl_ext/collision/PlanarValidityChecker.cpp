@@ -23,7 +23,8 @@ namespace ompl_ext::collision
                                   space->getName() + "'");
         if (!world_)
             throw ompl::Exception("PlanarValidityChecker: no world given");
-        bounds_ = isSE2_ ? space->as<ob::SE2StateSpace>()->getBounds() : space->as<ob::RealVectorStateSpace>()->getBounds();
+        bounds_ =
+            isSE2_ ? space->as<ob::SE2StateSpace>()->getBounds() : space->as<ob::RealVectorStateSpace>()->getBounds();
     }
 
     Eigen::Vector3d PlanarValidityChecker::pose(const ob::State *state) const
@@ -53,8 +54,8 @@ namespace ompl_ext::collision
         const Eigen::Vector3d p = pose(state);
         if (!p.allFinite() || !si_->satisfiesBounds(state))
             return 0.0;
-        const double toBounds = std::min({p.x() - bounds_.low[0], bounds_.high[0] - p.x(), p.y() - bounds_.low[1],
-                                          bounds_.high[1] - p.y()});
+        const double toBounds = std::min(
+            {p.x() - bounds_.low[0], bounds_.high[0] - p.x(), p.y() - bounds_.low[1], bounds_.high[1] - p.y()});
         return std::min(toBounds, world_->distance(body_, p.x(), p.y(), p.z(), toBounds));
     }
 }  // namespace ompl_ext::collision

@@ -54,8 +54,8 @@ namespace ompl_ext::collision
     {
         if (const auto *box = std::get_if<Box>(&obstacle))
         {
-            if (!(box->size.x() > 0.0 && box->size.y() > 0.0) || !box->center.allFinite() ||
-                !std::isfinite(box->yaw) || !box->size.allFinite())
+            if (!(box->size.x() > 0.0 && box->size.y() > 0.0) || !box->center.allFinite() || !std::isfinite(box->yaw) ||
+                !box->size.allFinite())
                 throw std::invalid_argument("box obstacle needs a finite centre and yaw and a positive size");
             addPiece({corners(*box), 0.0});
         }

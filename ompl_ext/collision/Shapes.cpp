@@ -92,9 +92,8 @@ namespace ompl_ext::collision
         const Eigen::Rotation2Dd rotation(box.yaw);
         const Eigen::Vector2d h = 0.5 * box.size;
         std::vector<Eigen::Vector2d> result;
-        for (const Eigen::Vector2d &c :
-             {Eigen::Vector2d(-h.x(), -h.y()), Eigen::Vector2d(h.x(), -h.y()), Eigen::Vector2d(h.x(), h.y()),
-              Eigen::Vector2d(-h.x(), h.y())})
+        for (const Eigen::Vector2d &c : {Eigen::Vector2d(-h.x(), -h.y()), Eigen::Vector2d(h.x(), -h.y()),
+                                         Eigen::Vector2d(h.x(), h.y()), Eigen::Vector2d(-h.x(), h.y())})
             result.push_back(box.center + rotation * c);
         return result;
     }
@@ -159,7 +158,7 @@ namespace ompl_ext::collision
                 mesh.vertices.emplace_back(p.x(), p.y(), z);
         for (const auto &t : triangulate(polygon))
         {
-            mesh.triangles.push_back({t[0], t[2], t[1]});          // bottom, facing down
+            mesh.triangles.push_back({t[0], t[2], t[1]});              // bottom, facing down
             mesh.triangles.push_back({n + t[0], n + t[1], n + t[2]});  // top, facing up
         }
         for (int i = 0; i < n; ++i)

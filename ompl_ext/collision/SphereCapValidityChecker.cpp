@@ -17,8 +17,10 @@ namespace ompl_ext::collision
                                                        std::vector<SphericalCap> caps, double bodyRadius,
                                                        std::vector<std::shared_ptr<fcl::CollisionObjectd>> fclObstacles,
                                                        double margin)
-      : MarginValidityChecker(si, margin), caps_(std::move(caps)), bodyRadius_(bodyRadius),
-        fclObstacles_(std::move(fclObstacles))
+      : MarginValidityChecker(si, margin)
+      , caps_(std::move(caps))
+      , bodyRadius_(bodyRadius)
+      , fclObstacles_(std::move(fclObstacles))
     {
         if (dynamic_cast<const SphereStateSpace *>(si->getStateSpace().get()) == nullptr)
             throw ompl::Exception("SphereCapValidityChecker needs ompl_ext::SphereStateSpace");

@@ -32,8 +32,8 @@ namespace ompl_ext::formation
             double heading{0.0};
             og::PathGeometric trail;
             bool departed{false}, arrived{false};
-            double travelled{0.0};   ///< arc length this trip
-            std::size_t cursor{0};   ///< index into the predecessor's trail up to which it has been reached
+            double travelled{0.0};  ///< arc length this trip
+            std::size_t cursor{0};  ///< index into the predecessor's trail up to which it has been reached
             explicit Robot(const ob::SpaceInformationPtr &si) : trail(si)
             {
             }
@@ -72,8 +72,9 @@ namespace ompl_ext::formation
             throw std::invalid_argument("FormationSimulator: " + why);
         if (options_.kinematics == Kinematics::UNICYCLE &&
             (si_->getStateSpace()->getType() != ob::STATE_SPACE_REAL_VECTOR || si_->getStateDimension() != 2))
-            throw std::invalid_argument("FormationSimulator: unicycles need a 2D real-vector space (R², terrain), got '" +
-                                        si_->getStateSpace()->getName() + "'");
+            throw std::invalid_argument(
+                "FormationSimulator: unicycles need a 2D real-vector space (R², terrain), got '" +
+                si_->getStateSpace()->getName() + "'");
         if (!si_->isSetup())
             si_->setup();
     }
@@ -119,10 +120,10 @@ namespace ompl_ext::formation
             const double leaderLength = cumulative.back();
             const ob::State *tripStart = leaderTrail.getState(0);
             const ob::State *tripTarget = leaderTrail.getState(leaderTrail.getStateCount() - 1);
-            const double initialHeading =
-                unicycle ? std::atan2(values(leaderTrail.getState(1))[1] - values(tripStart)[1],
-                                      values(leaderTrail.getState(1))[0] - values(tripStart)[0])
-                         : 0.0;
+            const double initialHeading = unicycle ?
+                                              std::atan2(values(leaderTrail.getState(1))[1] - values(tripStart)[1],
+                                                         values(leaderTrail.getState(1))[0] - values(tripStart)[0]) :
+                                              0.0;
             for (unsigned int k = 0; k < n; ++k)
             {
                 Robot &r = robots[order[k]];
@@ -135,7 +136,8 @@ namespace ompl_ext::formation
                 r.cursor = 0;
                 r.heading = trip == 1 ? initialHeading : wrap(r.heading + M_PI);  // turn around at the end
             }
-            const auto maxSteps = static_cast<std::size_t>(std::ceil(50.0 * (leaderLength + n * options_.separation) / dt)) + 1000;
+            const auto maxSteps =
+                static_cast<std::size_t>(std::ceil(50.0 * (leaderLength + n * options_.separation) / dt)) + 1000;
             std::size_t step = 0;
             for (; step < maxSteps && !robots[order[n - 1]].arrived; ++step)
             {
@@ -158,7 +160,8 @@ namespace ompl_ext::formation
                             si_->copyState(candidate, tripTarget);
                         else
                             si_->getStateSpace()->interpolate(leaderTrail.getState(i - 1), leaderTrail.getState(i),
-                                                              span > 0.0 ? (s - cumulative[i - 1]) / span : 1.0, candidate);
+                                                              span > 0.0 ? (s - cumulative[i - 1]) / span : 1.0,
+                                                              candidate);
                         moved = s - r.travelled;
                         r.arrived = s >= leaderLength;
                         // The trail's vertices passed this step are part of the motion (a chord between the two
@@ -171,7 +174,8 @@ namespace ompl_ext::formation
                     {
                         Robot &p = robots[order[k - 1]];
                         const auto visible = [&](const ob::State *goal) {
-                            return si_->distance(r.state, goal) <= options_.sensingRange && si_->checkMotion(r.state, goal);
+                            return si_->distance(r.state, goal) <= options_.sensingRange &&
+                                   si_->checkMotion(r.state, goal);
                         };
                         const ob::State *aim = p.state;
                         if (visible(p.state))
@@ -194,7 +198,8 @@ namespace ompl_ext::formation
                             si_->getStateSpace()->interpolate(r.state, aim, std::min(1.0, dt / d), candidate);
                             const double *q = values(r.state), *a = values(candidate);
                             const double error = wrap(std::atan2(a[1] - q[1], a[0] - q[0]) - r.heading);
-                            const double turn = std::clamp(error, -options_.maxTurnRate * dt, options_.maxTurnRate * dt);
+                            const double turn =
+                                std::clamp(error, -options_.maxTurnRate * dt, options_.maxTurnRate * dt);
                             r.heading = wrap(r.heading + turn);
                             // Unit speed while the aim is within 45° of the heading, else turn in place: at unit
                             // speed a unicycle circles a point inside its turning circle forever.

@@ -20,7 +20,8 @@ namespace ompl_ext
                     return reedsShepp->curveSatisfiesBounds(a, b, last);
                 };
             throw ompl::Exception("CurveBoundsMotionValidator needs ompl_ext::DubinsStateSpace or "
-                                  "ompl_ext::ReedsSheppStateSpace, got '" + space->getName() + "'");
+                                  "ompl_ext::ReedsSheppStateSpace, got '" +
+                                  space->getName() + "'");
         }
     }  // namespace
 

@@ -37,8 +37,8 @@ namespace ompl_ext
             {
                 if (piece.turn != 0)
                 {
-                    double u = piece.turn > 0 ? std::ceil(heading / kQuarter) * kQuarter - heading
-                                              : heading - std::floor(heading / kQuarter) * kQuarter;
+                    double u = piece.turn > 0 ? std::ceil(heading / kQuarter) * kQuarter - heading :
+                                                heading - std::floor(heading / kQuarter) * kQuarter;
                     for (; u < piece.length; u += kQuarter)
                         fractions.push_back((done + u) / total);
                     heading += piece.turn * piece.length;
@@ -306,7 +306,11 @@ namespace ompl_ext
         }
         ob::State *state = allocState();
         const bool inside = firstExit(
-            from, to, fractions, [&](double t) { interpolate(from, path, t, state); return state; },
+            from, to, fractions,
+            [&](double t) {
+                interpolate(from, path, t, state);
+                return state;
+            },
             [this](const ob::State *s) { return satisfiesBounds(s); }, lastInside);
         freeState(state);
         return inside;
@@ -330,7 +334,10 @@ namespace ompl_ext
         ob::State *state = allocState();
         const bool inside = firstExit(
             from, to, fractions,
-            [&](double t) { ob::ReedsSheppStateSpace::interpolate(from, path, t, state); return state; },
+            [&](double t) {
+                ob::ReedsSheppStateSpace::interpolate(from, path, t, state);
+                return state;
+            },
             [this](const ob::State *s) { return satisfiesBounds(s); }, lastInside);
         freeState(state);
         return inside;
@@ -338,7 +345,8 @@ namespace ompl_ext
 
     unsigned int curveSegmentCount(const ob::StateSpace &space, double length)
     {
-        const double segments = std::ceil(space.getValidSegmentCountFactor() * length / space.getLongestValidSegmentLength());
+        const double segments =
+            std::ceil(space.getValidSegmentCountFactor() * length / space.getLongestValidSegmentLength());
         return segments >= 1.0 ? (segments < 1e9 ? static_cast<unsigned int>(segments) : 1000000000u) : 1u;
     }
 

@@ -66,10 +66,10 @@ namespace ompl_ext
         const double chart = (to - from).norm();
         // Clamped before the conversion: a chart length beyond what a size_t holds (or NaN) must not overflow.
         const double wanted = std::ceil(chart / segmentLength_);
-        const std::size_t pieces = !(wanted > 1.0) ? 1
-                                   : wanted >= static_cast<double>(options_.maxSegments)
-                                       ? options_.maxSegments
-                                       : static_cast<std::size_t>(wanted);
+        const std::size_t pieces = !(wanted > 1.0) ? 1 :
+                                   wanted >= static_cast<double>(options_.maxSegments) ?
+                                                     options_.maxSegments :
+                                                     static_cast<std::size_t>(wanted);
         std::vector<Eigen::Vector2d> line(pieces + 1);
         for (std::size_t i = 0; i <= pieces; ++i)
             line[i] = from + (to - from) * (static_cast<double>(i) / static_cast<double>(pieces));
@@ -106,8 +106,8 @@ namespace ompl_ext
         const Curve &curve = solve(point(from), point(to), &reversed);
         const double target = (reversed ? 1.0 - t : t) * curve.cumulative.back();
         const auto upper = std::upper_bound(curve.cumulative.begin(), curve.cumulative.end(), target);
-        const std::size_t i = std::min<std::size_t>(static_cast<std::size_t>(upper - curve.cumulative.begin()),
-                                                    curve.nodes.size() - 1);
+        const std::size_t i =
+            std::min<std::size_t>(static_cast<std::size_t>(upper - curve.cumulative.begin()), curve.nodes.size() - 1);
         const Eigen::Vector2d &p = curve.nodes[i - 1], &q = curve.nodes[i];
         const double pieceLength = curve.cumulative[i] - curve.cumulative[i - 1];
         // Arc-length parameter within the piece: Newton on segmentLength(p, p + u (q - p)) = remainder.

@@ -43,7 +43,8 @@ namespace ompl_ext::terrain
         return length;
     }
 
-    double relaxGeodesic(const HeightField &surface, std::vector<Eigen::Vector2d> &nodes, const GeodesicOptions &options)
+    double relaxGeodesic(const HeightField &surface, std::vector<Eigen::Vector2d> &nodes,
+                         const GeodesicOptions &options)
     {
         const std::size_t n = nodes.size();
         if (n < 3)

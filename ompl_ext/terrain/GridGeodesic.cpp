@@ -50,7 +50,7 @@ namespace ompl_ext::terrain
         std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
         cost[static_cast<std::size_t>(source)] = 0.0;
         open.emplace(0.0, source);
-        const int offsets[16][2] = {{1, 0}, {-1, 0}, {0, 1},  {0, -1}, {1, 1},  {1, -1},  {-1, 1},  {-1, -1},
+        const int offsets[16][2] = {{1, 0}, {-1, 0}, {0, 1},  {0, -1},  {1, 1}, {1, -1}, {-1, 1}, {-1, -1},
                                     {1, 2}, {1, -2}, {-1, 2}, {-1, -2}, {2, 1}, {2, -1}, {-2, 1}, {-2, -1}};
         const auto relax = [&](int from, int to) {
             const double c = cost[static_cast<std::size_t>(from)] + surface.segmentLength(position(from), position(to));

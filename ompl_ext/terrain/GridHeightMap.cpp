@@ -48,7 +48,8 @@ namespace ompl_ext::terrain
                     char *end = nullptr;
                     const double value = std::strtod(cell.c_str(), &end);
                     if (end == cell.c_str() || std::string(end).find_first_not_of(" \t\r") != std::string::npos)
-                        throw loadError(file, "line " + std::to_string(lineNumber) + ": '" + cell + "' is not a number");
+                        throw loadError(file,
+                                        "line " + std::to_string(lineNumber) + ": '" + cell + "' is not a number");
                     if (!std::isfinite(value))
                         throw loadError(file, "line " + std::to_string(lineNumber) + ": value " +
                                                   std::to_string(count + 1) + " is not finite");
@@ -123,7 +124,8 @@ namespace ompl_ext::terrain
                     values.push_back(bytes == 1 ? data[i] : 256.0 * data[2 * i] + data[2 * i + 1]);  // big-endian
             }
             if (values.size() != count)
-                throw loadError(file, "expected " + std::to_string(count) + " pixels, found " + std::to_string(values.size()));
+                throw loadError(file, "expected " + std::to_string(count) + " pixels, found " +
+                                          std::to_string(values.size()));
             return values;
         }
     }  // namespace
@@ -157,7 +159,8 @@ namespace ompl_ext::terrain
         // spline between those points.
         for (int i = 0; i <= 4 * (rows - 1); ++i)
             for (int j = 0; j <= 4 * (cols - 1); ++j)
-                maxSlope_ = std::max(maxSlope_, gradient(origin_ + Eigen::Vector2d(j, i) * (0.25 * metresPerPixel_)).norm());
+                maxSlope_ =
+                    std::max(maxSlope_, gradient(origin_ + Eigen::Vector2d(j, i) * (0.25 * metresPerPixel_)).norm());
         maxSlope_ *= 1.25;
     }
 
@@ -193,7 +196,8 @@ namespace ompl_ext::terrain
     {
         row = std::clamp(row, 0, rows_ - 1);
         col = std::clamp(col, 0, cols_ - 1);
-        return heights_[static_cast<std::size_t>(row) * static_cast<std::size_t>(cols_) + static_cast<std::size_t>(col)];
+        return heights_[static_cast<std::size_t>(row) * static_cast<std::size_t>(cols_) +
+                        static_cast<std::size_t>(col)];
     }
 
     double GridHeightMap::evaluate(const Eigen::Vector2d &p, Eigen::Vector2d *gradient) const

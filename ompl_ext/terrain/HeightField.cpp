@@ -100,7 +100,8 @@ namespace ompl_ext::terrain
         for (const Hill &hill : hills_)
             if (!hill.center.allFinite() || !std::isfinite(hill.height) || !std::isfinite(hill.sigma) ||
                 hill.sigma <= 0.0)
-                throw std::invalid_argument("GaussianSurface: every hill needs a finite center and height and sigma > 0");
+                throw std::invalid_argument(
+                    "GaussianSurface: every hill needs a finite center and height and sigma > 0");
     }
 
     double GaussianSurface::height(const Eigen::Vector2d &p) const
@@ -149,7 +150,8 @@ namespace ompl_ext::terrain
     {
         if (!height_ || !gradient_)
             throw std::invalid_argument("FunctionSurface: height and gradient functions are required");
-        if (!(maxSlope_ >= 0.0) || !std::isfinite(maxSlope_) || !(featureLength_ > 0.0) || !std::isfinite(featureLength_))
+        if (!(maxSlope_ >= 0.0) || !std::isfinite(maxSlope_) || !(featureLength_ > 0.0) ||
+            !std::isfinite(featureLength_))
             throw std::invalid_argument("FunctionSurface: maxSlope must be >= 0 and featureLength > 0, both finite");
     }
 

@@ -57,8 +57,12 @@ int main(int argc, char **argv)
         ->check(CLI::IsMember(names))
         ->capture_default_str();
     app.add_option("--seed", seed, "seed of OMPL's random numbers")->capture_default_str();
-    app.add_option("--plan-time", planTime, "seconds to plan the initial path")->check(CLI::PositiveNumber)->capture_default_str();
-    app.add_option("--time", optimizeTime, "seconds allowed for the optimisation")->check(CLI::PositiveNumber)->capture_default_str();
+    app.add_option("--plan-time", planTime, "seconds to plan the initial path")
+        ->check(CLI::PositiveNumber)
+        ->capture_default_str();
+    app.add_option("--time", optimizeTime, "seconds allowed for the optimisation")
+        ->check(CLI::PositiveNumber)
+        ->capture_default_str();
     app.add_option("--out", outFile, "write the optimised path here (default: standard output)");
     app.add_option("--clearance", clearance, "clearance margin δ (default: the environment file's)")
         ->check(CLI::NonNegativeNumber);

@@ -76,8 +76,7 @@ TEST(PlanarWorldDistance, NeverAboveTheExactDistanceNearContact)
                 for (int k = 0; k < 25000 / 3 + 1; ++k)
                 {
                     const Eigen::Vector3d pose = poseNearContact(rng, target);
-                    const double exact =
-                        convexPolygonDistance(rectangle(pose.head<2>(), kRobotSize, pose.z()), target);
+                    const double exact = convexPolygonDistance(rectangle(pose.head<2>(), kRobotSize, pose.z()), target);
                     const double d = world.distance(body, pose.x(), pose.y(), pose.z());
                     ++compared;
                     touching += exact == 0.0;
@@ -247,8 +246,8 @@ TEST_P(CertifiedSoundness, SoundAndCompleteAtTheMarginWithinItsBudget)
                     ++farMotions;
                     missed += !result.certified();
                 }
-                const double sweep = oc::CertifiedMotionValidator::planarSweepBound(w.si, robot.boundingRadius())(
-                    a.get(), b.get());
+                const double sweep =
+                    oc::CertifiedMotionValidator::planarSweepBound(w.si, robot.boundingRadius())(a.get(), b.get());
                 overBudget += result.queries > w.validator->budget(sweep);
             }
             EXPECT_EQ(unsoundMotions, 0u) << (dubins ? "dubins" : "se2");
@@ -291,7 +290,8 @@ TEST(CertifiedMotionValidator, ReportsWhyAMotionIsRejected)
 TEST(CertifiedMotionValidator, RememberedContactDistancesNeverChangeAnAnswer)
 {
     const CertifiedWorld w = certifiedWorld(oc::PlanarRobot::box(1.0, 0.5), false);
-    const auto sweep = oc::CertifiedMotionValidator::planarSweepBound(w.si, oc::PlanarRobot::box(1.0, 0.5).boundingRadius());
+    const auto sweep =
+        oc::CertifiedMotionValidator::planarSweepBound(w.si, oc::PlanarRobot::box(1.0, 0.5).boundingRadius());
     ompl::RNG rng(5);
     std::vector<ob::ScopedState<ob::SE2StateSpace>> pool;
     while (pool.size() < 8)
@@ -308,7 +308,8 @@ TEST(CertifiedMotionValidator, RememberedContactDistancesNeverChangeAnAnswer)
         const auto &b = pool[rng.uniformInt(0, 7)];
         const bool fromStart = rng.uniformBool();
         const oc::MotionCertificate remembered = w.validator->certify(a.get(), b.get(), fromStart);
-        const oc::MotionCertificate fresh = oc::CertifiedMotionValidator(w.si, sweep).certify(a.get(), b.get(), fromStart);
+        const oc::MotionCertificate fresh =
+            oc::CertifiedMotionValidator(w.si, sweep).certify(a.get(), b.get(), fromStart);
         differences += remembered.status != fresh.status || remembered.certifiedFraction != fresh.certifiedFraction ||
                        remembered.queries != fresh.queries;
         certified += remembered.certified();

@@ -89,9 +89,9 @@ namespace
     {
         const auto point = oc::PlanarRobot::point(), disc = oc::PlanarRobot::disc(0.4),
                    box = oc::PlanarRobot::box(1.2, 0.5);
-        return {{"point_box", point, kBox},      {"point_circle", point, kCircle}, {"point_polygon", point, kNonConvex},
-                {"disc_box", disc, kBox},        {"disc_circle", disc, kCircle},   {"disc_polygon", disc, kNonConvex},
-                {"box_box", box, kBox},          {"box_circle", box, kCircle},     {"box_polygon", box, kConvex}};
+        return {{"point_box", point, kBox}, {"point_circle", point, kCircle}, {"point_polygon", point, kNonConvex},
+                {"disc_box", disc, kBox},   {"disc_circle", disc, kCircle},   {"disc_polygon", disc, kNonConvex},
+                {"box_box", box, kBox},     {"box_circle", box, kCircle},     {"box_polygon", box, kConvex}};
     }
 }  // namespace
 
@@ -200,7 +200,8 @@ TEST(ExactPlanarMotionValidator, AgreesWithSegmentClipAmongBoxes)
         std::vector<std::pair<Vector2d, Vector2d>> boxes;
         for (int i = 0; i < 8; ++i)
         {
-            const Vector2d c(rng.uniformReal(1, 9), rng.uniformReal(1, 9)), size(rng.uniformReal(0.3, 2), rng.uniformReal(0.3, 2));
+            const Vector2d c(rng.uniformReal(1, 9), rng.uniformReal(1, 9)),
+                size(rng.uniformReal(0.3, 2), rng.uniformReal(0.3, 2));
             world->add(oc::Box{c, size, 0.0});
             boxes.emplace_back(c - 0.5 * size, c + 0.5 * size);
         }
@@ -325,7 +326,8 @@ TEST(CertifiedMotionValidator, NeverAcceptsWhatTheExactTestRejects)
     si->setStateValidityChecker(check);
     si->setup();
     oc::ExactPlanarMotionValidator exact(si, check);
-    oc::CertifiedMotionValidator certified(si, oc::CertifiedMotionValidator::planarSweepBound(si, robot.boundingRadius()));
+    oc::CertifiedMotionValidator certified(si,
+                                           oc::CertifiedMotionValidator::planarSweepBound(si, robot.boundingRadius()));
     ob::ScopedState<> a(si->getStateSpace()), b(si->getStateSpace());
     unsigned int both = 0;
     for (int i = 0; i < 3000; ++i)

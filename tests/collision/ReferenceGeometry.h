@@ -22,8 +22,8 @@ namespace ompl_ext::test
     }
 
     /** Signed distance from p to a rotated box. */
-    inline double signedBoxDistance(const Eigen::Vector2d &p, const Eigen::Vector2d &center, const Eigen::Vector2d &size,
-                                    double yaw)
+    inline double signedBoxDistance(const Eigen::Vector2d &p, const Eigen::Vector2d &center,
+                                    const Eigen::Vector2d &size, double yaw)
     {
         return signedBoxDistance(Eigen::Rotation2Dd(-yaw) * (p - center), 0.5 * size);
     }
@@ -94,7 +94,8 @@ namespace ompl_ext::test
     }
 
     /** Corners of a rotated rectangle. */
-    inline std::vector<Eigen::Vector2d> rectangle(const Eigen::Vector2d &center, const Eigen::Vector2d &size, double yaw)
+    inline std::vector<Eigen::Vector2d> rectangle(const Eigen::Vector2d &center, const Eigen::Vector2d &size,
+                                                  double yaw)
     {
         std::vector<Eigen::Vector2d> c;
         for (const auto &[sx, sy] : {std::pair{-1, -1}, {1, -1}, {1, 1}, {-1, 1}})

@@ -22,6 +22,7 @@ def dae(boxes, matrix, name):
         v, f = box(lo, hi)
         pos = " ".join(f"{c:g}" for p in v for c in p)
         tri = " ".join(str(k) for t in f for k in t)
+        vertex_input = f'<input semantic="VERTEX" source="#{name}{i}-vtx" offset="0"/>'
         geoms.append(f"""    <geometry id="{name}{i}" name="{name}{i}">
       <mesh>
         <source id="{name}{i}-pos">
@@ -31,7 +32,7 @@ def dae(boxes, matrix, name):
           </accessor></technique_common>
         </source>
         <vertices id="{name}{i}-vtx"><input semantic="POSITION" source="#{name}{i}-pos"/></vertices>
-        <triangles count="{len(f)}"><input semantic="VERTEX" source="#{name}{i}-vtx" offset="0"/><p>{tri}</p></triangles>
+        <triangles count="{len(f)}">{vertex_input}<p>{tri}</p></triangles>
       </mesh>
     </geometry>""")
         nodes.append(f'        <node id="n{i}" name="n{i}"><instance_geometry url="#{name}{i}"/></node>')

@@ -122,8 +122,9 @@ TEST_P(FormationSeeds, TrailsNeverLengthenNoCollisionsAndAllArrive)
                 << "trail " << k << ", turn rate " << turnRate;
         // After an odd number of trips every robot is at the target.
         const og::PathGeometric &newest = summary.trails.back();
-        EXPECT_NEAR(si->distance(newest.getState(newest.getStateCount() - 1), trail.getState(trail.getStateCount() - 1)),
-                    0.0, 1e-12);
+        EXPECT_NEAR(
+            si->distance(newest.getState(newest.getStateCount() - 1), trail.getState(trail.getStateCount() - 1)), 0.0,
+            1e-12);
     }
 }
 
@@ -188,7 +189,8 @@ TEST(FormationSimulator, OnTerrainAtUnitSpeedAlongTheSurface)
         EXPECT_TRUE(summary.allAtTarget);
         EXPECT_EQ(summary.collisions, 0u);
         for (std::size_t k = 1; k < summary.trails.size(); ++k)
-            EXPECT_LE(summary.trails[k].length(), summary.trails[k - 1].length() + 5 * options.timeStep) << "trail " << k;
+            EXPECT_LE(summary.trails[k].length(), summary.trails[k - 1].length() + 5 * options.timeStep)
+                << "trail " << k;
         // Unit surface speed: a robot that never waits or joins covers dt of surface per step.
         const og::PathGeometric &first = summary.trails[1];
         EXPECT_NEAR(si->distance(first.getState(1), first.getState(2)), options.timeStep, 1e-3 * options.timeStep);

@@ -7,7 +7,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size
 {
     if (size == 0)
         return 0;
-    const std::string file = ompl_ext::fuzz::writeInput(data + 1, size - 1, data[0] % 2 == 0 ? "input.csv" : "input.pgm");
+    const std::string file =
+        ompl_ext::fuzz::writeInput(data + 1, size - 1, data[0] % 2 == 0 ? "input.csv" : "input.pgm");
     ompl_ext::fuzz::expectNamedErrors(file, [&] { ompl_ext::terrain::GridHeightMap::load(file, 0.5, 1.0); });
     return 0;
 }

@@ -41,7 +41,8 @@ namespace ompl_ext::fuzz
     {
         const fs::path file = scratch() / name;
         fs::remove(file);
-        std::ofstream(file, std::ios::binary).write(reinterpret_cast<const char *>(data), static_cast<std::streamsize>(size));
+        std::ofstream(file, std::ios::binary)
+            .write(reinterpret_cast<const char *>(data), static_cast<std::streamsize>(size));
         return file.string();
     }
 

@@ -108,7 +108,10 @@ TEST(DubinsStateSpace, InterpolationMatchesOmplAndSatisfiesInvariants)
     si->setStateValidityChecker([](const ob::State *) { return true; });
     si->setup();
     ompl_ext::test::expectStateSpaceInvariants(
-        si, [&](ob::State *s) { setPose(s, {rng.uniformReal(-5, 5), rng.uniformReal(-5, 5), rng.uniformReal(-M_PI, M_PI)}); },
+        si,
+        [&](ob::State *s) {
+            setPose(s, {rng.uniformReal(-5, 5), rng.uniformReal(-5, 5), rng.uniformReal(-M_PI, M_PI)});
+        },
         300, 1e-6);
 }
 
@@ -173,8 +176,8 @@ namespace
     /** Position of \e space's curve from \e a to \e b, most outside its bounds over \e samples samples (> 0:
         outside), and whether every sample up to fraction \e upTo is inside. */
     template <typename Path, typename Space>
-    double worstExcursion(const Space &space, const ob::State *a, const ob::State *b, double upTo,
-                          bool &insideUpTo, unsigned int samples = 2000)
+    double worstExcursion(const Space &space, const ob::State *a, const ob::State *b, double upTo, bool &insideUpTo,
+                          unsigned int samples = 2000)
     {
         bool firstTime = true;
         Path path;
@@ -246,9 +249,11 @@ TEST(DubinsStateSpace, CurveBoundsAgreeWithDenseSampling)
     for (std::uint_fast32_t seed : {1u, 2u, 3u})
     {
         using Path = ob::DubinsStateSpace::DubinsPath;
-        EXPECT_GT(expectCurveBoundsAgreeWithSampling<Path>(std::make_shared<ompl_ext::DubinsStateSpace>(0.7), seed), 20u);
-        EXPECT_GT(expectCurveBoundsAgreeWithSampling<Path>(std::make_shared<ompl_ext::DubinsStateSpace>(0.7, true), seed),
+        EXPECT_GT(expectCurveBoundsAgreeWithSampling<Path>(std::make_shared<ompl_ext::DubinsStateSpace>(0.7), seed),
                   20u);
+        EXPECT_GT(
+            expectCurveBoundsAgreeWithSampling<Path>(std::make_shared<ompl_ext::DubinsStateSpace>(0.7, true), seed),
+            20u);
     }
 }
 
@@ -276,9 +281,8 @@ TEST(CurveBoundsMotionValidator, RejectsCurvesThatLeaveTheBoundsBetweenSamples)
     si->setMotionValidator(std::make_shared<ompl_ext::CurveBoundsMotionValidator>(si, sampled));
     si->setStateValidityCheckingResolution(0.05);
     si->setup();
-    EXPECT_THROW(ompl_ext::CurveBoundsMotionValidator(std::make_shared<ob::SpaceInformation>(
-                                                          std::make_shared<ob::SE2StateSpace>()),
-                                                      sampled),
+    EXPECT_THROW(ompl_ext::CurveBoundsMotionValidator(
+                     std::make_shared<ob::SpaceInformation>(std::make_shared<ob::SE2StateSpace>()), sampled),
                  ompl::Exception);
     ompl::RNG rng(5);
     ob::ScopedState<> a(space), b(space), last(space);
@@ -292,7 +296,8 @@ TEST(CurveBoundsMotionValidator, RejectsCurvesThatLeaveTheBoundsBetweenSamples)
             (*q)[2] = rng.uniformReal(-M_PI, M_PI);
         }
         bool insideUpTo = true;
-        const double worst = worstExcursion<ob::DubinsStateSpace::DubinsPath>(*space, a.get(), b.get(), 1.0, insideUpTo);
+        const double worst =
+            worstExcursion<ob::DubinsStateSpace::DubinsPath>(*space, a.get(), b.get(), 1.0, insideUpTo);
         std::pair<ob::State *, double> lastValid{last.get(), -1.0};
         const bool accepted = si->checkMotion(a.get(), b.get(), lastValid);
         if (accepted)

@@ -55,7 +55,8 @@ TEST_P(SphereStateSpaceTest, PassesOmplSanityChecks)
 TEST_P(SphereStateSpaceTest, MetricAndInterpolationInvariants)
 {
     auto sampler = space_->allocStateSampler();
-    test::expectStateSpaceInvariants(si_, [&](ob::State *s) { sampler->sampleUniform(s); }, 2000, 1e-9);
+    test::expectStateSpaceInvariants(
+        si_, [&](ob::State *s) { sampler->sampleUniform(s); }, 2000, 1e-9);
 }
 
 TEST_P(SphereStateSpaceTest, MidpointLiesOnTheGreatCircle)

@@ -125,7 +125,8 @@ TEST_P(TerrainSeeds, GridReferenceMatchesTheExactCorrugatedLength)
 
 TEST_P(TerrainSeeds, InterpolateTracesACurveOfLengthDistance)
 {
-    for (const terrain::HeightFieldPtr &surface : {terrain::HeightFieldPtr(corrugated()), terrain::HeightFieldPtr(hills())})
+    for (const terrain::HeightFieldPtr &surface :
+         {terrain::HeightFieldPtr(corrugated()), terrain::HeightFieldPtr(hills())})
     {
         const ob::SpaceInformationPtr si = openTerrain(surface);
         ob::ScopedState<> a(si), b(si), previous(si), next(si);
@@ -158,7 +159,8 @@ TEST_P(TerrainSeeds, SymmetricAndTriangleInequalityOnRandomTriples)
 {
     // Symmetry and the distance bound for any pair; the triangle inequality for triples within two feature
     // lengths, where the local solver is the geodesic (far apart, it is a local geodesic; see the class docs).
-    for (const terrain::HeightFieldPtr &surface : {terrain::HeightFieldPtr(corrugated()), terrain::HeightFieldPtr(hills())})
+    for (const terrain::HeightFieldPtr &surface :
+         {terrain::HeightFieldPtr(corrugated()), terrain::HeightFieldPtr(hills())})
     {
         const ob::SpaceInformationPtr si = openTerrain(surface);
         ob::ScopedState<> a(si), b(si), c(si);
@@ -242,8 +244,8 @@ TEST(TerrainStateSpace, SanityChecksPass)
         for (int j = 0; j < 40; ++j)
             heights[static_cast<std::size_t>(i * 40 + j)] = std::sin(0.3 * j) * std::cos(0.2 * i);
     const auto grid = std::make_shared<terrain::GridHeightMap>(heights, 30, 40, 0.25);
-    for (const terrain::HeightFieldPtr &surface : {terrain::HeightFieldPtr(corrugated()), terrain::HeightFieldPtr(hills()),
-                                                  terrain::HeightFieldPtr(grid)})
+    for (const terrain::HeightFieldPtr &surface :
+         {terrain::HeightFieldPtr(corrugated()), terrain::HeightFieldPtr(hills()), terrain::HeightFieldPtr(grid)})
     {
         auto space = std::make_shared<TerrainStateSpace>(surface);
         space->setup();
@@ -255,7 +257,8 @@ TEST(TerrainStateSpace, SanityChecksPass)
 // clamped to maxSegments before conversion (undefined behaviour before, which the sanitizer build reports).
 TEST(TerrainStateSpace, AbsurdlyFineSurfacesStayDefined)
 {
-    auto space = std::make_shared<TerrainStateSpace>(std::make_shared<terrain::CorrugatedSurface>(1.0, 1e113, kLow, kHigh));
+    auto space =
+        std::make_shared<TerrainStateSpace>(std::make_shared<terrain::CorrugatedSurface>(1.0, 1e113, kLow, kHigh));
     space->setup();
     ob::ScopedState<> a(space), b(space);
     a[0] = 1.0;
@@ -327,7 +330,8 @@ TEST(TerrainStateSpace, BadHeightMapsGiveClearErrors)
     std::string pixels;
     for (int i = 0; i < 16; ++i)
         pixels += std::string{'\x01', '\x00'};  // 256
-    const auto map = terrain::GridHeightMap::load(writeFile("ok.pgm", "P5\n# a comment\n4 4\n65535\n" + pixels), 0.5, 0.01);
+    const auto map =
+        terrain::GridHeightMap::load(writeFile("ok.pgm", "P5\n# a comment\n4 4\n65535\n" + pixels), 0.5, 0.01);
     EXPECT_EQ(map->rows(), 4);
     EXPECT_NEAR(map->height({0.5, 0.5}), 2.56, 1e-12);
     EXPECT_THROW(TerrainStateSpace(nullptr), std::invalid_argument);

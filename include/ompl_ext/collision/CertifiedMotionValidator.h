@@ -45,12 +45,13 @@ namespace ompl_ext::collision
         c(t₀) + c(t₁) > B·(t₁ − t₀); otherwise it is split at its midpoint. The validity checker must be a
         MarginValidityChecker whose contactDistance() is a lower bound on the true distance to contact.
 
-        An accepted motion is collision-free (its end state valid at the margin δ); interior states are only
-        guaranteed free of contact, not δ away. A sample closer than δ/2 rejects the motion (CONTACT), so every
-        motion whose contact distance stays above δ/2 is certified, within budgetFactor·⌈B/δ⌉ + 16 queries (δ > 0;
-        1024 when δ = 0, where a motion that passes too close is rejected as BUDGET). The contact distance includes
-        the distance to the bounds, so motions within δ/2 of the edge of the bounds are rejected too. checkMotion() searches breadth-first (midpoints first, so contact is
-        found early); the lastValid overload certifies from the start, so its fraction is a certified prefix.
+        An accepted motion is collision-free (its end state valid at the margin δ); interior states are only guaranteed
+        free of contact, not δ away. A sample closer than δ/2 rejects the motion (CONTACT), so every motion whose
+        contact distance stays above δ/2 is certified, within budgetFactor·⌈B/δ⌉ + 16 queries (δ > 0; 1024 when δ = 0,
+        where a motion that passes too close is rejected as BUDGET). The contact distance includes the distance to the
+        bounds, so motions within δ/2 of the edge of the bounds are rejected too. checkMotion() searches breadth-first
+        (midpoints first, so contact is found early); the lastValid overload certifies from the start, so its fraction
+        is a certified prefix.
 
         The contact distances of the last few motion ends are remembered (a planner or optimiser checks many
         motions from one state), so a repeated start or end state costs no query. The cache is guarded by a

@@ -9,11 +9,11 @@ namespace ompl_ext::collision
 {
     OMPL_CLASS_FORWARD(ExactPlanarMotionValidator);
 
-    /** \brief Exact motion test for a point or disc robot among boxes, circles and polygons, on R² or SE(2)
-        (whose interpolation moves the position along the straight segment; a disc's orientation does not
-        matter). A motion is valid iff its end state is valid and the robot keeps at least the checker's margin δ
-        (and more than 0) from every obstacle all along the segment — touching a corner is a collision. No resolution is involved, so
-        paths cannot cut corners. Throws ompl::Exception on other spaces, robots or mesh obstacles. */
+    /** \brief Exact motion test for a point or disc robot among boxes, circles and polygons, on R² or SE(2) (whose
+        interpolation moves the position along the straight segment; a disc's orientation does not matter). A motion is
+        valid iff its end state is valid and the robot keeps at least the checker's margin δ (and more than 0) from
+        every obstacle all along the segment — touching a corner is a collision. No resolution is involved, so paths
+        cannot cut corners. Throws ompl::Exception on other spaces, robots or mesh obstacles. */
     class ExactPlanarMotionValidator : public ob::MotionValidator
     {
     public:

@@ -45,8 +45,7 @@ namespace ompl_ext::collision
 
     /** \brief Distance from segment [a, b] to a box, circle or polygon obstacle (0 if the segment touches or
         enters it). Throws std::invalid_argument for a mesh. Exact up to rounding. */
-    double segmentObstacleDistance(const PlanarObstacle &obstacle, const Eigen::Vector2d &a,
-                                   const Eigen::Vector2d &b);
+    double segmentObstacleDistance(const PlanarObstacle &obstacle, const Eigen::Vector2d &a, const Eigen::Vector2d &b);
 }  // namespace ompl_ext::collision
 
 #endif

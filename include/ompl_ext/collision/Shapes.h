@@ -54,9 +54,9 @@ namespace ompl_ext::collision
             MESH
         };
         Type type{Type::POINT};
-        double radius{0.0};                 ///< DISC
-        Eigen::Vector2d size{0.0, 0.0};     ///< BOX: length along x, width along y, centred at the origin
-        TriangleMesh mesh;                  ///< MESH
+        double radius{0.0};              ///< DISC
+        Eigen::Vector2d size{0.0, 0.0};  ///< BOX: length along x, width along y, centred at the origin
+        TriangleMesh mesh;               ///< MESH
 
         static PlanarRobot point();
         static PlanarRobot disc(double radius);

@@ -33,7 +33,7 @@ namespace ompl_ext::collision
         bool visible(const Eigen::Vector2d &a, const Eigen::Vector2d &b) const;
 
         std::vector<PlanarObstacle> obstacles_;
-        std::vector<std::vector<Eigen::Vector2d>> outlines_;               ///< counter-clockwise, of each obstacle
+        std::vector<std::vector<Eigen::Vector2d>> outlines_;              ///< counter-clockwise, of each obstacle
         std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> boxes_;  ///< bounding box of each obstacle
         Eigen::Vector2d low_, high_;
         std::vector<Eigen::Vector2d> corners_;

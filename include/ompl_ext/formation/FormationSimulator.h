@@ -25,19 +25,19 @@ namespace ompl_ext::formation
 
     /** \brief N robots running local pursuit in continuous time, shuttling between start and target (paper §1-3).
 
-        The first trip's leader replays the initial trail at unit speed; robot i departs when robot i-1 has
-        travelled `separation`, and at every time step heads for robot i-1's current position: a holonomic robot
-        moves dt along the local geodesic (si->interpolate); a unicycle turns toward the first step of that
-        geodesic by at most maxTurnRate·dt and then moves dt along its new heading (semi-implicit Euler: heading
-        first, then position), and turns in place instead when its aim is more than 45° off its new heading (at
-        unit speed it would circle a point inside its turning circle forever). A robot that catches up within
-        one step joins its predecessor. Sensing is local: a robot sees its predecessor only within sensingRange
-        and with a free line of sight (si->checkMotion); otherwise it heads for the farthest point of the
-        predecessor's recorded trail it can see (the obstacle rule of README "The algorithm and the schedule we chose"). When all robots are at the
-        target the order reverses: the robot that arrived last leads the next trip back along its own trail, and
-        so on. Each trip therefore lays N - 1 new trails. A step that would end in collision is not taken (a
-        unicycle then only turns), so no robot ever enters an obstacle; Summary::collisions counts recorded
-        positions and motions that fail an independent check, and must be 0.
+        The first trip's leader replays the initial trail at unit speed; robot i departs when robot i-1 has travelled
+        `separation`, and at every time step heads for robot i-1's current position: a holonomic robot moves dt along
+        the local geodesic (si->interpolate); a unicycle turns toward the first step of that geodesic by at most
+        maxTurnRate·dt and then moves dt along its new heading (semi-implicit Euler: heading first, then position), and
+        turns in place instead when its aim is more than 45° off its new heading (at unit speed it would circle a point
+        inside its turning circle forever). A robot that catches up within one step joins its predecessor. Sensing is
+        local: a robot sees its predecessor only within sensingRange and with a free line of sight (si->checkMotion);
+        otherwise it heads for the farthest point of the predecessor's recorded trail it can see (the obstacle rule of
+        README "The algorithm and the schedule we chose"). When all robots are at the target the order reverses: the
+        robot that arrived last leads the next trip back along its own trail, and so on. Each trip therefore lays N - 1
+        new trails. A step that would end in collision is not taken (a unicycle then only turns), so no robot ever
+        enters an obstacle; Summary::collisions counts recorded positions and motions that fail an independent check,
+        and must be 0.
 
         Deterministic: no randomness. Speeds are unit (metres along the space's distance per second). */
     class FormationSimulator
@@ -45,12 +45,12 @@ namespace ompl_ext::formation
     public:
         struct Options
         {
-            unsigned int robots{3};                                        ///< N >= 1 (1: the leader alone)
-            double separation{0.5};                                        ///< Δ > 0: departure spacing
-            double timeStep{0.01};                                         ///< dt > 0
+            unsigned int robots{3};  ///< N >= 1 (1: the leader alone)
+            double separation{0.5};  ///< Δ > 0: departure spacing
+            double timeStep{0.01};   ///< dt > 0
             Kinematics kinematics{Kinematics::HOLONOMIC};
-            double maxTurnRate{std::numeric_limits<double>::infinity()};  ///< ω_max > 0 [rad/s], unicycles
-            double sensingRange{std::numeric_limits<double>::infinity()}; ///< > 0
+            double maxTurnRate{std::numeric_limits<double>::infinity()};   ///< ω_max > 0 [rad/s], unicycles
+            double sensingRange{std::numeric_limits<double>::infinity()};  ///< > 0
             unsigned int trips{7};                                         ///< one-way traversals >= 1
 
             /** \brief True if every field is valid; else false and \e why names the field and the constraint. */
@@ -68,11 +68,11 @@ namespace ompl_ext::formation
 
         struct TripSummary
         {
-            unsigned int trip{0};                ///< 1-based
-            std::vector<unsigned int> order;      ///< robots in departure order (order[0] leads)
-            std::vector<double> trailLengths;     ///< length of each robot's trail this trip, in departure order
-            double minSeparation{0.0};            ///< closest approach of two robots not joined, this trip
-            unsigned int lostSight{0};            ///< time steps a robot followed the trail instead of the robot
+            unsigned int trip{0};              ///< 1-based
+            std::vector<unsigned int> order;   ///< robots in departure order (order[0] leads)
+            std::vector<double> trailLengths;  ///< length of each robot's trail this trip, in departure order
+            double minSeparation{0.0};         ///< closest approach of two robots not joined, this trip
+            unsigned int lostSight{0};         ///< time steps a robot followed the trail instead of the robot
         };
 
         struct Summary

@@ -10,9 +10,9 @@ namespace ompl_ext::terrain
     /** \brief A reference shortest path on a surface, independent of TerrainStateSpace's local solver. */
     struct GridGeodesic
     {
-        double gridLength{0.0};                ///< length of the 16-neighbour Dijkstra path on the grid
-        double length{0.0};                    ///< length after refinement
-        std::vector<Eigen::Vector2d> nodes;    ///< the refined curve (chart points, a first, b last)
+        double gridLength{0.0};              ///< length of the 16-neighbour Dijkstra path on the grid
+        double length{0.0};                  ///< length after refinement
+        std::vector<Eigen::Vector2d> nodes;  ///< the refined curve (chart points, a first, b last)
     };
 
     /** \brief Global shortest path from a to b: Dijkstra on a grid of spacing \e cell with 16 neighbours (the
