@@ -83,6 +83,10 @@ ompl_ext_component(environment
   SOURCES
     ompl_ext/environment/Environment.cpp
     ompl_ext/environment/EnvironmentLoader.cpp
+    ompl_ext/environment/FileSupport.cpp
+    ompl_ext/environment/OmplAppConfigReader.cpp
+    ompl_ext/environment/YamlEnvironmentReader.cpp
+    ompl_ext/environment/YamlEnvironmentWriter.cpp
   PUBLIC ompl_ext_collision
   PRIVATE yaml-cpp)
 

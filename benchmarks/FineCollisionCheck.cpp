@@ -42,11 +42,15 @@ namespace ompl_ext::benchmarks
         }
 
         /** A triangle extruded to z in [-1, 1] as a convex solid (counter-clockwise a, b, c). */
-        std::shared_ptr<fcl::Convexd> prism(const Eigen::Vector2d &a, const Eigen::Vector2d &b, const Eigen::Vector2d &c)
+        std::shared_ptr<fcl::Convexd> prism(const Eigen::Vector2d &a, const Eigen::Vector2d &b,
+                                            const Eigen::Vector2d &c)
         {
-            auto vertices = std::make_shared<std::vector<fcl::Vector3d>>(std::vector<fcl::Vector3d>{
-                {a.x(), a.y(), -1}, {b.x(), b.y(), -1}, {c.x(), c.y(), -1}, {a.x(), a.y(), 1}, {b.x(), b.y(), 1},
-                {c.x(), c.y(), 1}});
+            auto vertices = std::make_shared<std::vector<fcl::Vector3d>>(std::vector<fcl::Vector3d>{{a.x(), a.y(), -1},
+                                                                                                    {b.x(), b.y(), -1},
+                                                                                                    {c.x(), c.y(), -1},
+                                                                                                    {a.x(), a.y(), 1},
+                                                                                                    {b.x(), b.y(), 1},
+                                                                                                    {c.x(), c.y(), 1}});
             auto faces = std::make_shared<std::vector<int>>(
                 std::vector<int>{3, 0, 2, 1, 3, 3, 4, 5, 4, 0, 1, 4, 3, 4, 1, 2, 5, 4, 4, 2, 0, 3, 5});
             return std::make_shared<fcl::Convexd>(vertices, 5, faces);
@@ -57,7 +61,7 @@ namespace ompl_ext::benchmarks
                                            unsigned int samplesPerSegment)
       : env_(env), si_(std::move(si)), samplesPerSegment_(samplesPerSegment)
     {
-        if (env_.spaceType == "s2")
+        if (env_.spaceType == environment::SpaceType::S2)
             return;
         for (const oc::PlanarObstacle &o : env_.obstacles)
         {
@@ -66,8 +70,9 @@ namespace ompl_ext::benchmarks
                     std::make_shared<fcl::Boxd>(box->size.x(), box->size.y(), 2.0),
                     planar(box->center.x(), box->center.y(), box->yaw)));
             else if (const auto *circle = std::get_if<oc::Circle>(&o))
-                obstacles_.push_back(std::make_unique<fcl::CollisionObjectd>(
-                    std::make_shared<fcl::Cylinderd>(circle->radius, 2.0), planar(circle->center.x(), circle->center.y(), 0)));
+                obstacles_.push_back(
+                    std::make_unique<fcl::CollisionObjectd>(std::make_shared<fcl::Cylinderd>(circle->radius, 2.0),
+                                                            planar(circle->center.x(), circle->center.y(), 0)));
             else if (const auto *polygon = std::get_if<oc::Polygon>(&o))
             {
                 const auto v = oc::counterClockwise(*polygon);
@@ -100,7 +105,7 @@ namespace ompl_ext::benchmarks
     {
         if (!si_->satisfiesBounds(state))
             return false;
-        if (env_.spaceType == "s2")
+        if (env_.spaceType == environment::SpaceType::S2)
         {
             const auto *s = state->as<SphereStateSpace::StateType>();
             const Eigen::Vector3d p(s->x(), s->y(), s->z());

@@ -1,5 +1,5 @@
-// Writes the project's own environments (README "Environment files") into a directory: YAML problems, the car mesh, initial
-// paths, and a small OMPL.app-style .cfg with its meshes for testing the loader. Every world is seeded, so
+// Writes the project's own environments (README "Environment files") into a directory: YAML problems, the car mesh,
+// initial paths, and a small OMPL.app-style .cfg with its meshes for testing the loader. Every world is seeded, so
 // running this again reproduces the same geometry (the Collada files also carry a time stamp). The boxes_r2
 // optimum comes from the visibility graph.
 #include "ompl_ext/collision/MeshLoader.h"
@@ -23,7 +23,7 @@ namespace
     namespace oe = ompl_ext::environment;
     using Eigen::Vector2d;
 
-    oe::Environment planar(const std::string &name, const std::string &space, Vector2d high)
+    oe::Environment planar(const std::string &name, oe::SpaceType space, Vector2d high)
     {
         oe::Environment env;
         env.name = name;
@@ -112,8 +112,8 @@ namespace
         larger side of the workspace (of π on S²). */
     double defaultClearance(const oe::Environment &env)
     {
-        const double side = env.spaceType == "s2" ? M_PI : (env.high - env.low).maxCoeff();
-        if (env.spaceType == "s2")
+        const double side = env.spaceType == oe::SpaceType::S2 ? M_PI : (env.high - env.low).maxCoeff();
+        if (env.spaceType == oe::SpaceType::S2)
             return env.bodyRadius > 0.0 ? 0.05 * 2.0 * env.bodyRadius : 1e-3 * side;
         switch (env.robot.type)
         {
@@ -163,7 +163,7 @@ int main(int argc, char **argv)
 
     // paper_r2 and paper_s2 (the paper's two experiments), with the paper's initial paths.
     {
-        oe::Environment env = planar("paper_r2", "r2", {5.0, 3.0});
+        oe::Environment env = planar("paper_r2", oe::SpaceType::R2, {5.0, 3.0});
         env.low = {-1.0, -2.0};
         env.start = {0.0, 0.0};
         env.goal = {3.75, 0.75};
@@ -177,7 +177,7 @@ int main(int argc, char **argv)
     {
         oe::Environment env;
         env.name = "paper_s2";
-        env.spaceType = "s2";
+        env.spaceType = oe::SpaceType::S2;
         env.start = {pi, pi / 2};
         env.goal = {0.55, 2.2};
         auto space = std::make_shared<ompl_ext::SphereStateSpace>();
@@ -200,7 +200,8 @@ int main(int argc, char **argv)
         {
             space->interpolate(a.get(), b.get(), t, on.get());
             const Eigen::Vector3d p(on->x(), on->y(), on->z());
-            const Eigen::Vector3d normal = Eigen::Vector3d(a->x(), a->y(), a->z()).cross(Eigen::Vector3d(b->x(), b->y(), b->z())).normalized();
+            const Eigen::Vector3d normal =
+                Eigen::Vector3d(a->x(), a->y(), a->z()).cross(Eigen::Vector3d(b->x(), b->y(), b->z())).normalized();
             env.caps.push_back({(std::cos(sideways) * p + std::sin(sideways) * normal).normalized(), radius});
         }
         save(env, dir);
@@ -208,16 +209,17 @@ int main(int argc, char **argv)
 
     // boxes_r2: 12 seeded boxes, point robot; optimum by the visibility graph.
     {
-        oe::Environment env = planar("boxes_r2", "r2", {10.0, 10.0});
+        oe::Environment env = planar("boxes_r2", oe::SpaceType::R2, {10.0, 10.0});
         env.start = {0.5, 0.5};
         env.goal = {9.5, 9.5};
         ompl::RNG rng(12);
         while (env.obstacles.size() < 12)
         {
             const oc::Box box{{rng.uniformReal(1.0, 9.0), rng.uniformReal(1.0, 9.0)},
-                              {rng.uniformReal(0.5, 2.0), rng.uniformReal(0.5, 2.0)}, 0.0};
-            const bool clearOfEnds = (box.center - Vector2d(0.5, 0.5)).norm() > 1.8 &&
-                                     (box.center - Vector2d(9.5, 9.5)).norm() > 1.8;
+                              {rng.uniformReal(0.5, 2.0), rng.uniformReal(0.5, 2.0)},
+                              0.0};
+            const bool clearOfEnds =
+                (box.center - Vector2d(0.5, 0.5)).norm() > 1.8 && (box.center - Vector2d(9.5, 9.5)).norm() > 1.8;
             if (clearOfEnds)
                 env.obstacles.emplace_back(box);
         }
@@ -229,7 +231,7 @@ int main(int argc, char **argv)
 
     // maze_se2: a 6 × 6 seeded maze of 3 m cells, a car-sized box.
     {
-        oe::Environment env = planar("maze_se2", "se2", {18.0, 18.0});
+        oe::Environment env = planar("maze_se2", oe::SpaceType::SE2, {18.0, 18.0});
         env.obstacles = maze(6, 3.0, 0.3, 2026);
         env.robot = carBox;
         env.start = {1.5, 1.5, 0.0};
@@ -240,8 +242,9 @@ int main(int argc, char **argv)
 
     // bugtrap_se2: a C-shaped polygon around the start, opening away from the goal (a classic bug trap); the car mesh.
     {
-        oe::Environment env = planar("bugtrap_se2", "se2", {20.0, 20.0});
-        env.obstacles.emplace_back(oc::Polygon{{{5, 5}, {12, 5}, {12, 15}, {5, 15}, {5, 14}, {11, 14}, {11, 6}, {5, 6}}});
+        oe::Environment env = planar("bugtrap_se2", oe::SpaceType::SE2, {20.0, 20.0});
+        env.obstacles.emplace_back(
+            oc::Polygon{{{5, 5}, {12, 5}, {12, 15}, {5, 15}, {5, 14}, {11, 14}, {11, 6}, {5, 6}}});
         env.robot = car;
         env.start = {9.0, 10.0, pi};
         env.goal = {17.0, 10.0, 0.0};
@@ -251,7 +254,7 @@ int main(int argc, char **argv)
 
     // random_polygons_se2: 16 seeded star-shaped polygons.
     {
-        oe::Environment env = planar("random_polygons_se2", "se2", {20.0, 20.0});
+        oe::Environment env = planar("random_polygons_se2", oe::SpaceType::SE2, {20.0, 20.0});
         ompl::RNG rng(16);
         while (env.obstacles.size() < 16)
         {
@@ -276,7 +279,7 @@ int main(int argc, char **argv)
 
     // barriers_se2 and dubins_barriers: four walls with gaps at alternating heights.
     {
-        oe::Environment env = planar("barriers_se2", "se2", {20.0, 10.0});
+        oe::Environment env = planar("barriers_se2", oe::SpaceType::SE2, {20.0, 10.0});
         for (int i = 0; i < 4; ++i)
         {
             const double x = 4.0 + 4.0 * i, gap = i % 2 == 0 ? 8.0 : 2.0;
@@ -289,23 +292,23 @@ int main(int argc, char **argv)
         env.motionCheck = oe::MotionCheck::DISCRETE;
         save(env, dir);
         env.name = "dubins_barriers";
-        env.spaceType = "dubins";
+        env.spaceType = oe::SpaceType::DUBINS;
         env.motionCheck = oe::MotionCheck::CERTIFIED;
         env.turningRadius = 0.75;
         save(env, dir);
         // Reeds-Shepp has no certified check (its curves are not parametrised by arc length): discrete.
         env.name = "reedsshepp_barriers";
-        env.spaceType = "reedsshepp";
+        env.spaceType = oe::SpaceType::REEDS_SHEPP;
         env.motionCheck = oe::MotionCheck::DISCRETE;
         save(env, dir);
     }
 
-    // Terrain (README "Uneven terrain"): each with a long wandering initial trail (the paper's exploring leader) and its
-    // reference length: exact on the corrugated surface (it unrolls), else the refined grid geodesic.
+    // Terrain (README "Uneven terrain"): each with a long wandering initial trail (the paper's exploring leader) and
+    // its reference length: exact on the corrugated surface (it unrolls), else the refined grid geodesic.
     {
         const auto terrainEnv = [&](const std::string &name, const oe::TerrainSurface &surface, Vector2d start,
                                     Vector2d goal) {
-            oe::Environment env = planar(name, "terrain", {10.0, 10.0});
+            oe::Environment env = planar(name, oe::SpaceType::TERRAIN, {10.0, 10.0});
             env.surface = surface;
             env.start = {start.x(), start.y()};
             env.goal = {goal.x(), goal.y()};
@@ -330,14 +333,14 @@ int main(int argc, char **argv)
             save(env, dir);
         };
         oe::TerrainSurface corrugated;
-        corrugated.type = "corrugated";
+        corrugated.type = oe::SurfaceType::CORRUGATED;
         corrugated.amplitude = 1.0;
         corrugated.frequency = 3.0;
         terrainEnv("terrain_corrugated", corrugated, {1.0, 1.0}, {4.0, 9.0});
 
         // A pass between two hills, and a pit beside the way.
         oe::TerrainSurface hills;
-        hills.type = "gaussians";
+        hills.type = oe::SurfaceType::GAUSSIANS;
         hills.hills = {{{4.0, 6.0}, 1.2, 2.0}, {{6.5, 3.5}, 1.2, 2.0}, {{7.5, 7.5}, 1.0, -1.5}};
         terrainEnv("terrain_hills", hills, {1.0, 1.5}, {9.0, 8.5});
 
@@ -371,7 +374,7 @@ int main(int argc, char **argv)
                     map << heights[i * n + j] << (j + 1 < n ? "," : "\n");
         }
         oe::TerrainSurface heightmap;
-        heightmap.type = "heightmap";
+        heightmap.type = oe::SurfaceType::HEIGHTMAP;
         heightmap.file = mapFile;
         heightmap.metresPerPixel = 0.1;
         heightmap.heightScale = 1.0;

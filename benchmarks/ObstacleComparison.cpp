@@ -1,10 +1,11 @@
-// Optimiser comparison among obstacles (README "The clearance margin and collision checking"): on each environment, the same raw RRTConnect paths are
-// shortened by PathSimplifier::simplifyMax, LocalPursuit and shortcut-then-pursuit (simplifyMax, then
-// LocalPursuit, which never lengthens, so it is never longer than simplifyMax), side by side in one run, under the environment's own motion check. Every output is then
-// re-checked under the strictest check the problem has (exact for point/disc robots among primitives, else
-// certified), since discrete checks let paths cut corners, and by an independent fine check (FineCollisionCheck:
-// FCL collision of solid primitives at 50 samples per resolution step). For LocalPursuit it also records when
-// its anytime iterates first reached simplifyMax's length on the same raw path. Writes obstacle_comparison.csv.
+// Optimiser comparison among obstacles (README "The clearance margin and collision checking"): on each environment, the
+// same raw RRTConnect paths are shortened by PathSimplifier::simplifyMax, LocalPursuit and shortcut-then-pursuit
+// (simplifyMax, then LocalPursuit, which never lengthens, so it is never longer than simplifyMax), side by side in one
+// run, under the environment's own motion check. Every output is then re-checked under the strictest check the problem
+// has (exact for point/disc robots among primitives, else certified), since discrete checks let paths cut corners, and
+// by an independent fine check (FineCollisionCheck: FCL collision of solid primitives at 50 samples per resolution
+// step). For LocalPursuit it also records when its anytime iterates first reached simplifyMax's length on the same raw
+// path. Writes obstacle_comparison.csv.
 #include "FineCollisionCheck.h"
 
 #include "ompl_ext/LocalPursuit.h"
@@ -81,7 +82,9 @@ int main(int argc, char **argv)
     app.add_option("--out", out, "CSV file to write")->capture_default_str();
     app.add_option("--runs", runs, "raw paths per environment")->check(CLI::PositiveNumber)->capture_default_str();
     app.add_option("--seed", seed, "seed of OMPL's random numbers")->capture_default_str();
-    app.add_option("--time", timeLimit, "seconds allowed per optimisation")->check(CLI::PositiveNumber)->capture_default_str();
+    app.add_option("--time", timeLimit, "seconds allowed per optimisation")
+        ->check(CLI::PositiveNumber)
+        ->capture_default_str();
     app.add_option("--clearance", clearance, "clearance margin δ (default: the environment file's)")
         ->check(CLI::NonNegativeNumber);
     app.add_option("--motion-check", check, "motion check for the optimisers: the file's own, or one for all")
@@ -104,7 +107,7 @@ int main(int argc, char **argv)
     for (const std::string &file : files)
     {
         oe::Environment env = oe::loadEnvironment(file);
-        const bool graphable = env.spaceType == "r2" && env.robot.type == oc::PlanarRobot::Type::POINT &&
+        const bool graphable = env.spaceType == oe::SpaceType::R2 && env.robot.type == oc::PlanarRobot::Type::POINT &&
                                !env.obstacles.empty() &&
                                std::all_of(env.obstacles.begin(), env.obstacles.end(), [](const auto &o) {
                                    return std::holds_alternative<oc::Box>(o) || std::holds_alternative<oc::Polygon>(o);
@@ -114,16 +117,12 @@ int main(int argc, char **argv)
             {
                 const oc::VisibilityGraph graph(env.obstacles, env.low, env.high, 1e-9, factor * env.clearance);
                 cost << env.name << ',' << factor * env.clearance << ','
-                     << oc::VisibilityGraph::length(graph.shortestPath({env.start[0], env.start[1]},
-                                                                      {env.goal[0], env.goal[1]}))
+                     << oc::VisibilityGraph::length(
+                            graph.shortestPath({env.start[0], env.start[1]}, {env.goal[0], env.goal[1]}))
                      << '\n';
             }
-        if (check == "discrete")
-            env.motionCheck = oe::MotionCheck::DISCRETE;
-        else if (check == "exact")
-            env.motionCheck = oe::MotionCheck::EXACT;
-        else if (check == "certified")
-            env.motionCheck = oe::MotionCheck::CERTIFIED;
+        if (check != "file")
+            oe::fromString(check, &env.motionCheck);  // CLI11 has checked the name
         if (clearance >= 0.0)
             env.setClearance(clearance);
         const og::SimpleSetupPtr setup = env.makeSimpleSetup();
@@ -183,10 +182,11 @@ int main(int argc, char **argv)
                 csv << env.name << ',' << run << ',' << name << ',' << oe::toString(env.motionCheck) << ','
                     << oe::toString(strictEnv.motionCheck) << ',' << raw.length() << ',' << path.length() << ','
                     << path.getStateCount() << ',' << (env.optimum ? *env.optimum : std::nan("")) << ',' << seconds
-                    << ',' << checks << ',' << allMotionsValid(si, path) << ',' << allMotionsValid(strict, path)
-                    << ',' << fine.pathIsFree(path) << ',' << env.clearance << ','
+                    << ',' << checks << ',' << allMotionsValid(si, path) << ',' << allMotionsValid(strict, path) << ','
+                    << fine.pathIsFree(path) << ',' << env.clearance << ','
                     << (name == "LocalPursuit" && path.length() <= simplifyMaxLength ?
-                            (std::isnan(secondsToSimplifyMax) ? seconds : secondsToSimplifyMax) : std::nan(""))
+                            (std::isnan(secondsToSimplifyMax) ? seconds : secondsToSimplifyMax) :
+                            std::nan(""))
                     << '\n';
                 if (name == "simplifyMax")
                     simplifyMaxLength = path.length();
@@ -196,6 +196,6 @@ int main(int argc, char **argv)
     }
     if (!cost.str().empty())
         std::ofstream(fs::path(out).replace_filename("clearance_cost.csv")) << "problem,clearance,optimum\n"
-                                                                             << cost.str();
+                                                                            << cost.str();
     return 0;
 }

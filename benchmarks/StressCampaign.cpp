@@ -137,8 +137,7 @@ namespace
             }
             w.si->freeState(candidate);
         }
-        if (path.getStateCount() < 2 ||
-            !w.si->equalStates(path.getState(path.getStateCount() - 1), goal))
+        if (path.getStateCount() < 2 || !w.si->equalStates(path.getState(path.getStateCount() - 1), goal))
         {
             auto planner = std::make_shared<og::RRTConnect>(w.si);
             w.pdef->clearSolutionPaths();
@@ -157,7 +156,8 @@ namespace
             dense.interpolate(static_cast<unsigned int>(path.getStateCount() * rng.uniformInt(2, 20)));
             bool valid = true;
             for (std::size_t i = 0; valid && i + 1 < dense.getStateCount(); ++i)
-                valid = w.si->isValid(dense.getState(i + 1)) && w.si->checkMotion(dense.getState(i), dense.getState(i + 1));
+                valid =
+                    w.si->isValid(dense.getState(i + 1)) && w.si->checkMotion(dense.getState(i), dense.getState(i + 1));
             if (valid)
                 path = dense;
         }
@@ -168,7 +168,8 @@ namespace
     void explain(const World &w, unsigned int run, const og::PathGeometric &input, const og::PathGeometric &output)
     {
         std::string name = w.description + " run " + std::to_string(run);
-        std::replace_if(name.begin(), name.end(), [](char c) { return !std::isalnum(static_cast<unsigned char>(c)); }, '_');
+        std::replace_if(
+            name.begin(), name.end(), [](char c) { return !std::isalnum(static_cast<unsigned char>(c)); }, '_');
         const std::string stem = explainFolder + "/" + name;
         std::ofstream inputFile(stem + ".input.path"), outputFile(stem + ".output.path");
         inputFile << std::setprecision(17);
@@ -212,10 +213,11 @@ namespace
             tally.seconds += ompl::time::seconds(ompl::time::now() - start);
             tally.longer += path.length() > input.length() * (1.0 + 1e-12) ? 1 : 0;
             const std::size_t last = path.getStateCount() - 1, inputLast = input.getStateCount() - 1;
-            tally.endpointChanged += path.getStateCount() < 2 || !w.si->equalStates(path.getState(0), input.getState(0)) ||
-                                             !w.si->equalStates(path.getState(last), input.getState(inputLast))
-                                         ? 1
-                                         : 0;
+            tally.endpointChanged += path.getStateCount() < 2 ||
+                                             !w.si->equalStates(path.getState(0), input.getState(0)) ||
+                                             !w.si->equalStates(path.getState(last), input.getState(inputLast)) ?
+                                         1 :
+                                         0;
             if (!w.independentlyValid(path))
             {
                 ++(w.soundCheck ? tally.invalid : tally.invalidUnsound);
@@ -234,7 +236,8 @@ namespace
         const Eigen::Vector2d center(rng.uniformReal(low.x(), high.x()), rng.uniformReal(low.y(), high.y()));
         const double kind = rng.uniformReal(0.0, 1.0);
         if (kind < 0.4)
-            return oc::Box{center, {rng.uniformReal(0.2, 2.0), rng.uniformReal(0.2, 2.0)}, rng.uniformReal(-M_PI, M_PI)};
+            return oc::Box{
+                center, {rng.uniformReal(0.2, 2.0), rng.uniformReal(0.2, 2.0)}, rng.uniformReal(-M_PI, M_PI)};
         if (kind < 0.7)
             return oc::Circle{center, rng.uniformReal(0.2, 1.2)};
         // A convex polygon: 3-7 vertices at increasing angles around the centre.
@@ -255,22 +258,24 @@ namespace
     {
         env = oe::Environment();
         env.name = "stress_" + space;
-        env.spaceType = space;
+        if (!oe::fromString(space, &env.spaceType))
+            throw std::invalid_argument("not an environment space: " + space);
         env.low = {0.0, 0.0};
         env.high = {10.0, 10.0};
         const double margins[] = {0.0, 0.01, 0.05};
         env.clearance = margins[rng.uniformInt(0, 2)];
-        const bool planar = space == "r2" || space == "se2" || space == "dubins" || space == "reedsshepp";
-        if (space == "r2")
-            env.robot = rng.uniformBool() ? oc::PlanarRobot::point() : oc::PlanarRobot::disc(rng.uniformReal(0.05, 0.3));
+        const bool planar = env.spaceType != oe::SpaceType::S2 && env.spaceType != oe::SpaceType::TERRAIN;
+        if (env.spaceType == oe::SpaceType::R2)
+            env.robot =
+                rng.uniformBool() ? oc::PlanarRobot::point() : oc::PlanarRobot::disc(rng.uniformReal(0.05, 0.3));
         else if (planar)
             env.robot = oc::PlanarRobot::box(rng.uniformReal(0.3, 1.0), rng.uniformReal(0.2, 0.5));
-        if (space == "dubins" || space == "reedsshepp")
+        if (oe::isCar(env.spaceType))
             env.turningRadius = rng.uniformReal(0.3, 1.5);
         if (planar)
             for (int i = rng.uniformInt(0, 10); i > 0; --i)
                 env.obstacles.push_back(randomPlanarObstacle(rng, env.low, env.high));
-        if (space == "s2")
+        if (env.spaceType == oe::SpaceType::S2)
         {
             env.bodyRadius = rng.uniformBool() ? 0.0 : rng.uniformReal(0.01, 0.05);
             for (int i = rng.uniformInt(1, 8); i > 0; --i)
@@ -279,12 +284,13 @@ namespace
                 env.caps.push_back({c.normalized(), rng.uniformReal(0.05, 0.4)});
             }
         }
-        if (space == "terrain")
+        if (env.spaceType == oe::SpaceType::TERRAIN)
         {
-            env.surface.type = "gaussians";
+            env.surface.type = oe::SurfaceType::GAUSSIANS;
             for (int i = rng.uniformInt(1, 5); i > 0; --i)
                 env.surface.hills.push_back({{rng.uniformReal(1.0, 9.0), rng.uniformReal(1.0, 9.0)},
-                                             rng.uniformReal(0.8, 2.5), rng.uniformReal(-2.0, 2.0)});
+                                             rng.uniformReal(0.8, 2.5),
+                                             rng.uniformReal(-2.0, 2.0)});
         }
         // The checks this world allows, chosen at random.
         std::vector<oe::MotionCheck> checks{oe::MotionCheck::DISCRETE};
@@ -293,14 +299,14 @@ namespace
         if (oe::strictestMotionCheck(env) == oe::MotionCheck::EXACT)
             checks.push_back(oe::MotionCheck::CERTIFIED);
         env.motionCheck = checks[rng.uniformInt(0, static_cast<int>(checks.size()) - 1)];
-        const std::size_t dimension = space == "r2" || space == "s2" || space == "terrain" ? 2 : 3;
+        const std::size_t dimension = oe::poseDimension(env.spaceType);
         for (int attempt = 0; attempt < 100; ++attempt)
         {
             env.start.clear();
             env.goal.clear();
             for (std::vector<double> *q : {&env.start, &env.goal})
             {
-                if (space == "s2")
+                if (env.spaceType == oe::SpaceType::S2)
                     *q = {rng.uniformReal(-M_PI, M_PI), rng.uniformReal(0.1, M_PI - 0.1)};
                 else
                     *q = {rng.uniformReal(0.5, 9.5), rng.uniformReal(0.5, 9.5)};
@@ -317,7 +323,7 @@ namespace
                 world.independentlyValid = [fine](const og::PathGeometric &p) { return fine->pathIsFree(p); };
                 world.soundCheck = oe::motionCheckIsSound(env);
                 world.environment = &env;
-                world.description = "check " + oe::toString(env.motionCheck) + ", clearance " +
+                world.description = "check " + std::string(oe::toString(env.motionCheck)) + ", clearance " +
                                     std::to_string(env.clearance);
                 return true;
             }
@@ -429,7 +435,8 @@ namespace
         return w;
     }
 
-    const std::vector<std::string> kSpaces{"r2", "r3", "r5", "r7", "se2", "se3", "dubins", "reedsshepp", "s2", "terrain"};
+    const std::vector<std::string> kSpaces{"r2",  "r3",     "r5",         "r7", "se2",
+                                           "se3", "dubins", "reedsshepp", "s2", "terrain"};
 
     /** A world running in a child process, which writes its tally to a pipe. */
     struct Child
@@ -481,9 +488,9 @@ namespace
     Tally finishWorld(const Child &child)
     {
         Tally tally;
-        const int read = std::fscanf(child.results, "%lu %lu %lu %lu %lu %lu %lu %lu %lg", &tally.runs,
-                                     &tally.longer, &tally.invalid, &tally.endpointChanged, &tally.exceptions,
-                                     &tally.rejected, &tally.invalidInputs, &tally.invalidUnsound, &tally.seconds);
+        const int read = std::fscanf(child.results, "%lu %lu %lu %lu %lu %lu %lu %lu %lg", &tally.runs, &tally.longer,
+                                     &tally.invalid, &tally.endpointChanged, &tally.exceptions, &tally.rejected,
+                                     &tally.invalidInputs, &tally.invalidUnsound, &tally.seconds);
         std::fclose(child.results);
         int status = 0;
         waitpid(child.pid, &status, 0);
@@ -511,8 +518,8 @@ namespace
                 tally.add(finishWorld(running.front()));
                 running.erase(running.begin());
             }
-            running.push_back(
-                startWorld(space, seed * 1000003u + static_cast<std::uint_fast32_t>(spaceIndex * 100000 + world), count));
+            running.push_back(startWorld(
+                space, seed * 1000003u + static_cast<std::uint_fast32_t>(spaceIndex * 100000 + world), count));
         }
         for (const Child &child : running)
             tally.add(finishWorld(child));
@@ -533,7 +540,9 @@ int main(int argc, char **argv)
     app.add_option("--runs-per-world", runsPerWorld, "optimisations per random world")
         ->check(CLI::PositiveNumber)
         ->capture_default_str();
-    app.add_option("--jobs", jobs, "worlds at a time, one process each")->check(CLI::PositiveNumber)->capture_default_str();
+    app.add_option("--jobs", jobs, "worlds at a time, one process each")
+        ->check(CLI::PositiveNumber)
+        ->capture_default_str();
     app.add_option("--seed", seed, "seed; world w of a space is seeded from it")->capture_default_str();
     app.add_option("--spaces", spaces, "spaces to run")->check(CLI::IsMember(kSpaces))->capture_default_str();
     app.add_option("--out", out, "CSV file to write")->capture_default_str();
@@ -565,10 +574,9 @@ int main(int argc, char **argv)
             tally.add(runWorlds(space, s, seed, next, missing, runsPerWorld, jobs));
             next += (missing + runsPerWorld - 1) / runsPerWorld;
         }
-        csv << space << ',' << tally.runs << ',' << tally.longer << ',' << tally.invalid << ','
-            << tally.endpointChanged << ',' << tally.crashed << ',' << tally.exceptions << ',' << tally.rejected << ','
-            << tally.invalidInputs << ',' << tally.invalidUnsound << ',' << std::setprecision(6) << tally.seconds
-            << '\n';
+        csv << space << ',' << tally.runs << ',' << tally.longer << ',' << tally.invalid << ',' << tally.endpointChanged
+            << ',' << tally.crashed << ',' << tally.exceptions << ',' << tally.rejected << ',' << tally.invalidInputs
+            << ',' << tally.invalidUnsound << ',' << std::setprecision(6) << tally.seconds << '\n';
         std::cout << space << ": " << tally.runs << " runs, " << tally.longer << " longer, " << tally.invalid
                   << " invalid, " << tally.endpointChanged << " endpoints changed, " << tally.crashed << " crashed, "
                   << tally.exceptions << " exceptions, " << tally.rejected << " inputs rejected; "
@@ -576,7 +584,8 @@ int main(int argc, char **argv)
                   << " of the invalid had an invalid input, " << std::setprecision(3)
                   << ompl::time::seconds(ompl::time::now() - spaceStart) << " s" << std::endl;
         clean = clean && tally.longer + tally.invalid + tally.endpointChanged + tally.crashed + tally.exceptions +
-                             tally.rejected == 0;
+                                 tally.rejected ==
+                             0;
         total.add(tally);
     }
     std::cout << "wrote " << out << " (" << total.runs << " runs)" << std::endl;

@@ -1,5 +1,5 @@
-// The paper's scenario on uneven terrain (README "Uneven terrain"): robots start from a long trail (the file's wandering
-// exploration path, or the chart-straight line, which odometry would drive and which is not a geodesic) and
+// The paper's scenario on uneven terrain (README "Uneven terrain"): robots start from a long trail (the file's
+// wandering exploration path, or the chart-straight line, which odometry would drive and which is not a geodesic) and
 // learn the shortest path by local pursuit with a fixed separation Δ, shuttling between start and goal. Writes
 // every trip's length (terrain_iterations.csv), some trips' paths (terrain_paths.csv) and each surface's
 // heights on a grid (terrain_heights_PROBLEM.csv) for make_report.py.
@@ -80,7 +80,7 @@ int main(int argc, char **argv)
     for (const std::string &file : files)
     {
         const oe::Environment env = oe::loadEnvironment(file);
-        if (env.spaceType != "terrain")
+        if (env.spaceType != oe::SpaceType::TERRAIN)
         {
             std::cerr << "ompl_ext_terrain: " << file << " is not a terrain environment\n";
             return 2;
@@ -92,8 +92,9 @@ int main(int argc, char **argv)
         const ob::State *goal = pdef->getGoal()->as<ob::GoalState>()->getState();
         for (const std::string initial : {"wandering", "chart_line"})
         {
-            og::PathGeometric path = initial == std::string("wandering") ? env.loadInitialPath(si)
-                                                                         : chartLine(si, pdef->getStartState(0), goal, 40);
+            og::PathGeometric path = initial == std::string("wandering") ?
+                                         env.loadInitialPath(si) :
+                                         chartLine(si, pdef->getStartState(0), goal, 40);
             iterations << env.name << ',' << initial << ",0," << path.length() << ',' << reference << ",0\n";
             writePath(paths, env.name, initial, 0, path);
             LocalPursuit::Options options;

@@ -22,7 +22,8 @@ namespace
 
     oe::Environment bundled(const std::string &name)
     {
-        return oe::loadEnvironment((std::filesystem::path(OMPL_EXT_SOURCE_DIR) / "environments" / (name + ".yaml")).string());
+        return oe::loadEnvironment(
+            (std::filesystem::path(OMPL_EXT_SOURCE_DIR) / "environments" / (name + ".yaml")).string());
     }
 
     /** A raw (unsimplified) RRTConnect solution. */
@@ -142,15 +143,16 @@ TEST(LocalPursuitAmongObstacles, ReachesTheVisibilityGraphOptimumOnBoxWorlds)
             while (env.obstacles.size() < 12)
             {
                 const oc::Box box{{rng.uniformReal(1.0, 9.0), rng.uniformReal(1.0, 9.0)},
-                                  {rng.uniformReal(0.5, 2.0), rng.uniformReal(0.5, 2.0)}, 0.0};
-                if ((box.center - Eigen::Vector2d(0.5, 0.5)).norm() > 1.8 && (box.center - Eigen::Vector2d(9.5, 9.5)).norm() > 1.8)
+                                  {rng.uniformReal(0.5, 2.0), rng.uniformReal(0.5, 2.0)},
+                                  0.0};
+                if ((box.center - Eigen::Vector2d(0.5, 0.5)).norm() > 1.8 &&
+                    (box.center - Eigen::Vector2d(9.5, 9.5)).norm() > 1.8)
                     env.obstacles.emplace_back(box);
             }
         }
         const Eigen::Vector2d start(env.start[0], env.start[1]), goal(env.goal[0], env.goal[1]);
-        const double optimum =
-            oc::VisibilityGraph::length(oc::VisibilityGraph(env.obstacles, env.low, env.high, 1e-9, env.clearance)
-                                            .shortestPath(start, goal));
+        const double optimum = oc::VisibilityGraph::length(
+            oc::VisibilityGraph(env.obstacles, env.low, env.high, 1e-9, env.clearance).shortestPath(start, goal));
         ASSERT_GT(env.clearance, 0.0);
         if (seed == 0)
         {
@@ -158,11 +160,12 @@ TEST(LocalPursuitAmongObstacles, ReachesTheVisibilityGraphOptimumOnBoxWorlds)
         }
         auto setup = env.makeSimpleSetup();
         const ob::SpaceInformationPtr &si = setup->getSpaceInformation();
-        og::PathGeometric path = perturbedOptimalClassPath(si, env.obstacles, env.low, env.high, start, goal,
-                                                             env.clearance, rng);
+        og::PathGeometric path =
+            perturbedOptimalClassPath(si, env.obstacles, env.low, env.high, start, goal, env.clearance, rng);
         ASSERT_GE(path.getStateCount(), 2u);
         expectValid(si, path);
-        const LocalPursuit::Summary summary = LocalPursuit(si).optimize(path, ob::timedPlannerTerminationCondition(20.0));
+        const LocalPursuit::Summary summary =
+            LocalPursuit(si).optimize(path, ob::timedPlannerTerminationCondition(20.0));
         ASSERT_TRUE(summary.isSolutionUsable()) << summary.message;
         EXPECT_GE(path.length(), optimum * (1 - 1e-5)) << "a valid path cannot beat the optimum";
         EXPECT_LT(path.length(), 1.001 * optimum) << "seed " << seed << ": " << summary.briefReport();
@@ -187,7 +190,8 @@ namespace
             return inner_->checkMotion(s1, s2);
         }
 
-        bool checkMotion(const ob::State *s1, const ob::State *s2, std::pair<ob::State *, double> &lastValid) const override
+        bool checkMotion(const ob::State *s1, const ob::State *s2,
+                         std::pair<ob::State *, double> &lastValid) const override
         {
             record(s1, s2);
             return inner_->checkMotion(s1, s2, lastValid);
@@ -204,7 +208,8 @@ namespace
     private:
         void record(const ob::State *s1, const ob::State *s2) const
         {
-            asked_.emplace_back(ob::ScopedState<>(si_->getStateSpace(), s1), ob::ScopedState<>(si_->getStateSpace(), s2));
+            asked_.emplace_back(ob::ScopedState<>(si_->getStateSpace(), s1),
+                                ob::ScopedState<>(si_->getStateSpace(), s2));
         }
 
         ob::MotionValidatorPtr inner_;
@@ -221,7 +226,7 @@ TEST(LocalPursuitShuttle, ChecksEveryMotionInTheDirectionOfTheResult)
     {
         ompl::RNG::setSeed(seed);
         oe::Environment env = bundled("barriers_se2");
-        env.spaceType = "reedsshepp";
+        env.spaceType = ompl_ext::environment::SpaceType::REEDS_SHEPP;
         env.turningRadius = 1.0;
         env.motionCheck = oe::MotionCheck::DISCRETE;
         auto setup = env.makeSimpleSetup();
@@ -236,6 +241,7 @@ TEST(LocalPursuitShuttle, ChecksEveryMotionInTheDirectionOfTheResult)
         LocalPursuit(si, options).optimize(path, ob::timedPlannerTerminationCondition(10.0));
         EXPECT_LE(path.length(), input.length());
         for (std::size_t i = 0; i + 1 < path.getStateCount(); ++i)
-            EXPECT_TRUE(recording->wasChecked(path.getState(i), path.getState(i + 1))) << "seed " << seed << ", motion " << i;
+            EXPECT_TRUE(recording->wasChecked(path.getState(i), path.getState(i + 1)))
+                << "seed " << seed << ", motion " << i;
     }
 }

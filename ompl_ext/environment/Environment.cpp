@@ -62,12 +62,12 @@ namespace ompl_ext::environment
         double sweepPerUnitFraction(const Environment &env, const ob::StateSpace &space)
         {
             const double r = env.robot.boundingRadius();
-            if (env.spaceType == "se2")
+            if (env.spaceType == SpaceType::SE2)
             {
                 const auto &se2 = static_cast<const ob::SE2StateSpace &>(space);
                 return se2.getSubspace(0)->getMaximumExtent() + r * M_PI;
             }
-            if (env.spaceType == "dubins" || env.spaceType == "reedsshepp")
+            if (isCar(env.spaceType))
                 return space.getMaximumExtent() * (1.0 + r / env.turningRadius);
             return space.getMaximumExtent();  // r2, terrain (chart steps are at most surface steps), s2 (angles)
         }
@@ -81,9 +81,9 @@ namespace ompl_ext::environment
         void setState(const Environment &env, const std::vector<double> &values, ob::ScopedState<> &state)
         {
             const ob::StateSpacePtr &space = state.getSpace();
-            if (env.spaceType == "s2")
+            if (env.spaceType == SpaceType::S2)
                 state->as<SphereStateSpace::StateType>()->setLongitudeColatitude(values.at(0), values.at(1));
-            else if (env.spaceType == "r2" || env.spaceType == "terrain")
+            else if (env.spaceType == SpaceType::R2 || env.spaceType == SpaceType::TERRAIN)
             {
                 state[0] = values.at(0);
                 state[1] = values.at(1);
@@ -107,41 +107,133 @@ namespace ompl_ext::environment
     {
     }
 
-    std::string toString(MotionCheck check)
+    namespace
     {
-        switch (check)
+        template <typename Enum>
+        struct Names;
+        template <>
+        struct Names<SpaceType>
         {
-            case MotionCheck::DISCRETE:
-                return "discrete";
-            case MotionCheck::EXACT:
-                return "exact";
-            case MotionCheck::CERTIFIED:
-                return "certified";
+            static constexpr std::pair<SpaceType, const char *> table[] = {{SpaceType::R2, "r2"},
+                                                                           {SpaceType::S2, "s2"},
+                                                                           {SpaceType::SE2, "se2"},
+                                                                           {SpaceType::DUBINS, "dubins"},
+                                                                           {SpaceType::REEDS_SHEPP, "reedsshepp"},
+                                                                           {SpaceType::TERRAIN, "terrain"}};
+        };
+        template <>
+        struct Names<SurfaceType>
+        {
+            static constexpr std::pair<SurfaceType, const char *> table[] = {{SurfaceType::CORRUGATED, "corrugated"},
+                                                                             {SurfaceType::GAUSSIANS, "gaussians"},
+                                                                             {SurfaceType::HEIGHTMAP, "heightmap"}};
+        };
+        template <>
+        struct Names<MotionCheck>
+        {
+            static constexpr std::pair<MotionCheck, const char *> table[] = {{MotionCheck::DISCRETE, "discrete"},
+                                                                             {MotionCheck::EXACT, "exact"},
+                                                                             {MotionCheck::CERTIFIED, "certified"}};
+        };
+
+        template <typename Enum>
+        const char *nameOf(Enum value)
+        {
+            for (const auto &[entry, name] : Names<Enum>::table)
+                if (entry == value)
+                    return name;
+            return "?";
         }
-        return "?";
+
+        template <typename Enum>
+        bool valueOf(const std::string &name, Enum *value)
+        {
+            for (const auto &[entry, entryName] : Names<Enum>::table)
+                if (name == entryName)
+                {
+                    *value = entry;
+                    return true;
+                }
+            return false;
+        }
+    }  // namespace
+
+    const char *toString(SpaceType type)
+    {
+        return nameOf(type);
+    }
+
+    const char *toString(SurfaceType type)
+    {
+        return nameOf(type);
+    }
+
+    const char *toString(MotionCheck check)
+    {
+        return nameOf(check);
+    }
+
+    bool fromString(const std::string &name, SpaceType *value)
+    {
+        return valueOf(name, value);
+    }
+
+    bool fromString(const std::string &name, SurfaceType *value)
+    {
+        return valueOf(name, value);
+    }
+
+    bool fromString(const std::string &name, MotionCheck *value)
+    {
+        return valueOf(name, value);
+    }
+
+    template <typename Enum>
+    std::string allNames()
+    {
+        std::string names;
+        for (const auto &entry : Names<Enum>::table)
+            names += (names.empty() ? "" : ", ") + std::string(entry.second);
+        return names;
+    }
+    template std::string allNames<SpaceType>();
+    template std::string allNames<SurfaceType>();
+    template std::string allNames<MotionCheck>();
+
+    bool isCar(SpaceType type)
+    {
+        return type == SpaceType::DUBINS || type == SpaceType::REEDS_SHEPP;
+    }
+
+    std::size_t poseDimension(SpaceType type)
+    {
+        return type == SpaceType::R2 || type == SpaceType::S2 || type == SpaceType::TERRAIN ? 2 : 3;
     }
 
     terrain::HeightFieldPtr TerrainSurface::make(const Eigen::Vector2d &low, const Eigen::Vector2d &high) const
     {
-        if (type == "corrugated")
-            return std::make_shared<terrain::CorrugatedSurface>(amplitude, frequency, low, high);
-        if (type == "gaussians")
-            return std::make_shared<terrain::GaussianSurface>(hills, low, high);
-        if (type == "heightmap")
-            return terrain::GridHeightMap::load(file, metresPerPixel, heightScale, low);
-        throw std::invalid_argument("unknown surface '" + type + "'");
+        switch (type)
+        {
+            case SurfaceType::CORRUGATED:
+                return std::make_shared<terrain::CorrugatedSurface>(amplitude, frequency, low, high);
+            case SurfaceType::GAUSSIANS:
+                return std::make_shared<terrain::GaussianSurface>(hills, low, high);
+            case SurfaceType::HEIGHTMAP:
+                return terrain::GridHeightMap::load(file, metresPerPixel, heightScale, low);
+        }
+        throw std::invalid_argument("unknown surface type");
     }
 
     MotionCheck strictestMotionCheck(const Environment &env)
     {
-        if (env.spaceType == "reedsshepp" || env.spaceType == "terrain")
+        if (env.spaceType == SpaceType::REEDS_SHEPP || env.spaceType == SpaceType::TERRAIN)
             return MotionCheck::DISCRETE;
         const bool round = env.robot.type == collision::PlanarRobot::Type::POINT ||
                            env.robot.type == collision::PlanarRobot::Type::DISC;
         const bool primitives = std::none_of(env.obstacles.begin(), env.obstacles.end(), [](const auto &o) {
             return std::holds_alternative<collision::TriangleMesh>(o);
         });
-        if ((env.spaceType == "r2" || env.spaceType == "se2") && round && primitives)
+        if ((env.spaceType == SpaceType::R2 || env.spaceType == SpaceType::SE2) && round && primitives)
             return MotionCheck::EXACT;
         return MotionCheck::CERTIFIED;
     }
@@ -186,15 +278,15 @@ namespace ompl_ext::environment
         bounds.setLow(1, low.y());
         bounds.setHigh(0, high.x());
         bounds.setHigh(1, high.y());
-        if (spaceType == "s2")
+        if (spaceType == SpaceType::S2)
             space = std::make_shared<SphereStateSpace>();
-        else if (spaceType == "r2")
+        else if (spaceType == SpaceType::R2)
         {
             auto r2 = std::make_shared<ob::RealVectorStateSpace>(2);
             r2->setBounds(bounds);
             space = r2;
         }
-        else if (spaceType == "terrain")
+        else if (spaceType == SpaceType::TERRAIN)
         {
             try
             {
@@ -208,14 +300,14 @@ namespace ompl_ext::environment
         else
         {
             std::shared_ptr<ob::SE2StateSpace> se2;
-            if (spaceType == "se2")
+            if (spaceType == SpaceType::SE2)
                 se2 = std::make_shared<ob::SE2StateSpace>();
-            else if (spaceType == "dubins")
+            else if (spaceType == SpaceType::DUBINS)
                 se2 = std::make_shared<DubinsStateSpace>(turningRadius);
-            else if (spaceType == "reedsshepp")
+            else if (spaceType == SpaceType::REEDS_SHEPP)
                 se2 = std::make_shared<ReedsSheppStateSpace>(turningRadius);
             else
-                throw EnvironmentError(file, lineOf(*this, "space"), "space.type", "unknown space '" + spaceType + "'");
+                throw EnvironmentError(file, lineOf(*this, "space"), "space.type", "unknown space type");
             se2->setBounds(bounds);
             space = se2;
         }
@@ -225,10 +317,9 @@ namespace ompl_ext::environment
         if (!(std::isfinite(clearance) && clearance >= 0.0))
             throw EnvironmentError(file, lineOf(*this, "clearance"), "clearance",
                                    "must be finite and >= 0, got " + std::to_string(clearance));
-        if (spaceType == "s2")
-            si->setStateValidityChecker(
-                std::make_shared<collision::SphereCapValidityChecker>(
-                    si, caps, bodyRadius, std::vector<std::shared_ptr<fcl::CollisionObjectd>>{}, clearance));
+        if (spaceType == SpaceType::S2)
+            si->setStateValidityChecker(std::make_shared<collision::SphereCapValidityChecker>(
+                si, caps, bodyRadius, std::vector<std::shared_ptr<fcl::CollisionObjectd>>{}, clearance));
         else
             si->setStateValidityChecker(
                 std::make_shared<collision::PlanarValidityChecker>(si, makeWorld(*this), robot, clearance));
@@ -247,26 +338,26 @@ namespace ompl_ext::environment
             switch (motionCheck)
             {
                 case MotionCheck::DISCRETE:
-                    if (spaceType == "dubins")
+                    if (spaceType == SpaceType::DUBINS)
                         si->setMotionValidator(std::make_shared<ob::DubinsMotionValidator>(si));
-                    else if (spaceType == "reedsshepp")
+                    else if (spaceType == SpaceType::REEDS_SHEPP)
                         si->setMotionValidator(std::make_shared<ob::ReedsSheppMotionValidator>(si));
                     break;
                 case MotionCheck::EXACT:
-                    if (spaceType == "terrain")
+                    if (spaceType == SpaceType::TERRAIN)
                         throw ompl::Exception("terrain motions are surface geodesics, not chart lines: use discrete");
-                    if (spaceType == "s2")
+                    if (spaceType == SpaceType::S2)
                         throw ompl::Exception("no exact motion test on S²; use certified");
                     si->setMotionValidator(std::make_shared<collision::ExactPlanarMotionValidator>(
                         si, std::static_pointer_cast<collision::PlanarValidityChecker>(si->getStateValidityChecker())));
                     break;
                 case MotionCheck::CERTIFIED:
-                    if (spaceType == "terrain")
+                    if (spaceType == SpaceType::TERRAIN)
                         throw ompl::Exception("no certified motion check on terrain: use discrete");
                     si->setMotionValidator(std::make_shared<collision::CertifiedMotionValidator>(
-                        si, spaceType == "s2" ? collision::CertifiedMotionValidator::sphereSweepBound(si) :
-                                                collision::CertifiedMotionValidator::planarSweepBound(
-                                                    si, robot.boundingRadius())));
+                        si, spaceType == SpaceType::S2 ?
+                                collision::CertifiedMotionValidator::sphereSweepBound(si) :
+                                collision::CertifiedMotionValidator::planarSweepBound(si, robot.boundingRadius())));
                     break;
             }
         }
@@ -274,7 +365,7 @@ namespace ompl_ext::environment
         {
             throw EnvironmentError(file, lineOf(*this, "motion_validation"), "motion_validation", e.what());
         }
-        if (spaceType == "dubins" || spaceType == "reedsshepp")
+        if (isCar(spaceType))
             si->setMotionValidator(std::make_shared<CurveBoundsMotionValidator>(si, si->getMotionValidator()));
         si->setup();
 
@@ -288,8 +379,8 @@ namespace ompl_ext::environment
             if (!si->isValid(state->get()))
                 throw EnvironmentError(file, lineOf(*this, key), key,
                                        clearance > 0.0 ? "in collision or closer than the clearance margin " +
-                                                             std::to_string(clearance) + " to an obstacle"
-                                                       : std::string("in collision"));
+                                                             std::to_string(clearance) + " to an obstacle" :
+                                                         std::string("in collision"));
         }
         setup->setStartAndGoalStates(s, g);
         return setup;

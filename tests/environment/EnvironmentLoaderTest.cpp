@@ -100,7 +100,7 @@ TEST(EnvironmentLoader, PaperInitialPathHasThePapersLength)
 TEST(EnvironmentLoader, OmplAppConfigWithMeshesLoadsAndSolves)
 {
     const oe::Environment env = oe::loadEnvironment((kSource / "tests/data/tiny.cfg").string());
-    EXPECT_EQ(env.spaceType, "se2");
+    EXPECT_EQ(env.spaceType, ompl_ext::environment::SpaceType::SE2);
     EXPECT_EQ(env.robot.type, ompl_ext::collision::PlanarRobot::Type::MESH);
     ASSERT_EQ(env.obstacles.size(), 1u);
     EXPECT_EQ(env.motionCheck, oe::MotionCheck::DISCRETE) << "OMPL.app plans with OMPL's discrete check";
@@ -176,7 +176,8 @@ TEST(EnvironmentLoader, SketchUpStyleColladaIsReadAsOmplAppReadsIt)
     EXPECT_EQ(firstInvalid(si, straight), 1) << "the straight motion crosses both walls";
     og::PathGeometric around(si);
     ob::ScopedState<ob::SE2StateSpace> s(si->getStateSpace());
-    for (const auto &[x, y] : std::vector<std::pair<double, double>>{{-8, 0}, {-8, 7}, {-2.5, 7}, {-2.5, -7}, {4, -7}, {4, 0}})
+    for (const auto &[x, y] :
+         std::vector<std::pair<double, double>>{{-8, 0}, {-8, 7}, {-2.5, 7}, {-2.5, -7}, {4, -7}, {4, 0}})
     {
         s->setXY(x, y);
         s->setYaw(0.0);
@@ -244,8 +245,9 @@ class EnvironmentLoaderErrors : public ::testing::TestWithParam<BadFile>
 
 TEST_P(EnvironmentLoaderErrors, NameFileLineAndKey)
 {
-    const std::string file = writeFile(std::string(GetParam().name) + (GetParam().text.rfind("[problem]", 0) == 0 ? ".cfg" : ".yaml"),
-                                       GetParam().text);
+    const std::string file =
+        writeFile(std::string(GetParam().name) + (GetParam().text.rfind("[problem]", 0) == 0 ? ".cfg" : ".yaml"),
+                  GetParam().text);
     const std::string message = loadError(file);
     ASSERT_FALSE(message.empty()) << "no error for " << GetParam().name;
     EXPECT_NE(message.find(file + ":" + GetParam().expected), std::string::npos) << message;
@@ -256,24 +258,31 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(
         BadFile{"bad_yaml", "name: t\nspace: {type: r2\nstart: [1, 1]\n", "3: yaml:"},
         BadFile{"unknown_key", kValidHeader + "colour: red\nstart: [1, 1]\ngoal: [2, 2]\n", "4: colour: unknown key"},
-        BadFile{"unknown_robot_key", "name: t\nspace: {type: r2, bounds: {low: [0, 0], high: [10, 10]}}\n"
-                                     "robot: {type: point, radius: 1}\nstart: [1, 1]\ngoal: [2, 2]\n",
+        BadFile{"unknown_robot_key",
+                "name: t\nspace: {type: r2, bounds: {low: [0, 0], high: [10, 10]}}\n"
+                "robot: {type: point, radius: 1}\nstart: [1, 1]\ngoal: [2, 2]\n",
                 "3: robot.radius: not a parameter"},
         BadFile{"wrong_type", kValidHeader + "start: [1, one]\ngoal: [2, 2]\n", "4: start[1]: expected a number"},
         BadFile{"wrong_size", kValidHeader + "start: [1, 1, 1]\ngoal: [2, 2]\n", "4: start: expected 2 numbers"},
         BadFile{"missing_goal", kValidHeader + "start: [1, 1]\n", "1: goal: missing"},
-        BadFile{"missing_mesh", kValidHeader + "obstacles:\n  - {type: mesh, file: nowhere.dae}\nstart: [1, 1]\ngoal: [2, 2]\n",
+        BadFile{"missing_mesh",
+                kValidHeader + "obstacles:\n  - {type: mesh, file: nowhere.dae}\nstart: [1, 1]\ngoal: [2, 2]\n",
                 "5: obstacles[0].file: file"},
         BadFile{"unknown_obstacle", kValidHeader + "obstacles:\n  - {type: blob}\nstart: [1, 1]\ngoal: [2, 2]\n",
                 "5: obstacles[0].type: unknown obstacle"},
-        BadFile{"degenerate_polygon",
-                kValidHeader + "obstacles:\n  - {type: polygon, vertices: [[1, 1], [2, 2], [3, 3]]}\nstart: [5, 1]\ngoal: [2, 4]\n",
-                "5: obstacles[0].vertices: polygon has zero area"},
+        BadFile{
+            "degenerate_polygon",
+            kValidHeader +
+                "obstacles:\n  - {type: polygon, vertices: [[1, 1], [2, 2], [3, 3]]}\nstart: [5, 1]\ngoal: [2, 4]\n",
+            "5: obstacles[0].vertices: polygon has zero area"},
         BadFile{"start_in_collision",
-                kValidHeader + "obstacles:\n  - {type: box, center: [1, 1], size: [1, 1]}\nstart: [1, 1]\ngoal: [5, 5]\n",
+                kValidHeader +
+                    "obstacles:\n  - {type: box, center: [1, 1], size: [1, 1]}\nstart: [1, 1]\ngoal: [5, 5]\n",
                 "6: start: in collision"},
-        BadFile{"goal_out_of_bounds", kValidHeader + "start: [1, 1]\ngoal: [12, 5]\n", "5: goal: out of the space's bounds"},
-        BadFile{"unknown_space", "name: t\nspace: {type: torus}\nstart: [1, 1]\ngoal: [2, 2]\n", "2: space.type: unknown space"},
+        BadFile{"goal_out_of_bounds", kValidHeader + "start: [1, 1]\ngoal: [12, 5]\n",
+                "5: goal: out of the space's bounds"},
+        BadFile{"unknown_space", "name: t\nspace: {type: torus}\nstart: [1, 1]\ngoal: [2, 2]\n",
+                "2: space.type: unknown space"},
         BadFile{"bad_motion_validation", kValidHeader + "start: [1, 1]\ngoal: [2, 2]\nmotion_validation: magic\n",
                 "6: motion_validation: unknown value"},
         BadFile{"exact_on_dubins",
@@ -281,19 +290,23 @@ INSTANTIATE_TEST_SUITE_P(
                 "start: [1, 1, 0]\ngoal: [5, 5, 0]\nmotion_validation: exact\n",
                 "4: motion_validation: ExactPlanarMotionValidator needs R"},
         // Keys that are lists or mappings (from mutated files): yaml-cpp's own "bad conversion" named no key.
-        BadFile{"list_as_key", kValidHeader + "[a, b]: 1\nstart: [1, 1]\ngoal: [2, 2]\n", "4: key: a key must be a plain string"},
-        BadFile{"map_as_robot_key", "name: t\nspace: {type: r2, bounds: {low: [0, 0], high: [10, 10]}}\n"
-                                    "robot: {type: point, {x: 1}: 2}\nstart: [1, 1]\ngoal: [2, 2]\n",
+        BadFile{"list_as_key", kValidHeader + "[a, b]: 1\nstart: [1, 1]\ngoal: [2, 2]\n",
+                "4: key: a key must be a plain string"},
+        BadFile{"map_as_robot_key",
+                "name: t\nspace: {type: r2, bounds: {low: [0, 0], high: [10, 10]}}\n"
+                "robot: {type: point, {x: 1}: 2}\nstart: [1, 1]\ngoal: [2, 2]\n",
                 "3: robot: a key must be a plain string"},
-        BadFile{"map_as_space_key", "name: t\nspace: {type: r2, [1]: 2, bounds: {low: [0, 0], high: [10, 10]}}\n"
-                                    "start: [1, 1]\ngoal: [2, 2]\n",
+        BadFile{"map_as_space_key",
+                "name: t\nspace: {type: r2, [1]: 2, bounds: {low: [0, 0], high: [10, 10]}}\n"
+                "start: [1, 1]\ngoal: [2, 2]\n",
                 "2: space: a key must be a plain string"},
         BadFile{"clearance_negative", kValidHeader + "start: [1, 1]\ngoal: [2, 2]\nclearance: -0.1\n",
                 "6: clearance: must be finite and >= 0"},
         BadFile{"clearance_nan", kValidHeader + "start: [1, 1]\ngoal: [2, 2]\nclearance: .nan\n", "6: clearance:"},
         BadFile{"clearance_too_large",
-                kValidHeader + "obstacles:\n  - {type: box, center: [3, 1], size: [1, 1]}\nstart: [1, 1]\ngoal: [5, 5]\n"
-                               "clearance: 2\n",
+                kValidHeader +
+                    "obstacles:\n  - {type: box, center: [3, 1], size: [1, 1]}\nstart: [1, 1]\ngoal: [5, 5]\n"
+                    "clearance: 2\n",
                 "6: start: in collision or closer than the clearance margin"},
         BadFile{"cfg_control", "[problem]\nworld = w.dae\nrobot = r.dae\ncontrol = kinematic_car\n",
                 "4: problem.control: control problems ('kinematic_car'"},
@@ -301,36 +314,45 @@ INSTANTIATE_TEST_SUITE_P(
                 "4: problem.objective: 'max_min_clearance' is not supported"},
         BadFile{"cfg_benchmark_key", "[problem]\nworld = w.dae\n[benchmark]\ntime = 3\n",
                 "4: benchmark.time: unknown key"},
-        BadFile{"cfg_unknown_key", "[problem]\nworld = w.dae\nrobot = r.dae\ncolour = red\n", "4: problem.colour: unknown key"},
+        BadFile{"cfg_unknown_key", "[problem]\nworld = w.dae\nrobot = r.dae\ncolour = red\n",
+                "4: problem.colour: unknown key"},
         BadFile{"cfg_3d", "[problem]\nworld = w.dae\nrobot = r.dae\nstart.z = 1\n", "4: problem.start.z: 3D problems"},
-        BadFile{"cfg_missing_mesh", "[problem]\nworld = nowhere.dae\nrobot = nowhere.dae\n", "3: problem.robot: cannot read mesh"},
+        BadFile{"cfg_missing_mesh", "[problem]\nworld = nowhere.dae\nrobot = nowhere.dae\n", "3: problem.robot: file"},
         BadFile{"cfg_bad_section", "[problem]\nworld = w.dae\n[extras]\nx = 1\n", "3: [extras]: unknown section"},
         // Found by fuzzing (tests/fuzz): an empty section name, an empty or scalar document named no key.
         BadFile{"cfg_empty_section", "[problem]\nworld = w.dae\n[]\n", "3: []: unknown section"},
         BadFile{"empty_yaml", "", "1: document: expected a mapping"},
-        BadFile{"file_name_too_long", kValidHeader + "start: [1, 1]\ngoal: [2, 2]\ninitial_path: " + std::string(5000, 'p') + "\n",
+        BadFile{"file_name_too_long",
+                kValidHeader + "start: [1, 1]\ngoal: [2, 2]\ninitial_path: " + std::string(5000, 'p') + "\n",
                 "6: initial_path: file"},
         BadFile{"scalar_yaml", "hello\n", "1: document: expected a mapping"},
-        BadFile{"terrain_without_surface", "space: {type: terrain, bounds: {low: [0, 0], high: [10, 10]}}\n"
-                                           "start: [1, 1]\ngoal: [5, 5]\n", "1: space.surface: missing"},
+        BadFile{"terrain_without_surface",
+                "space: {type: terrain, bounds: {low: [0, 0], high: [10, 10]}}\n"
+                "start: [1, 1]\ngoal: [5, 5]\n",
+                "1: space.surface: missing"},
         BadFile{"terrain_unknown_surface",
                 "space:\n  type: terrain\n  bounds: {low: [0, 0], high: [10, 10]}\n  surface: {type: volcano}\n"
-                "start: [1, 1]\ngoal: [5, 5]\n", "4: space.surface.type: unknown surface 'volcano'"},
+                "start: [1, 1]\ngoal: [5, 5]\n",
+                "4: space.surface.type: unknown surface 'volcano'"},
         BadFile{"terrain_bad_sigma",
                 "space:\n  type: terrain\n  bounds: {low: [0, 0], high: [10, 10]}\n"
                 "  surface: {type: gaussians, hills: [{center: [1, 1], sigma: -1, height: 1}]}\n"
-                "start: [1, 1]\ngoal: [5, 5]\n", "4: space.surface.hills[0].sigma: must be"},
+                "start: [1, 1]\ngoal: [5, 5]\n",
+                "4: space.surface.hills[0].sigma: must be"},
         BadFile{"terrain_missing_map",
                 "space:\n  type: terrain\n  bounds: {low: [0, 0], high: [10, 10]}\n"
                 "  surface: {type: heightmap, file: nowhere.csv, metres_per_pixel: 0.1}\n"
-                "start: [1, 1]\ngoal: [5, 5]\n", "4: space.surface.file: file"},
+                "start: [1, 1]\ngoal: [5, 5]\n",
+                "4: space.surface.file: file"},
         BadFile{"terrain_exact",
                 "space:\n  type: terrain\n  bounds: {low: [0, 0], high: [10, 10]}\n"
                 "  surface: {type: corrugated, amplitude: 1, frequency: 2}\n"
-                "start: [1, 1]\ngoal: [5, 5]\nmotion_validation: exact\n", "7: motion_validation: terrain motions"},
+                "start: [1, 1]\ngoal: [5, 5]\nmotion_validation: exact\n",
+                "7: motion_validation: terrain motions"},
         BadFile{"surface_on_r2",
                 "space: {type: r2, bounds: {low: [0, 0], high: [10, 10]}, surface: {type: corrugated}}\n"
-                "start: [1, 1]\ngoal: [5, 5]\n", "1: space.surface: only terrain"}),
+                "start: [1, 1]\ngoal: [5, 5]\n",
+                "1: space.surface: only terrain"}),
     [](const ::testing::TestParamInfo<BadFile> &info) { return std::string(info.param.name); });
 
 // With the automatic resolution, discrete motion checks cannot tunnel through a wall of 2% of the world's
@@ -339,7 +361,8 @@ TEST(EnvironmentLoader, ThinWallIsNotTunnelledThroughAtTheDefaultResolution)
 {
     const std::string text = kValidHeader + "obstacles:\n  - {type: box, center: [5, 5], size: [0.02, 10]}\n"
                                             "start: [1, 1]\ngoal: [9, 9]\nmotion_validation: discrete\n";
-    for (const auto &[resolution, expectTunnel] : {std::pair{std::string(), false}, {std::string("resolution: 0.01\n"), true}})
+    for (const auto &[resolution, expectTunnel] :
+         {std::pair{std::string(), false}, {std::string("resolution: 0.01\n"), true}})
     {
         const oe::Environment env = oe::loadEnvironment(writeFile("thin_wall.yaml", text + resolution));
         auto setup = env.makeSimpleSetup();

@@ -45,22 +45,65 @@ namespace ompl_ext::environment
         std::string key_;
     };
 
-    /** \brief How motions are checked. */
+    /** \brief The state space of an environment (`space.type`). */
+    enum class SpaceType
+    {
+        R2,           ///< "r2": the plane
+        S2,           ///< "s2": the unit sphere (SphereStateSpace)
+        SE2,          ///< "se2": a planar rigid body
+        DUBINS,       ///< "dubins": a forward-only car (DubinsStateSpace)
+        REEDS_SHEPP,  ///< "reedsshepp": a car that also reverses (ReedsSheppStateSpace)
+        TERRAIN       ///< "terrain": a height-field surface (TerrainStateSpace)
+    };
+
+    /** \brief The kind of a terrain surface (`space.surface.type`). */
+    enum class SurfaceType
+    {
+        CORRUGATED,  ///< "corrugated": h = amplitude · sin(frequency · x)
+        GAUSSIANS,   ///< "gaussians": a sum of Gaussian hills
+        HEIGHTMAP    ///< "heightmap": a .csv or .pgm grid
+    };
+
+    /** \brief How motions are checked (`motion_validation`). */
     enum class MotionCheck
     {
-        DISCRETE,   ///< OMPL's resolution-based check (the space's own validator: Discrete/Dubins/ReedsShepp)
-        EXACT,      ///< collision::ExactPlanarMotionValidator (point/disc robot, R²/SE(2), primitive obstacles)
-        CERTIFIED   ///< collision::CertifiedMotionValidator (endpoint-clearance bisection at the margin)
+        DISCRETE,  ///< "discrete": OMPL's resolution-based check (the space's own validator)
+        EXACT,     ///< "exact": collision::ExactPlanarMotionValidator (point/disc robot, R²/SE(2), primitives)
+        CERTIFIED  ///< "certified": collision::CertifiedMotionValidator (endpoint-clearance bisection at the margin)
     };
+
+    /** \brief The name environment files use, e.g. "reedsshepp". */
+    const char *toString(SpaceType type);
+    /** \brief The name environment files use, e.g. "gaussians". */
+    const char *toString(SurfaceType type);
+    /** \brief The name environment files use: "discrete", "exact" or "certified". */
+    const char *toString(MotionCheck check);
+
+    /** \brief The value toString() names \e name; false (and \e value unchanged) if none. */
+    bool fromString(const std::string &name, SpaceType *value);
+    /** \brief The value toString() names \e name; false (and \e value unchanged) if none. */
+    bool fromString(const std::string &name, SurfaceType *value);
+    /** \brief The value toString() names \e name; false (and \e value unchanged) if none. */
+    bool fromString(const std::string &name, MotionCheck *value);
+
+    /** \brief Every name of \e Enum (SpaceType, SurfaceType or MotionCheck), comma-separated, for messages. */
+    template <typename Enum>
+    std::string allNames();
+
+    /** \brief Dubins and Reeds-Shepp: the spaces with a turning radius. */
+    bool isCar(SpaceType type);
+
+    /** \brief Numbers in a start or goal: 2 on R², S² and terrain, 3 (x, y, yaw) on the SE(2)-like spaces. */
+    std::size_t poseDimension(SpaceType type);
 
     /** \brief The surface of a terrain environment, as written in the file. */
     struct TerrainSurface
     {
-        std::string type;                     ///< corrugated | gaussians | heightmap
-        double amplitude{0.0}, frequency{0.0}; ///< corrugated: h = amplitude · sin(frequency · x)
+        SurfaceType type{SurfaceType::CORRUGATED};
+        double amplitude{0.0}, frequency{0.0};              ///< corrugated: h = amplitude · sin(frequency · x)
         std::vector<terrain::GaussianSurface::Hill> hills;  ///< gaussians
-        std::string file;                     ///< heightmap: .csv or .pgm, resolved to a full path
-        double metresPerPixel{1.0}, heightScale{1.0};        ///< heightmap; its origin is the bounds' low corner
+        std::string file;                                   ///< heightmap: .csv or .pgm, resolved to a full path
+        double metresPerPixel{1.0}, heightScale{1.0};       ///< heightmap; its origin is the bounds' low corner
 
         /** \brief The height field over [low, high]. Throws std::runtime_error for an unreadable height map. */
         terrain::HeightFieldPtr make(const Eigen::Vector2d &low, const Eigen::Vector2d &high) const;
@@ -74,31 +117,31 @@ namespace ompl_ext::environment
         std::optional<unsigned int> runCount;
     };
 
-    /** \brief A planning problem (README "Environment files"): space, robot, obstacles, start, goal and optional known lengths.
-        Loaded from YAML or an OMPL.app .cfg (see EnvironmentLoader.h) and turned into an og::SimpleSetup. */
+    /** \brief A planning problem (README "Environment files"): space, robot, obstacles, start, goal and optional known
+        lengths. Loaded from YAML or an OMPL.app .cfg (see EnvironmentLoader.h) and turned into an og::SimpleSetup. */
     struct Environment
     {
         std::string name;
-        std::string file;                ///< where it was loaded from (for messages)
-        std::string spaceType{"r2"};     ///< r2 | s2 | se2 | dubins | reedsshepp | terrain
-        Eigen::Vector2d low{0.0, 0.0};   ///< planar bounds
+        std::string file;  ///< where it was loaded from (for messages)
+        SpaceType spaceType{SpaceType::R2};
+        Eigen::Vector2d low{0.0, 0.0};  ///< planar bounds
         Eigen::Vector2d high{1.0, 1.0};
-        double turningRadius{1.0};       ///< dubins, reedsshepp
-        TerrainSurface surface;          ///< terrain
-        collision::PlanarRobot robot;    ///< planar spaces
-        double bodyRadius{0.0};          ///< s2: geodesic radius of the body
+        double turningRadius{1.0};     ///< dubins, reedsshepp
+        TerrainSurface surface;        ///< terrain
+        collision::PlanarRobot robot;  ///< planar spaces
+        double bodyRadius{0.0};        ///< s2: geodesic radius of the body
         std::vector<collision::PlanarObstacle> obstacles;
         std::vector<collision::SphericalCap> caps;
-        std::vector<double> start;       ///< r2 [x, y]; se2-like [x, y, yaw]; s2 [longitude, colatitude]
+        std::vector<double> start;  ///< r2 [x, y]; se2-like [x, y, yaw]; s2 [longitude, colatitude]
         std::vector<double> goal;
-        std::optional<double> optimum;   ///< exact shortest length, if known
-        std::optional<double> bestKnown; ///< best length found so far, if recorded
-        std::string initialPath;         ///< optional path file (OMPL printAsMatrix), resolved to a full path
+        std::optional<double> optimum;    ///< exact shortest length, if known
+        std::optional<double> bestKnown;  ///< best length found so far, if recorded
+        std::string initialPath;          ///< optional path file (OMPL printAsMatrix), resolved to a full path
         MotionCheck motionCheck{MotionCheck::DISCRETE};
-        double resolution{0.0};          ///< state validity checking resolution; 0 = automatic (see makeSimpleSetup)
-        double clearance{0.0};           ///< clearance margin δ: a state is valid iff the robot is >= δ from obstacles
-        BenchmarkDefaults benchmark;     ///< from OMPL.app's [benchmark] section, if any
-        std::map<std::string, int> lines; ///< line of each top-level key in the file, for messages
+        double resolution{0.0};       ///< state validity checking resolution; 0 = automatic (see makeSimpleSetup)
+        double clearance{0.0};        ///< clearance margin δ: a state is valid iff the robot is >= δ from obstacles
+        BenchmarkDefaults benchmark;  ///< from OMPL.app's [benchmark] section, if any
+        std::map<std::string, int> lines;  ///< line of each top-level key in the file, for messages
 
         /** \brief Space, validity checker (with the clearance margin), motion validator, start and goal. The
             automatic resolution is the smallest of OMPL's 1%, a step of a quarter of the thinnest obstacle (so thin
@@ -121,9 +164,10 @@ namespace ompl_ext::environment
         double referenceLength() const;
     };
 
-    /** \brief The strictest motion check \e environment supports: exact for point and disc robots among boxes,
-        circles and polygons on R² and SE(2), discrete on Reeds-Shepp and terrain (no certified check exists
-        there: their motions are not chart lines or arc-length curves), certified otherwise. It is also the default when a file names none. */
+    /** \brief The strictest motion check \e environment supports: exact for point and disc robots among boxes, circles
+        and polygons on R² and SE(2), discrete on Reeds-Shepp and terrain (no certified check exists there: their
+        motions are not chart lines or arc-length curves), certified otherwise. It is also the default when a file names
+        none. */
     MotionCheck strictestMotionCheck(const Environment &environment);
 
     /** \brief True if every motion that \e environment's motion check accepts is valid all along, not only at the
@@ -136,8 +180,6 @@ namespace ompl_ext::environment
     /** \brief The world of a planar environment (its obstacles in FCL). */
     collision::PlanarWorldPtr makeWorld(const Environment &environment);
 
-    /** \brief "discrete", "exact" or "certified". */
-    std::string toString(MotionCheck check);
 }  // namespace ompl_ext::environment
 
 #endif
