@@ -10,15 +10,10 @@
 // Planner parameters are set with --param planner.name=value (OMPL's ParamSet names, e.g. rrtstar.range=0.5).
 // For the harness's own test, the environment variable OMPL_EXT_BENCHMARK_ABORT=planner/run aborts that run.
 #include "ompl_ext/LocalPursuitPlanner.h"
+#include "ompl_ext/PlannerRegistry.h"
 #include "ompl_ext/environment/EnvironmentLoader.h"
 
 #include <CLI/CLI.hpp>
-#include <ompl/geometric/planners/informedtrees/ABITstar.h>
-#include <ompl/geometric/planners/informedtrees/AITstar.h>
-#include <ompl/geometric/planners/informedtrees/BITstar.h>
-#include <ompl/geometric/planners/rrt/InformedRRTstar.h>
-#include <ompl/geometric/planners/rrt/RRTConnect.h>
-#include <ompl/geometric/planners/rrt/RRTstar.h>
 #include <ompl/tools/benchmark/Benchmark.h>
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
@@ -34,6 +29,7 @@
 #include <iomanip>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <sstream>
 
 namespace
@@ -43,56 +39,45 @@ namespace
     namespace og = ompl::geometric;
     namespace oe = ompl_ext::environment;
 
-    /** The planners the harness knows: command-line name → the name in the logs. */
-    const std::map<std::string, std::string> kPlannerNames{{"rrtconnect", "RRTConnect"},
-                                                           {"rrtstar", "RRTstar"},
-                                                           {"informedrrtstar", "InformedRRTstar"},
-                                                           {"bitstar", "BITstar"},
-                                                           {"abitstar", "ABITstar"},
-                                                           {"aitstar", "AITstar"},
-                                                           {"localpursuit", "LocalPursuitPlanner"},
-                                                           {"localpursuit_simplify", "LocalPursuitPlanner_simplify"}};
+    /** A harness configuration beyond the registry's planners: LocalPursuitPlanner seeded by simplified paths. */
+    const std::string kSimplifiedSeed = "localpursuit_simplify";
 
-    ob::PlannerPtr makeOmplPlanner(const std::string &name, const ob::SpaceInformationPtr &si)
+    /** The default comparison: RRTConnect, the asymptotically optimal planners and our planner's two seedings. */
+    const std::vector<std::string> kDefaultPlanners{"rrtconnect", "rrtstar", "informedrrtstar", "bitstar",
+                                                    "abitstar",   "aitstar", "localpursuit",    kSimplifiedSeed};
+
+    /** Every name --planners accepts: the registry's and kSimplifiedSeed. */
+    std::vector<std::string> harnessPlannerNames()
     {
-        if (name == "rrtconnect")
-            return std::make_shared<og::RRTConnect>(si);
-        if (name == "rrtstar")
-            return std::make_shared<og::RRTstar>(si);
-        if (name == "informedrrtstar")
-            return std::make_shared<og::InformedRRTstar>(si);
-        if (name == "bitstar" || name == "abitstar" || name == "aitstar")
-        {
-            ob::PlannerPtr tree = name == "bitstar"  ? ob::PlannerPtr(std::make_shared<og::BITstar>(si)) :
-                                  name == "abitstar" ? ob::PlannerPtr(std::make_shared<og::ABITstar>(si)) :
-                                                       ob::PlannerPtr(std::make_shared<og::AITstar>(si));
-            // These planners' vertex and edge counts are read from their own data structures while they plan,
-            // which is not thread-safe under the benchmark's progress thread: keep only the best cost.
-            auto &properties =
-                const_cast<ob::Planner::PlannerProgressProperties &>(tree->getPlannerProgressProperties());
-            for (auto it = properties.begin(); it != properties.end();)
-                it = it->first.rfind("best cost", 0) == 0 ? std::next(it) : properties.erase(it);
-            return tree;
-        }
-        if (name == "localpursuit" || name == "localpursuit_simplify")
-        {
-            auto lpp = std::make_shared<ompl_ext::LocalPursuitPlanner>(si);
-            lpp->setSimplifySeed(name == "localpursuit_simplify");
-            return lpp;
-        }
-        throw std::invalid_argument("unknown planner '" + name + "'");
+        std::vector<std::string> names = ompl_ext::plannerNames();
+        names.push_back(kSimplifiedSeed);
+        return names;
+    }
+
+    /** The planner's name in the logs. */
+    std::string logName(const std::string &name)
+    {
+        return name == kSimplifiedSeed ? "LocalPursuitPlanner_simplify" : ompl_ext::registeredPlanner(name).displayName;
     }
 
     /** A planner by its command-line name, named as in the logs. */
     ob::PlannerPtr makePlanner(const std::string &name, const ob::SpaceInformationPtr &si)
     {
-        ob::PlannerPtr planner = makeOmplPlanner(name, si);
-        planner->setName(kPlannerNames.at(name));
+        ob::PlannerPtr planner = ompl_ext::makePlanner(name == kSimplifiedSeed ? "localpursuit" : name, si);
+        if (name == kSimplifiedSeed)
+            planner->as<ompl_ext::LocalPursuitPlanner>()->setSimplifySeed(true);
+        if (name == "bitstar" || name == "abitstar" || name == "aitstar")
+        {
+            // These planners' vertex and edge counts are read from their own data structures while they plan,
+            // which is not thread-safe under the benchmark's progress thread: keep only the best cost.
+            auto &properties =
+                const_cast<ob::Planner::PlannerProgressProperties &>(planner->getPlannerProgressProperties());
+            for (auto it = properties.begin(); it != properties.end();)
+                it = it->first.rfind("best cost", 0) == 0 ? std::next(it) : properties.erase(it);
+        }
+        planner->setName(logName(name));
         return planner;
     }
-
-    const std::vector<std::string> kPlanners{"rrtconnect", "rrtstar", "informedrrtstar", "bitstar",
-                                             "abitstar",   "aitstar", "localpursuit",    "localpursuit_simplify"};
 
     /** One planner's block of an OMPL log. */
     struct PlannerBlock
@@ -183,103 +168,99 @@ namespace
     {
         unsigned int index{0}, count{1};
     };
-}  // namespace
 
-int main(int argc, char **argv)
-{
-    CLI::App app{"Benchmark planners on environment files with ompl::tools::Benchmark; one .log per problem"};
-    std::vector<std::string> files;
-    std::vector<std::string> planners = kPlanners;
-    double timeLimit = 1.0, memoryLimit = 4096.0, progressInterval = 0.05, clearance = -1.0;
-    unsigned int runs = 10, seed = 1;
-    unsigned int jobs = 1;
-    std::string shardText = "0/1", out = "results/logs", check = "file";
-    std::vector<std::string> paramTexts;
-    app.add_option("environments", files, "environment files (.yaml or OMPL.app .cfg)")
-        ->required()
-        ->check(CLI::ExistingFile);
-    app.add_option("--planners", planners, "planners to run")->check(CLI::IsMember(kPlanners))->capture_default_str();
-    app.add_option("--time", timeLimit, "seconds per run")->check(CLI::PositiveNumber)->capture_default_str();
-    app.add_option("--runs", runs, "runs per planner and problem")->check(CLI::PositiveNumber)->capture_default_str();
-    app.add_option("--seed", seed, "seed; run r of a planner uses a seed derived from it")->capture_default_str();
-    app.add_option("--progress-interval", progressInterval, "seconds between progress samples")
-        ->check(CLI::PositiveNumber)
-        ->capture_default_str();
-    app.add_option("--param", paramTexts, "planner parameter, e.g. rrtstar.range=0.5 (repeatable)");
-    app.add_option("--jobs", jobs, "runs at a time, one process each (give each a core of its own)")
-        ->check(CLI::PositiveNumber)
-        ->capture_default_str();
-    app.add_option("--shard", shardText, "run only shard i of n (0-based), e.g. 1/4")->capture_default_str();
-    app.add_option("--out", out, "directory for the .log files")->capture_default_str();
-    app.add_option("--clearance", clearance, "clearance margin δ (default: the environment file's)")
-        ->check(CLI::NonNegativeNumber);
-    app.add_option("--motion-check", check,
-                   "motion check for every planner: the file's own, or the strictest the problem has (exact for "
-                   "point/disc robots among primitives, else certified; Reeds-Shepp keeps discrete)")
-        ->check(CLI::IsMember({"file", "strict"}))
-        ->capture_default_str();
-    CLI11_PARSE(app, argc, argv);
+    /** Planner parameters from --param: planner → (name, value). */
+    using PlannerParams = std::map<std::string, std::vector<std::pair<std::string, std::string>>>;
 
-    Shard shard;
+    /** What the command line asks for. */
+    struct Settings
     {
-        const auto slash = shardText.find('/');
+        std::vector<std::string> files;
+        std::vector<std::string> planners = kDefaultPlanners;
+        double timeLimit{1.0}, memoryLimit{4096.0}, progressInterval{0.05}, clearance{-1.0};
+        unsigned int runs{10}, seed{1}, jobs{1};
+        std::string shardText{"0/1"}, out{"results/logs"}, check{"file"};
+        std::vector<std::string> paramTexts;
+        Shard shard;
+        PlannerParams plannerParams;
+    };
+
+    /** One planner run of one problem, run in its own process. */
+    struct Unit
+    {
+        std::string planner;
+        unsigned int run;
+        unsigned long index;  ///< over all problems, planners and runs: selects the shard and the seed
+        std::string log;      ///< the run's own .log (and .path) in the scratch directory
+    };
+
+    /** What a problem's units left: planner → (run, log) for those that finished, and the runs that crashed. */
+    struct UnitResults
+    {
+        std::map<std::string, std::vector<std::pair<unsigned int, std::string>>> logs;
+        std::map<std::string, std::vector<unsigned int>> crashes;
+    };
+
+    [[noreturn]] void usageError(const std::string &message)
+    {
+        std::cerr << "ompl_ext_benchmark: " << message << "\n";
+        std::exit(2);
+    }
+
+    Shard parseShard(const std::string &text)
+    {
+        const std::string problem = "--shard must be i/n with 0 <= i < n, got '" + text + "'";
+        const auto slash = text.find('/');
+        if (slash == std::string::npos)
+            usageError(problem);
+        Shard shard;
         try
         {
-            if (slash == std::string::npos)
-                throw std::invalid_argument(shardText);
-            shard = {static_cast<unsigned int>(std::stoul(shardText.substr(0, slash))),
-                     static_cast<unsigned int>(std::stoul(shardText.substr(slash + 1)))};
+            shard = {static_cast<unsigned int>(std::stoul(text.substr(0, slash))),
+                     static_cast<unsigned int>(std::stoul(text.substr(slash + 1)))};
         }
         catch (const std::exception &)
         {
-            std::cerr << "ompl_ext_benchmark: --shard must be i/n with 0 <= i < n, got '" << shardText << "'\n";
-            return 2;
+            usageError(problem);
         }
         if (shard.count == 0 || shard.index >= shard.count)
-        {
-            std::cerr << "ompl_ext_benchmark: --shard must be i/n with 0 <= i < n, got '" << shardText << "'\n";
-            return 2;
-        }
+            usageError(problem);
+        return shard;
     }
-    for (const std::string &file : files)
-        try
-        {
-            oe::loadEnvironment(file);
-        }
-        catch (const std::exception &e)
-        {
-            std::cerr << "ompl_ext_benchmark: " << e.what() << "\n";
-            return 2;
-        }
-    // Planner parameters, "planner.name=value", checked against a planner built on the first problem. The check
-    // runs in a child process: building a planner starts OMPL's generator, which then could not be seeded.
-    std::map<std::string, std::vector<std::pair<std::string, std::string>>> plannerParams;
-    for (const std::string &text : paramTexts)
+
+    /** "planner.name=value" texts by planner; the planner must be one --planners accepts. */
+    PlannerParams parsePlannerParams(const std::vector<std::string> &texts)
     {
-        const auto dot = text.find('.'), equals = text.find('=');
-        if (dot == std::string::npos || equals == std::string::npos || equals < dot)
+        const std::vector<std::string> known = harnessPlannerNames();
+        PlannerParams params;
+        for (const std::string &text : texts)
         {
-            std::cerr << "ompl_ext_benchmark: --param must be planner.name=value, got '" << text << "'\n";
-            return 2;
+            const auto dot = text.find('.'), equals = text.find('=');
+            if (dot == std::string::npos || equals == std::string::npos || equals < dot)
+                usageError("--param must be planner.name=value, got '" + text + "'");
+            const std::string planner = text.substr(0, dot);
+            if (std::find(known.begin(), known.end(), planner) == known.end())
+                usageError("--param " + text + ": unknown planner '" + planner +
+                           "' (known: " + ompl_ext::joinNames(known) + ")");
+            params[planner].emplace_back(text.substr(dot + 1, equals - dot - 1), text.substr(equals + 1));
         }
-        const std::string planner = text.substr(0, dot), name = text.substr(dot + 1, equals - dot - 1),
-                          value = text.substr(equals + 1);
-        if (std::find(kPlanners.begin(), kPlanners.end(), planner) == kPlanners.end())
-        {
-            std::cerr << "ompl_ext_benchmark: --param " << text << ": unknown planner '" << planner << "'\n";
-            return 2;
-        }
-        plannerParams[planner].emplace_back(name, value);
+        return params;
     }
-    if (!plannerParams.empty())
+
+    /** Checks every parameter against a planner built on the first problem, in a child process: building a
+        planner starts OMPL's generator, which then could not be seeded. Exits with a message on the first
+        unknown parameter or rejected value. */
+    void checkPlannerParams(const Settings &settings)
     {
+        if (settings.plannerParams.empty())
+            return;
         std::cout.flush();
         const pid_t pid = fork();
         if (pid == 0)
         {
             ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
-            const og::SimpleSetupPtr setup = oe::loadEnvironment(files.front()).makeSimpleSetup();
-            for (const auto &[planner, params] : plannerParams)
+            const og::SimpleSetupPtr setup = oe::loadEnvironment(settings.files.front()).makeSimpleSetup();
+            for (const auto &[planner, params] : settings.plannerParams)
             {
                 const ob::PlannerPtr probe = makePlanner(planner, setup->getSpaceInformation());
                 for (const auto &[name, value] : params)
@@ -287,13 +268,11 @@ int main(int argc, char **argv)
                     {
                         std::vector<std::string> known;
                         probe->params().getParamNames(known);
-                        std::ostringstream list;
-                        for (const std::string &k : known)
-                            list << " " << k;
                         std::cerr << "ompl_ext_benchmark: --param " << planner << "." << name << "=" << value << ": "
                                   << (probe->params().hasParam(name) ?
                                           planner + " rejects value '" + value + "' for '" + name + "'" :
-                                          planner + " has no parameter '" + name + "'; it has:" + list.str())
+                                          planner + " has no parameter '" + name +
+                                              "'; it has: " + ompl_ext::joinNames(known))
                                   << "\n";
                         _exit(2);
                     }
@@ -303,153 +282,157 @@ int main(int argc, char **argv)
         int status = 0;
         waitpid(pid, &status, 0);
         if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
-            return 2;
+            std::exit(2);
     }
-    // Fault injection for the harness's own test: OMPL_EXT_BENCHMARK_ABORT="planner/run" aborts that run's process.
-    const char *abortUnit = std::getenv("OMPL_EXT_BENCHMARK_ABORT");
 
-    fs::create_directories(out);
-    const fs::path scratch = fs::path(out) / (".units." + std::to_string(::getpid()));
-    fs::create_directories(scratch);
-
-    unsigned long unit = 0;
-    for (const std::string &file : files)
+    /** The units of \e problem this shard runs; \e next is the running unit index over all problems. */
+    std::vector<Unit> unitsOf(const Settings &settings, const std::string &problem, const fs::path &scratch,
+                              unsigned long &next)
     {
-        const std::string problem = fs::path(file).stem().string();
-        struct Unit
-        {
-            std::string planner;
-            unsigned int run;
-            unsigned long index;
-            std::string log;
-        };
         std::vector<Unit> units;
-        for (const std::string &planner : planners)
-            for (unsigned int run = 0; run < runs; ++run, ++unit)
-                if (unit % shard.count == shard.index)
+        for (const std::string &planner : settings.planners)
+            for (unsigned int run = 0; run < settings.runs; ++run, ++next)
+                if (next % settings.shard.count == settings.shard.index)
                     units.push_back(
-                        {planner, run, unit,
+                        {planner, run, next,
                          (scratch / (problem + "." + planner + "." + std::to_string(run) + ".log")).string()});
+        return units;
+    }
 
-        // Run the units, at most `jobs` processes at a time.
-        std::map<std::string, std::vector<std::pair<unsigned int, std::string>>> unitLogs;  // planner → (run, log)
-        std::map<std::string, std::vector<unsigned int>> crashes;
+    /** The body of a unit's process: one ompl::tools::Benchmark run, its log and its final path. */
+    [[noreturn]] void runUnit(const Settings &settings, const std::string &file, const std::string &problem,
+                              const Unit &unit)
+    {
+        ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+        ompl::RNG::setSeed(settings.seed * 1000003u + static_cast<unsigned int>(unit.index));
+        oe::Environment env = oe::loadEnvironment(file);
+        if (settings.clearance >= 0.0)
+            env.setClearance(settings.clearance);
+        if (settings.check == "strict")
+            env.motionCheck = oe::strictestMotionCheck(env);
+        og::SimpleSetupPtr setup = env.makeSimpleSetup();
+        ompl::tools::Benchmark benchmark(*setup, problem);
+        // The settings the report states, stored in the log (and by ompl_benchmark_statistics in the experiments
+        // table).
+        std::ostringstream interval, margin;
+        interval << settings.progressInterval;
+        margin << std::setprecision(17) << env.clearance;
+        benchmark.addExperimentParameter("jobs", "INTEGER", std::to_string(settings.jobs));
+        benchmark.addExperimentParameter("progress_interval", "REAL", interval.str());
+        benchmark.addExperimentParameter("motion_check", "TEXT", oe::toString(env.motionCheck));
+        benchmark.addExperimentParameter("clearance", "REAL", margin.str());
+        const ob::PlannerPtr planner = makePlanner(unit.planner, setup->getSpaceInformation());
+        if (const auto params = settings.plannerParams.find(unit.planner); params != settings.plannerParams.end())
+            for (const auto &[name, value] : params->second)
+                planner->params().setParam(name, value);
+        benchmark.addPlanner(planner);
+        // Fault injection for the harness's own test: OMPL_EXT_BENCHMARK_ABORT="planner/run" aborts that run.
+        if (const char *abortUnit = std::getenv("OMPL_EXT_BENCHMARK_ABORT");
+            abortUnit != nullptr && unit.planner + "/" + std::to_string(unit.run) == abortUnit)
+            std::abort();
+        // OMPL's simplification is recorded for RRTConnect only ("simplified solution length").
+        const ompl::tools::Benchmark::Request request(settings.timeLimit, settings.memoryLimit, 1,
+                                                      settings.progressInterval, false, false,
+                                                      unit.planner == "rrtconnect");
+        benchmark.benchmark(request);
+        // The run's final path, for the report's pictures (printAsMatrix rows).
+        if (setup->getProblemDefinition()->hasExactSolution())
+        {
+            std::ofstream path(unit.log.substr(0, unit.log.size() - 4) + ".path");
+            path << std::setprecision(17);
+            setup->getProblemDefinition()->getSolutionPath()->as<og::PathGeometric>()->printAsMatrix(path);
+        }
+        _exit(benchmark.saveResultsToFile(unit.log.c_str()) ? 0 : 3);
+    }
+
+    /** Runs \e units, at most settings.jobs processes at a time; a process that fails counts as a crash. */
+    UnitResults runUnits(const Settings &settings, const std::string &file, const std::string &problem,
+                         const std::vector<Unit> &units)
+    {
+        UnitResults results;
         std::map<pid_t, const Unit *> running;
         const auto reap = [&] {
             int status = 0;
             const pid_t pid = wait(&status);
-            const Unit &u = *running.at(pid);
+            const Unit &unit = *running.at(pid);
             running.erase(pid);
-            if (WIFEXITED(status) && WEXITSTATUS(status) == 0 && fs::exists(u.log))
-                unitLogs[u.planner].emplace_back(u.run, u.log);
+            if (WIFEXITED(status) && WEXITSTATUS(status) == 0 && fs::exists(unit.log))
+                results.logs[unit.planner].emplace_back(unit.run, unit.log);
             else
             {
-                crashes[u.planner].push_back(u.run);
-                std::cerr << problem << ": " << u.planner << " run " << u.run << " crashed ("
+                results.crashes[unit.planner].push_back(unit.run);
+                std::cerr << problem << ": " << unit.planner << " run " << unit.run << " crashed ("
                           << (WIFSIGNALED(status) ? "signal " + std::to_string(WTERMSIG(status)) :
                                                     "exit " + std::to_string(WEXITSTATUS(status)))
                           << "), recorded as a failed run\n";
             }
         };
-        for (const Unit &u : units)
+        for (const Unit &unit : units)
         {
-            while (running.size() >= jobs)
+            while (running.size() >= settings.jobs)
                 reap();
             std::cout.flush();
             const pid_t pid = fork();
             if (pid == 0)
-            {
-                ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
-                ompl::RNG::setSeed(seed * 1000003u + static_cast<unsigned int>(u.index));
-                oe::Environment env = oe::loadEnvironment(file);
-                if (clearance >= 0.0)
-                    env.setClearance(clearance);
-                if (check == "strict")
-                    env.motionCheck = oe::strictestMotionCheck(env);
-                og::SimpleSetupPtr setup = env.makeSimpleSetup();
-                ompl::tools::Benchmark benchmark(*setup, problem);
-                // The settings the report states, stored in the log (and by ompl_benchmark_statistics in the
-                // experiments table).
-                std::ostringstream interval, margin;
-                interval << progressInterval;
-                margin << std::setprecision(17) << env.clearance;
-                benchmark.addExperimentParameter("jobs", "INTEGER", std::to_string(jobs));
-                benchmark.addExperimentParameter("progress_interval", "REAL", interval.str());
-                benchmark.addExperimentParameter("motion_check", "TEXT", oe::toString(env.motionCheck));
-                benchmark.addExperimentParameter("clearance", "REAL", margin.str());
-                const ob::PlannerPtr planner = makePlanner(u.planner, setup->getSpaceInformation());
-                for (const auto &[name, value] : plannerParams[u.planner])
-                    planner->params().setParam(name, value);
-                benchmark.addPlanner(planner);
-                if (abortUnit != nullptr && u.planner + "/" + std::to_string(u.run) == abortUnit)
-                    std::abort();
-                // OMPL's simplification is recorded for RRTConnect only ("simplified solution length").
-                const ompl::tools::Benchmark::Request request(timeLimit, memoryLimit, 1, progressInterval, false, false,
-                                                              u.planner == "rrtconnect");
-                benchmark.benchmark(request);
-                // The run's final path, for the report's pictures (printAsMatrix rows).
-                if (setup->getProblemDefinition()->hasExactSolution())
-                {
-                    std::ofstream path(u.log.substr(0, u.log.size() - 4) + ".path");
-                    path << std::setprecision(17);
-                    setup->getProblemDefinition()->getSolutionPath()->as<og::PathGeometric>()->printAsMatrix(path);
-                }
-                _exit(benchmark.saveResultsToFile(u.log.c_str()) ? 0 : 3);
-            }
-            running[pid] = &u;
+                runUnit(settings, file, problem, unit);
+            running[pid] = &unit;
         }
         while (!running.empty())
             reap();
-        for (auto &[planner, logs] : unitLogs)
+        for (auto &[planner, logs] : results.logs)
             std::sort(logs.begin(), logs.end());
-        if (unitLogs.empty() && crashes.empty())
-            continue;
+        return results;
+    }
 
-        // Merge the units into one log for the problem, planners in the order given.
-        std::vector<std::string> header;
+    /** One block per planner (in the order given), from its units' logs and a failed run per crash; \e header
+        becomes the experiment header of the first log read (empty if every run crashed). */
+    std::vector<PlannerBlock> mergeBlocks(const Settings &settings, const UnitResults &results,
+                                          std::vector<std::string> &header)
+    {
         std::vector<PlannerBlock> blocks;
-        for (const std::string &planner : planners)
+        for (const std::string &planner : settings.planners)
         {
             PlannerBlock block;
-            for (const auto &[run, file] : unitLogs[planner])
-            {
-                Log log = readLog(file);
-                if (header.empty())
-                    header = log.header;
-                if (block.name.empty())
-                    block = log.planner;
-                else
+            if (const auto logs = results.logs.find(planner); logs != results.logs.end())
+                for (const auto &[run, file] : logs->second)
                 {
-                    block.runs.insert(block.runs.end(), log.planner.runs.begin(), log.planner.runs.end());
-                    block.progressRuns.insert(block.progressRuns.end(), log.planner.progressRuns.begin(),
-                                              log.planner.progressRuns.end());
+                    Log log = readLog(file);
+                    if (header.empty())
+                        header = log.header;
+                    if (block.name.empty())
+                        block = log.planner;
+                    else
+                    {
+                        block.runs.insert(block.runs.end(), log.planner.runs.begin(), log.planner.runs.end());
+                        block.progressRuns.insert(block.progressRuns.end(), log.planner.progressRuns.begin(),
+                                                  log.planner.progressRuns.end());
+                    }
                 }
-            }
-            if (!crashes[planner].empty() && block.name.empty())
+            const auto crashes = results.crashes.find(planner);
+            const std::size_t crashed = crashes == results.crashes.end() ? 0 : crashes->second.size();
+            if (crashed > 0 && block.name.empty())
             {
-                block.name = "geometric_" + kPlannerNames.at(planner);
+                block.name = "geometric_" + logName(planner);
                 block.propertyNames = {"solved BOOLEAN", "status ENUM", "time REAL"};
                 block.header = {"0 common properties", "3 properties for each run"};
                 block.header.insert(block.header.end(), block.propertyNames.begin(), block.propertyNames.end());
             }
-            for (std::size_t k = 0; k < crashes[planner].size(); ++k)
+            for (std::size_t k = 0; k < crashed; ++k)
             {
-                block.runs.push_back(crashedRun(block.propertyNames, timeLimit));
+                block.runs.push_back(crashedRun(block.propertyNames, settings.timeLimit));
                 if (!block.progressHeader.empty())
                     block.progressRuns.emplace_back();
             }
             if (!block.name.empty())
                 blocks.push_back(block);
         }
-        if (header.empty())
-        {
-            std::cerr << problem << ": every run crashed; no log written\n";
-            continue;
-        }
-        const std::string target =
-            (fs::path(out) /
-             (problem + (shard.count > 1 ? ".shard" + std::to_string(shard.index) : std::string()) + ".log"))
-                .string();
+        return blocks;
+    }
+
+    /** Writes one OMPL log of \e blocks under \e header, with the run count of the whole campaign. */
+    void writeLog(const std::string &target, const std::vector<std::string> &header,
+                  const std::vector<PlannerBlock> &blocks, unsigned int runs)
+    {
         std::ofstream merged(target);
         for (const std::string &line : header)
             merged << (line.find(" runs per planner") != std::string::npos ?
@@ -475,10 +458,13 @@ int main(int argc, char **argv)
             }
             merged << ".\n";
         }
-        std::cout << "wrote " << target << std::endl;
-        // Keep each run's final path: out/paths/PROBLEM.PLANNER.RUN.path.
+    }
+
+    /** Keeps each run's final path: OUT/paths/PROBLEM.PLANNER.RUN.path. */
+    void keepPaths(const std::string &out, const UnitResults &results)
+    {
         fs::create_directories(fs::path(out) / "paths");
-        for (const auto &[planner, units] : unitLogs)
+        for (const auto &[planner, units] : results.logs)
             for (const auto &[run, file] : units)
             {
                 const fs::path path = fs::path(file).replace_extension(".path");
@@ -487,6 +473,87 @@ int main(int argc, char **argv)
                                   fs::copy_options::overwrite_existing);
             }
     }
+
+    /** Runs this shard's units of one problem and writes its log (none if every run crashed). */
+    void benchmarkProblem(const Settings &settings, const std::string &file, const fs::path &scratch,
+                          unsigned long &nextUnit)
+    {
+        const std::string problem = fs::path(file).stem().string();
+        const std::vector<Unit> units = unitsOf(settings, problem, scratch, nextUnit);
+        const UnitResults results = runUnits(settings, file, problem, units);
+        if (results.logs.empty() && results.crashes.empty())
+            return;  // no unit of this problem in this shard
+        std::vector<std::string> header;
+        const std::vector<PlannerBlock> blocks = mergeBlocks(settings, results, header);
+        if (header.empty())
+        {
+            std::cerr << problem << ": every run crashed; no log written\n";
+            return;
+        }
+        const Shard &shard = settings.shard;
+        const std::string target =
+            (fs::path(settings.out) /
+             (problem + (shard.count > 1 ? ".shard" + std::to_string(shard.index) : std::string()) + ".log"))
+                .string();
+        writeLog(target, header, blocks, settings.runs);
+        std::cout << "wrote " << target << std::endl;
+        keepPaths(settings.out, results);
+    }
+}  // namespace
+
+int main(int argc, char **argv)
+{
+    CLI::App app{"Benchmark planners on environment files with ompl::tools::Benchmark; one .log per problem"};
+    Settings settings;
+    app.add_option("environments", settings.files, "environment files (.yaml or OMPL.app .cfg)")
+        ->required()
+        ->check(CLI::ExistingFile);
+    app.add_option("--planners", settings.planners, "planners to run")
+        ->check(CLI::IsMember(harnessPlannerNames()))
+        ->capture_default_str();
+    app.add_option("--time", settings.timeLimit, "seconds per run")->check(CLI::PositiveNumber)->capture_default_str();
+    app.add_option("--runs", settings.runs, "runs per planner and problem")
+        ->check(CLI::PositiveNumber)
+        ->capture_default_str();
+    app.add_option("--seed", settings.seed, "seed; run r of a planner uses a seed derived from it")
+        ->capture_default_str();
+    app.add_option("--progress-interval", settings.progressInterval, "seconds between progress samples")
+        ->check(CLI::PositiveNumber)
+        ->capture_default_str();
+    app.add_option("--param", settings.paramTexts, "planner parameter, e.g. rrtstar.range=0.5 (repeatable)");
+    app.add_option("--jobs", settings.jobs, "runs at a time, one process each (give each a core of its own)")
+        ->check(CLI::PositiveNumber)
+        ->capture_default_str();
+    app.add_option("--shard", settings.shardText, "run only shard i of n (0-based), e.g. 1/4")->capture_default_str();
+    app.add_option("--out", settings.out, "directory for the .log files")->capture_default_str();
+    app.add_option("--clearance", settings.clearance, "clearance margin δ (default: the environment file's)")
+        ->check(CLI::NonNegativeNumber);
+    app.add_option("--motion-check", settings.check,
+                   "motion check for every planner: the file's own, or the strictest the problem has (exact for "
+                   "point/disc robots among primitives, else certified; Reeds-Shepp keeps discrete)")
+        ->check(CLI::IsMember({"file", "strict"}))
+        ->capture_default_str();
+    CLI11_PARSE(app, argc, argv);
+
+    settings.shard = parseShard(settings.shardText);
+    for (const std::string &file : settings.files)
+        try
+        {
+            oe::loadEnvironment(file);
+        }
+        catch (const std::exception &e)
+        {
+            usageError(e.what());
+        }
+    settings.plannerParams = parsePlannerParams(settings.paramTexts);
+    checkPlannerParams(settings);
+
+    fs::create_directories(settings.out);
+    const fs::path scratch = fs::path(settings.out) / (".units." + std::to_string(::getpid()));
+    fs::create_directories(scratch);
+    unsigned long nextUnit = 0;
+    for (const std::string &file : settings.files)
+        benchmarkProblem(settings, file, scratch, nextUnit);
     fs::remove_all(scratch);
     return 0;
 }

@@ -1,14 +1,10 @@
 #include "ompl_ext/LocalPursuitPlanner.h"
 
+#include "ompl_ext/PlannerRegistry.h"
+
 #include <ompl/base/PlannerData.h>
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/geometric/PathSimplifier.h>
-#include <ompl/geometric/planners/est/EST.h>
-#include <ompl/geometric/planners/kpiece/KPIECE1.h>
-#include <ompl/geometric/planners/prm/LazyPRM.h>
-#include <ompl/geometric/planners/prm/PRM.h>
-#include <ompl/geometric/planners/rrt/RRT.h>
-#include <ompl/geometric/planners/rrt/RRTConnect.h>
 
 #include <algorithm>
 #include <limits>
@@ -18,8 +14,12 @@ namespace ompl_ext
 {
     namespace
     {
-        const std::vector<std::string> kSeedPlanners{"rrtconnect", "rrt", "prm", "lazyprm", "est", "kpiece"};
-    }
+        /** The seed planners: the registry's that stop at a first solution (not asymptotically optimal). */
+        bool isSeedPlanner(const RegisteredPlanner &planner)
+        {
+            return !planner.asymptoticallyOptimal && planner.name != "localpursuit";
+        }
+    }  // namespace
 
     LocalPursuitPlanner::LocalPursuitPlanner(const ob::SpaceInformationPtr &si)
       : ob::Planner(si, "LocalPursuitPlanner"), pursuit_(si), bestCost_(std::numeric_limits<double>::infinity())
@@ -53,25 +53,16 @@ namespace ompl_ext
 
     void LocalPursuitPlanner::setSeedPlanner(const std::string &name)
     {
-        if (std::find(kSeedPlanners.begin(), kSeedPlanners.end(), name) == kSeedPlanners.end())
-            throw std::invalid_argument("LocalPursuitPlanner: unknown seed planner '" + name +
-                                        "' (rrtconnect, rrt, prm, lazyprm, est, kpiece)");
+        const std::vector<std::string> seeds = plannerNames(isSeedPlanner);
+        if (std::find(seeds.begin(), seeds.end(), name) == seeds.end())
+            throw std::invalid_argument("LocalPursuitPlanner: unknown seed planner '" + name + "' (" +
+                                        joinNames(seeds) + ")");
         seedPlanner_ = name;
     }
 
     ob::PlannerPtr LocalPursuitPlanner::allocateSeedPlanner() const
     {
-        if (seedPlanner_ == "rrt")
-            return std::make_shared<og::RRT>(si_);
-        if (seedPlanner_ == "prm")
-            return std::make_shared<og::PRM>(si_);
-        if (seedPlanner_ == "lazyprm")
-            return std::make_shared<og::LazyPRM>(si_);
-        if (seedPlanner_ == "est")
-            return std::make_shared<og::EST>(si_);
-        if (seedPlanner_ == "kpiece")
-            return std::make_shared<og::KPIECE1>(si_);
-        return std::make_shared<og::RRTConnect>(si_);
+        return makePlanner(seedPlanner_, si_);
     }
 
     void LocalPursuitPlanner::clear()

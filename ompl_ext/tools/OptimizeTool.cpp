@@ -1,43 +1,22 @@
 // ompl_ext_optimize ENV [--initial PATH] [--planner NAME] [--seed N] [--out FILE]: plan (or read) an initial path
 // in an environment file, shorten it by local pursuit, print the Summary and write the path (printAsMatrix).
 #include "ompl_ext/LocalPursuit.h"
+#include "ompl_ext/PlannerRegistry.h"
 #include "ompl_ext/environment/EnvironmentLoader.h"
 
 #include <CLI/CLI.hpp>
-#include <ompl/geometric/planners/informedtrees/BITstar.h>
-#include <ompl/geometric/planners/prm/PRM.h>
-#include <ompl/geometric/planners/rrt/InformedRRTstar.h>
-#include <ompl/geometric/planners/rrt/RRT.h>
-#include <ompl/geometric/planners/rrt/RRTConnect.h>
-#include <ompl/geometric/planners/rrt/RRTstar.h>
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
 #include <fstream>
 #include <iomanip>
-#include <functional>
 #include <iostream>
-#include <map>
 
 namespace
 {
     namespace ob = ompl::base;
     namespace og = ompl::geometric;
     namespace oe = ompl_ext::environment;
-
-    using PlannerFactory = std::function<ob::PlannerPtr(const ob::SpaceInformationPtr &)>;
-
-    const std::map<std::string, PlannerFactory> &planners()
-    {
-        static const std::map<std::string, PlannerFactory> factories{
-            {"rrtconnect", [](const auto &si) { return std::make_shared<og::RRTConnect>(si); }},
-            {"rrt", [](const auto &si) { return std::make_shared<og::RRT>(si); }},
-            {"rrtstar", [](const auto &si) { return std::make_shared<og::RRTstar>(si); }},
-            {"informedrrtstar", [](const auto &si) { return std::make_shared<og::InformedRRTstar>(si); }},
-            {"bitstar", [](const auto &si) { return std::make_shared<og::BITstar>(si); }},
-            {"prm", [](const auto &si) { return std::make_shared<og::PRM>(si); }}};
-        return factories;
-    }
 }  // namespace
 
 int main(int argc, char **argv)
@@ -50,9 +29,9 @@ int main(int argc, char **argv)
     app.add_option("environment", environmentFile, "environment file (.yaml, .yml or .cfg)")->required();
     app.add_option("--initial", initialFile,
                    "initial path (printAsMatrix rows); default: the file's initial_path, else plan one");
-    std::vector<std::string> names;
-    for (const auto &entry : planners())
-        names.push_back(entry.first);
+    // Any registered planner but LocalPursuitPlanner, whose paths are already pursued.
+    const std::vector<std::string> names =
+        ompl_ext::plannerNames([](const ompl_ext::RegisteredPlanner &p) { return p.name != "localpursuit"; });
     app.add_option("--planner", plannerName, "planner for the initial path")
         ->check(CLI::IsMember(names))
         ->capture_default_str();
@@ -86,7 +65,7 @@ int main(int argc, char **argv)
             path = env.loadInitialPath(si);
         else
         {
-            ob::PlannerPtr planner = planners().at(plannerName)(si);
+            ob::PlannerPtr planner = ompl_ext::makePlanner(plannerName, si);
             planner->setProblemDefinition(setup->getProblemDefinition());
             planner->setup();
             const ob::PlannerStatus status = planner->solve(ob::timedPlannerTerminationCondition(planTime));
