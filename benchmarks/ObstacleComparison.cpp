@@ -60,13 +60,15 @@ namespace
 
     using Optimizer = std::function<void(og::PathGeometric &)>;
 
-    bool allMotionsValid(const ob::SpaceInformationPtr &si, const og::PathGeometric &path)
+    /** \e path's states on \e si (the same state layout), so that check() uses si's validators. */
+    og::PathGeometric onSpace(const ob::SpaceInformationPtr &si, const og::PathGeometric &path)
     {
-        for (std::size_t i = 0; i + 1 < path.getStateCount(); ++i)
-            if (!si->checkMotion(path.getState(i), path.getState(i + 1)))
-                return false;
-        return true;
+        og::PathGeometric copy(si);
+        for (std::size_t i = 0; i < path.getStateCount(); ++i)
+            copy.append(path.getState(i));
+        return copy;
     }
+
 }  // namespace
 
 int main(int argc, char **argv)
@@ -182,7 +184,7 @@ int main(int argc, char **argv)
                 csv << env.name << ',' << run << ',' << name << ',' << oe::toString(env.motionCheck) << ','
                     << oe::toString(strictEnv.motionCheck) << ',' << raw.length() << ',' << path.length() << ','
                     << path.getStateCount() << ',' << (env.optimum ? *env.optimum : std::nan("")) << ',' << seconds
-                    << ',' << checks << ',' << allMotionsValid(si, path) << ',' << allMotionsValid(strict, path) << ','
+                    << ',' << checks << ',' << path.check() << ',' << onSpace(strict, path).check() << ','
                     << fine.pathIsFree(path) << ',' << env.clearance << ','
                     << (name == "LocalPursuit" && path.length() <= simplifyMaxLength ?
                             (std::isnan(secondsToSimplifyMax) ? seconds : secondsToSimplifyMax) :

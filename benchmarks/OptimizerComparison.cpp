@@ -81,14 +81,6 @@ namespace
         return all;
     }
 
-    bool allMotionsValid(const ob::SpaceInformationPtr &si, const og::PathGeometric &path)
-    {
-        for (std::size_t i = 0; i + 1 < path.getStateCount(); ++i)
-            if (!si->checkMotion(path.getState(i), path.getState(i + 1)))
-                return false;
-        return true;
-    }
-
     struct Timing
     {
         double seconds;            ///< median wall time
@@ -186,8 +178,7 @@ int main(int argc, char **argv)
                 const Timing timing = timeOptimizer(optimize, raw, repeats, result);
                 out << problem.name << ',' << run << ',' << name << ',' << raw.length() << ',' << raw.getStateCount()
                     << ',' << result.length() << ',' << result.getStateCount() << ',' << problem.optimum << ','
-                    << timing.seconds << ',' << timing.inputCheckSeconds << ',' << allMotionsValid(problem.si, result)
-                    << '\n';
+                    << timing.seconds << ',' << timing.inputCheckSeconds << ',' << result.check() << '\n';
             }
         }
         std::cout << problem.name << ": " << runs << " raw paths compared" << std::endl;

@@ -23,14 +23,6 @@ namespace
         return oe::loadEnvironment((std::filesystem::path(OMPL_EXT_SOURCE_DIR) / "environments/boxes_r2.yaml").string())
             .makeSimpleSetup();
     }
-
-    bool pathValid(const ob::SpaceInformationPtr &si, const og::PathGeometric &path)
-    {
-        for (std::size_t i = 0; i + 1 < path.getStateCount(); ++i)
-            if (!si->checkMotion(path.getState(i), path.getState(i + 1)))
-                return false;
-        return path.getStateCount() >= 2;
-    }
 }  // namespace
 
 // Solves with a time limit (respected to 10%), reports a valid path whose cost is the best cost, every solution
@@ -55,7 +47,7 @@ TEST(LocalPursuitPlanner, SolvesWithinTheTimeLimitAndImprovesOnItsSeeds)
         ASSERT_EQ(setup->solve(ob::timedPlannerTerminationCondition(2.0)), ob::PlannerStatus::EXACT_SOLUTION);
         EXPECT_LE(ompl::time::seconds(ompl::time::now() - start), 2.2);
         const og::PathGeometric &path = setup->getSolutionPath();
-        EXPECT_TRUE(pathValid(setup->getSpaceInformation(), path));
+        EXPECT_TRUE(path.getStateCount() >= 2 && path.check());
         EXPECT_NEAR(path.length(), planner->bestCost(), 1e-9);
         EXPECT_GE(planner->iterations(), 1u);
         ASSERT_GE(reported.size(), 2u) << "the seed path, then at least its pursued version";

@@ -18,14 +18,6 @@ using test::randomPath;
 
 namespace
 {
-    /** Every segment passes checkMotion. */
-    bool allMotionsValid(const ob::SpaceInformationPtr &si, const og::PathGeometric &path)
-    {
-        for (std::size_t i = 0; i + 1 < path.getStateCount(); ++i)
-            if (!si->checkMotion(path.getState(i), path.getState(i + 1)))
-                return false;
-        return true;
-    }
 
     bool sameStates(const ob::SpaceInformationPtr &si, const og::PathGeometric &a, const og::PathGeometric &b)
     {
@@ -45,7 +37,7 @@ namespace
         EXPECT_TRUE(si->equalStates(input.getState(0), output.getState(0)));
         EXPECT_TRUE(
             si->equalStates(input.getState(input.getStateCount() - 1), output.getState(output.getStateCount() - 1)));
-        EXPECT_TRUE(allMotionsValid(si, output));
+        EXPECT_TRUE(output.check());
         EXPECT_LE(output.length(), input.length());
         EXPECT_NEAR(summary.finalLength, output.length(), 1e-12);
         // Theorem 1, not the safety net: every follower's trail is no longer than its leader's.
@@ -395,7 +387,7 @@ TEST_F(LocalPursuitBadInput, WithADiscreteMotionCheckStaysValidAndShortens)
     og::PathGeometric p = input;
     const auto summary = LocalPursuit(si_).optimize(p);
     ASSERT_TRUE(summary.isSolutionUsable());
-    EXPECT_TRUE(allMotionsValid(si_, p));
+    EXPECT_TRUE(p.check());
     EXPECT_TRUE(si_->equalStates(p.getState(0), input.getState(0)));
     EXPECT_TRUE(si_->equalStates(p.getState(p.getStateCount() - 1), input.getState(input.getStateCount() - 1)));
     EXPECT_LT(p.length(), 0.7 * input.length());

@@ -193,10 +193,8 @@ namespace ompl_ext
         }
     }  // namespace
 
-    Path dubinsShortestPath(double d, double alpha, double beta, unsigned int *rejectedWords)
+    Path dubinsShortestPath(double d, double alpha, double beta)
     {
-        if (rejectedWords != nullptr)
-            *rejectedWords = 0;
         if (d < kEndTolerance && std::abs(alpha - beta) < kEndTolerance)
             return Path(ob::DubinsStateSpace::dubinsPathType[0], 0, d, 0);
 
@@ -207,11 +205,7 @@ namespace ompl_ext
             if (!candidate)
                 continue;
             if (!reachesGoal(candidate->type_, candidate->length_, d, alpha, beta))
-            {
-                if (rejectedWords != nullptr)
-                    ++*rejectedWords;
                 continue;
-            }
             if (candidate->length() < best.length())
                 best = *candidate;
         }

@@ -82,10 +82,9 @@ namespace ompl_ext
     unsigned int curveSegmentCount(const ob::StateSpace &space, double length);
 
     /** \brief The robust solver on normalised input: distance \e d (in turning radii) between the positions and
-        the start/goal headings \e alpha, \e beta relative to the line joining them. \e rejectedWords, if not
-        null, receives how many of the six words failed their end-pose check (where OMPL 1.5.2 would abort). */
-    ob::DubinsStateSpace::DubinsPath dubinsShortestPath(double d, double alpha, double beta,
-                                                        unsigned int *rejectedWords = nullptr);
+        the start/goal headings \e alpha, \e beta relative to the line joining them. Words whose end pose misses
+        the goal (where OMPL 1.5.2 would abort) are skipped. */
+    ob::DubinsStateSpace::DubinsPath dubinsShortestPath(double d, double alpha, double beta);
 }  // namespace ompl_ext
 
 #endif

@@ -68,6 +68,12 @@ namespace ompl_ext
         {
             return true;
         }
+        /** \brief False: the triangle inequality can fail between far points (above), so OMPL's metric-only
+            passes (PathSimplifier's shortcutPath and B-spline smoothing) do not apply. */
+        bool isMetricSpace() const override
+        {
+            return false;
+        }
         void sanityChecks() const override;
 
         /** \brief The chart nodes of the curve from a to b (first a, last b). */
