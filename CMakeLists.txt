@@ -56,6 +56,7 @@ ompl_ext_component(core
     ompl_ext/LocalPursuit.cpp
     ompl_ext/LocalPursuitPlanner.cpp
     ompl_ext/PlannerRegistry.cpp
+    ompl_ext/Trail.cpp
     ompl_ext/formation/FormationSimulator.cpp
     ompl_ext/spaces/CurveBoundsMotionValidator.cpp
     ompl_ext/spaces/DubinsStateSpace.cpp

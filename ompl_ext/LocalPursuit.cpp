@@ -1,5 +1,7 @@
 #include "ompl_ext/LocalPursuit.h"
 
+#include "ompl_ext/Trail.h"
+
 #include <ompl/base/ScopedState.h>
 #include <ompl/util/Console.h>
 #include <ompl/util/Time.h>
@@ -38,61 +40,6 @@ namespace ompl_ext
             /** The automatic schedule keeps a separation while an iteration shortens the path by this fraction. */
             constexpr double kKeepSeparationImprovement = 1e-3;
         }  // namespace magic
-
-        /** A path seen as a leader's trail: states with cumulative arc length, queried by arc length. */
-        class Trail
-        {
-        public:
-            Trail(const ob::SpaceInformationPtr &si, const og::PathGeometric &path)
-              : si_(si), states_(path.getStateCount()), arc_(states_.size(), 0.0)
-            {
-                for (std::size_t i = 0; i < states_.size(); ++i)
-                    states_[i] = path.getState(i);
-                for (std::size_t i = 1; i < states_.size(); ++i)
-                    arc_[i] = arc_[i - 1] + si_->distance(states_[i - 1], states_[i]);
-            }
-
-            double length() const
-            {
-                return arc_.back();
-            }
-
-            /** Writes the point at arc length \e s into \e out; the first and last states are returned exactly. */
-            void pointAt(double s, ob::State *out) const
-            {
-                if (s <= 0.0)
-                    return si_->copyState(out, states_.front());
-                if (s >= length())
-                    return si_->copyState(out, states_.back());
-                const auto upper = std::upper_bound(arc_.begin(), arc_.end(), s);
-                const std::size_t i = static_cast<std::size_t>(upper - arc_.begin()) - 1;
-                const double segment = arc_[i + 1] - arc_[i];
-                if (segment <= 0.0)
-                    return si_->copyState(out, states_[i]);
-                si_->getStateSpace()->interpolate(states_[i], states_[i + 1], (s - arc_[i]) / segment, out);
-            }
-
-            static constexpr std::size_t kNoVertex = std::numeric_limits<std::size_t>::max();
-
-            /** Index of the trail vertex at arc length exactly \e s, or kNoVertex if none is there. */
-            std::size_t vertexAt(double s) const
-            {
-                const auto at = std::lower_bound(arc_.begin(), arc_.end(), s);
-                return at != arc_.end() && *at == s ? static_cast<std::size_t>(at - arc_.begin()) : kNoVertex;
-            }
-
-            /** Arc length of the first trail vertex strictly beyond \e s (the length if none). */
-            double nextVertexArc(double s) const
-            {
-                const auto upper = std::upper_bound(arc_.begin(), arc_.end(), s);
-                return upper == arc_.end() ? length() : *upper;
-            }
-
-        private:
-            const ob::SpaceInformationPtr &si_;
-            std::vector<const ob::State *> states_;
-            std::vector<double> arc_;
-        };
 
         /** Counts the motion checks of one run. While \e reversed (pursuing the reversed path), it checks each
             motion in the direction the returned path takes it: a symmetric distance does not make the curve
