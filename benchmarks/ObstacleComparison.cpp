@@ -147,6 +147,7 @@ int main(int argc, char **argv)
         options.iterationCallback = [&](const og::PathGeometric &p) {
             if (std::isnan(secondsToSimplifyMax) && p.length() <= simplifyMaxLength)
                 secondsToSimplifyMax = ompl::time::seconds(ompl::time::now() - pursuitStart);
+            return ompl_ext::CallbackReturn::CONTINUE;
         };
         const LocalPursuit pursuit(si, options);
         const auto ptc = [&] { return ob::timedPlannerTerminationCondition(timeLimit); };

@@ -401,6 +401,8 @@ namespace ompl_ext
                 return "MAX_ITERATIONS";
             case LocalPursuit::Termination::TERMINATION_CONDITION:
                 return "TERMINATION_CONDITION";
+            case LocalPursuit::Termination::CALLBACK_STOP:
+                return "CALLBACK_STOP";
             case LocalPursuit::Termination::INVALID_INPUT:
                 return "INVALID_INPUT";
         }
@@ -518,13 +520,11 @@ namespace ompl_ext
             return summary;
         };
 
-        std::string why;
-        if (!options_.isValid(&why))
-            return finish(Termination::INVALID_INPUT, why);
+        // The options were validated when set (setOptions).
         if (options_.alternateDirection && !si_->getStateSpace()->hasSymmetricDistance())
             return finish(Termination::INVALID_INPUT, "alternateDirection needs a symmetric distance; space '" +
                                                           si_->getStateSpace()->getName() + "' has none");
-        why = checkInput(si_, path, checkMotion);
+        const std::string why = checkInput(si_, path, checkMotion);
         summary.inputCheckSeconds = ompl::time::seconds(ompl::time::now() - start);
         if (!why.empty())
             return finish(Termination::INVALID_INPUT, why);
@@ -583,8 +583,8 @@ namespace ompl_ext
                 improvement = (length - record.length) / length;
                 path = follower;
                 length = record.length;
-                if (options_.iterationCallback)
-                    options_.iterationCallback(path);
+                if (options_.iterationCallback && options_.iterationCallback(path) == CallbackReturn::STOP)
+                    return finish(Termination::CALLBACK_STOP, "the iteration callback asked to stop");
             }
             // The automatic schedule keeps a separation while it pays (0.1% per iteration), halves it while
             // iterations still improve, and stops once one improves by less than the tolerance or Δ reaches its

@@ -88,10 +88,11 @@ namespace ompl_ext
         // Every accepted pursuit iteration is reported as it comes; pursuit stops once the objective is met.
         bool satisfied = false;
         LocalPursuit::Options options = pursuit_.options();
-        options.iterationCallback = [&](const og::PathGeometric &path) { satisfied = offer(path, objective); };
+        options.iterationCallback = [&](const og::PathGeometric &path) {
+            satisfied = offer(path, objective);
+            return satisfied ? CallbackReturn::STOP : CallbackReturn::CONTINUE;
+        };
         const LocalPursuit pursuit(si_, options);
-        const ob::PlannerTerminationCondition pursuitPtc =
-            ob::plannerOrTerminationCondition(ptc, ob::PlannerTerminationCondition([&] { return satisfied; }));
 
         while (!ptc)
         {
@@ -107,7 +108,7 @@ namespace ompl_ext
                 break;
             if (simplifySeed_)
                 simplifier.simplifyMax(path);
-            pursuit.optimize(path, pursuitPtc);
+            pursuit.optimize(path, ptc);
             ++iterations_;
             if (satisfied || offer(path, objective))
                 break;

@@ -105,7 +105,10 @@ TEST_P(LocalPursuitSpaces, IterationCallbackSeesEveryAcceptedPath)
     og::PathGeometric path = input;
     std::vector<double> seen;
     LocalPursuit::Options options;
-    options.iterationCallback = [&](const og::PathGeometric &p) { seen.push_back(p.length()); };
+    options.iterationCallback = [&](const og::PathGeometric &p) {
+        seen.push_back(p.length());
+        return ompl_ext::CallbackReturn::CONTINUE;
+    };
     const auto summary = LocalPursuit(si_, options).optimize(path);
     std::vector<double> accepted;
     for (const auto &it : summary.iterations)
@@ -116,6 +119,25 @@ TEST_P(LocalPursuitSpaces, IterationCallbackSeesEveryAcceptedPath)
         EXPECT_NEAR(seen[i], accepted[i], 1e-9 * input.length());
     ASSERT_FALSE(seen.empty());
     EXPECT_NEAR(seen.back(), path.length(), 1e-9 * input.length());
+}
+
+// A callback that returns STOP ends the run right after that iteration, with that iteration's path.
+TEST_P(LocalPursuitSpaces, IterationCallbackCanStopTheRun)
+{
+    og::PathGeometric path = randomPath(si_, rng_, 8);
+    std::vector<double> seen;
+    LocalPursuit::Options options;
+    options.separation = path.length() / 20.0;  // a small fixed Δ: many improving iterations
+    options.iterationCallback = [&](const og::PathGeometric &p) {
+        seen.push_back(p.length());
+        return seen.size() == 2 ? ompl_ext::CallbackReturn::STOP : ompl_ext::CallbackReturn::CONTINUE;
+    };
+    const auto summary = LocalPursuit(si_, options).optimize(path);
+    ASSERT_EQ(summary.termination, LocalPursuit::Termination::CALLBACK_STOP) << summary.fullReport();
+    ASSERT_EQ(seen.size(), 2u);
+    EXPECT_EQ(path.length(), seen.back());
+    EXPECT_TRUE(summary.iterations.back().accepted) << "the run stopped right after the accepted iteration";
+    EXPECT_TRUE(path.check());
 }
 
 TEST_P(LocalPursuitSpaces, ConvergesToTheDistanceInOpenSpace)

@@ -18,6 +18,13 @@ namespace ompl_ext
 
     OMPL_CLASS_FORWARD(LocalPursuit);
 
+    /** \brief What an iteration callback asks for, as ceres::CallbackReturnType. */
+    enum class CallbackReturn
+    {
+        CONTINUE,  ///< go on
+        STOP       ///< stop after this iteration (Termination::CALLBACK_STOP); the path passed is the result
+    };
+
     /** \brief Path optimiser by discrete local pursuit (Hristu-Varsakelis, "Robot formations: learning
         minimum-length paths on uneven terrain"; Bruckstein, "Why the ant trails look so straight and nice").
 
@@ -65,8 +72,9 @@ namespace ompl_ext
             bool alternateDirection{false};
 
             /** \brief Called after each accepted iteration with the new, shorter path (in the input's
-                direction), as ceres::IterationCallback is: lets an anytime planner report progress. Optional. */
-            std::function<void(const og::PathGeometric &path)> iterationCallback;
+                direction), as ceres::IterationCallback is: lets an anytime planner report progress, and stop the
+                run once a path is good enough. Optional. */
+            std::function<CallbackReturn(const og::PathGeometric &path)> iterationCallback;
 
             /** \brief True if every field is in its documented range; otherwise false and, if \e why is not
                 null, a message naming the field, its value and the constraint. */
@@ -79,6 +87,7 @@ namespace ompl_ext
             CONVERGED,              ///< relative improvement below tolerance (or the path is one motion)
             MAX_ITERATIONS,         ///< Options::maxIterations reached
             TERMINATION_CONDITION,  ///< the PlannerTerminationCondition fired
+            CALLBACK_STOP,          ///< Options::iterationCallback returned CallbackReturn::STOP
             INVALID_INPUT           ///< the path or the options were rejected; the path is unchanged
         };
 

@@ -7,10 +7,10 @@
 #include <ompl/base/spaces/DubinsStateSpace.h>
 #include <ompl/base/spaces/ReedsSheppStateSpace.h>
 #include <ompl/base/spaces/SE2StateSpace.h>
-#include <ompl/util/Exception.h>
 
 #include <cmath>
 #include <deque>
+#include <stdexcept>
 #include <typeinfo>
 
 namespace ompl_ext::collision
@@ -52,12 +52,12 @@ namespace ompl_ext::collision
       , budgetFactor_(budgetFactor)
     {
         if (!checker_)
-            throw ompl::Exception("CertifiedMotionValidator needs a MarginValidityChecker (a lower bound on the "
-                                  "contact distance) as the space information's validity checker");
+            throw std::invalid_argument("CertifiedMotionValidator needs a MarginValidityChecker (a lower bound on the "
+                                        "contact distance) as the space information's validity checker");
         if (!sweepBound_)
-            throw ompl::Exception("CertifiedMotionValidator: no sweep bound given");
+            throw std::invalid_argument("CertifiedMotionValidator: no sweep bound given");
         if (budgetFactor_ == 0)
-            throw ompl::Exception("CertifiedMotionValidator: budgetFactor must be positive");
+            throw std::invalid_argument("CertifiedMotionValidator: budgetFactor must be positive");
     }
 
     CertifiedMotionValidator::~CertifiedMotionValidator()
@@ -200,9 +200,10 @@ namespace ompl_ext::collision
             };
         }
         if (dynamic_cast<const ob::DubinsStateSpace *>(space.get()) != nullptr)
-            throw ompl::Exception("CertifiedMotionValidator: use ompl_ext::DubinsStateSpace (OMPL 1.5.2's can abort)");
+            throw std::invalid_argument(
+                "CertifiedMotionValidator: use ompl_ext::DubinsStateSpace (OMPL 1.5.2's can abort)");
         if (dynamic_cast<const ob::ReedsSheppStateSpace *>(space.get()) != nullptr)
-            throw ompl::Exception("CertifiedMotionValidator: no sweep bound for Reeds-Shepp spaces");
+            throw std::invalid_argument("CertifiedMotionValidator: no sweep bound for Reeds-Shepp spaces");
         if (typeid(*space) == typeid(ob::SE2StateSpace))
             return [r](const ob::State *a, const ob::State *b) {
                 const auto *p = a->as<ob::SE2StateSpace::StateType>();
@@ -212,14 +213,15 @@ namespace ompl_ext::collision
             };
         if (space->getType() == ob::STATE_SPACE_REAL_VECTOR && space->getDimension() == 2)
             return [space](const ob::State *a, const ob::State *b) { return space->distance(a, b); };
-        throw ompl::Exception("CertifiedMotionValidator: no planar sweep bound for space '" + space->getName() + "'");
+        throw std::invalid_argument("CertifiedMotionValidator: no planar sweep bound for space '" + space->getName() +
+                                    "'");
     }
 
     CertifiedMotionValidator::SweepBound CertifiedMotionValidator::sphereSweepBound(const ob::SpaceInformationPtr &si)
     {
         const ob::StateSpacePtr space = si->getStateSpace();
         if (dynamic_cast<const SphereStateSpace *>(space.get()) == nullptr)
-            throw ompl::Exception("CertifiedMotionValidator: sphereSweepBound needs ompl_ext::SphereStateSpace");
+            throw std::invalid_argument("CertifiedMotionValidator: sphereSweepBound needs ompl_ext::SphereStateSpace");
         return [space](const ob::State *a, const ob::State *b) { return space->distance(a, b); };
     }
 }  // namespace ompl_ext::collision

@@ -4,8 +4,8 @@
 
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/spaces/SE2StateSpace.h>
-#include <ompl/util/Exception.h>
 
+#include <stdexcept>
 #include <typeinfo>
 
 namespace ompl_ext::collision
@@ -18,15 +18,16 @@ namespace ompl_ext::collision
         const bool straight = typeid(*space) == typeid(ob::SE2StateSpace) ||
                               (space->getType() == ob::STATE_SPACE_REAL_VECTOR && space->getDimension() == 2);
         if (!straight)
-            throw ompl::Exception("ExactPlanarMotionValidator needs R² or plain SE(2) (straight-line position "
-                                  "interpolation), got '" +
-                                  space->getName() + "'; use CertifiedMotionValidator");
+            throw std::invalid_argument("ExactPlanarMotionValidator needs R² or plain SE(2) (straight-line position "
+                                        "interpolation), got '" +
+                                        space->getName() + "'; use CertifiedMotionValidator");
         const PlanarRobot &robot = checker_->robot();
         if (robot.type != PlanarRobot::Type::POINT && robot.type != PlanarRobot::Type::DISC)
-            throw ompl::Exception("ExactPlanarMotionValidator needs a point or disc robot; use "
-                                  "CertifiedMotionValidator for rigid bodies");
+            throw std::invalid_argument("ExactPlanarMotionValidator needs a point or disc robot; use "
+                                        "CertifiedMotionValidator for rigid bodies");
         if (!checker_->world()->hasOnlyPrimitiveObstacles())
-            throw ompl::Exception("ExactPlanarMotionValidator needs box, circle and polygon obstacles (no meshes)");
+            throw std::invalid_argument(
+                "ExactPlanarMotionValidator needs box, circle and polygon obstacles (no meshes)");
         radius_ = robot.type == PlanarRobot::Type::DISC ? robot.radius : 0.0;
     }
 

@@ -1,9 +1,8 @@
 #include "ompl_ext/collision/MarginValidityChecker.h"
 
-#include <ompl/util/Exception.h>
-
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <string>
 
 namespace ompl_ext::collision
@@ -12,7 +11,7 @@ namespace ompl_ext::collision
       : ob::StateValidityChecker(si), margin_(margin)
     {
         if (!(std::isfinite(margin) && margin >= 0.0))
-            throw ompl::Exception("clearance margin must be finite and >= 0, got " + std::to_string(margin));
+            throw std::invalid_argument("clearance margin must be finite and >= 0, got " + std::to_string(margin));
         specs_.clearanceComputationType = ob::StateValidityCheckerSpecs::BOUNDED_APPROXIMATE;
     }
 

@@ -3,9 +3,9 @@
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/base/spaces/SE2StateSpace.h>
-#include <ompl/util/Exception.h>
 
 #include <algorithm>
+#include <stdexcept>
 
 namespace ompl_ext::collision
 {
@@ -19,10 +19,10 @@ namespace ompl_ext::collision
     {
         const ob::StateSpace *space = si->getStateSpace().get();
         if (!isSE2_ && !(space->getType() == ob::STATE_SPACE_REAL_VECTOR && space->getDimension() == 2))
-            throw ompl::Exception("PlanarValidityChecker needs an R² or SE(2)-derived state space, got '" +
-                                  space->getName() + "'");
+            throw std::invalid_argument("PlanarValidityChecker needs an R² or SE(2)-derived state space, got '" +
+                                        space->getName() + "'");
         if (!world_)
-            throw ompl::Exception("PlanarValidityChecker: no world given");
+            throw std::invalid_argument("PlanarValidityChecker: no world given");
         bounds_ =
             isSE2_ ? space->as<ob::SE2StateSpace>()->getBounds() : space->as<ob::RealVectorStateSpace>()->getBounds();
     }

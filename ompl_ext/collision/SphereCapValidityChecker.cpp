@@ -6,10 +6,10 @@
 #include <fcl/narrowphase/collision.h>
 #include <fcl/narrowphase/distance.h>
 #include <ompl/base/SpaceInformation.h>
-#include <ompl/util/Exception.h>
 
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 namespace ompl_ext::collision
 {
@@ -23,15 +23,16 @@ namespace ompl_ext::collision
       , fclObstacles_(std::move(fclObstacles))
     {
         if (dynamic_cast<const SphereStateSpace *>(si->getStateSpace().get()) == nullptr)
-            throw ompl::Exception("SphereCapValidityChecker needs ompl_ext::SphereStateSpace");
+            throw std::invalid_argument("SphereCapValidityChecker needs ompl_ext::SphereStateSpace");
         if (!(bodyRadius_ >= 0.0) || !std::isfinite(bodyRadius_))
-            throw ompl::Exception("SphereCapValidityChecker: body radius must be finite and >= 0");
+            throw std::invalid_argument("SphereCapValidityChecker: body radius must be finite and >= 0");
         for (SphericalCap &cap : caps_)
         {
             if (!cap.center.allFinite() || cap.center.norm() == 0.0 || !(cap.angularRadius > 0.0) ||
                 !(cap.angularRadius < M_PI))
-                throw ompl::Exception("SphereCapValidityChecker: a cap needs a non-zero finite centre and an angular "
-                                      "radius in (0, π)");
+                throw std::invalid_argument(
+                    "SphereCapValidityChecker: a cap needs a non-zero finite centre and an angular "
+                    "radius in (0, π)");
             cap.center.normalize();
         }
     }

@@ -15,13 +15,13 @@
 #include <ompl/base/ScopedState.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/base/spaces/SE2StateSpace.h>
-#include <ompl/util/Exception.h>
 
 #include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <limits>
 #include <sstream>
+#include <stdexcept>
 
 namespace ompl_ext::environment
 {
@@ -345,15 +345,16 @@ namespace ompl_ext::environment
                     break;
                 case MotionCheck::EXACT:
                     if (spaceType == SpaceType::TERRAIN)
-                        throw ompl::Exception("terrain motions are surface geodesics, not chart lines: use discrete");
+                        throw std::invalid_argument(
+                            "terrain motions are surface geodesics, not chart lines: use discrete");
                     if (spaceType == SpaceType::S2)
-                        throw ompl::Exception("no exact motion test on S²; use certified");
+                        throw std::invalid_argument("no exact motion test on S²; use certified");
                     si->setMotionValidator(std::make_shared<collision::ExactPlanarMotionValidator>(
                         si, std::static_pointer_cast<collision::PlanarValidityChecker>(si->getStateValidityChecker())));
                     break;
                 case MotionCheck::CERTIFIED:
                     if (spaceType == SpaceType::TERRAIN)
-                        throw ompl::Exception("no certified motion check on terrain: use discrete");
+                        throw std::invalid_argument("no certified motion check on terrain: use discrete");
                     si->setMotionValidator(std::make_shared<collision::CertifiedMotionValidator>(
                         si, spaceType == SpaceType::S2 ?
                                 collision::CertifiedMotionValidator::sphereSweepBound(si) :
@@ -361,7 +362,7 @@ namespace ompl_ext::environment
                     break;
             }
         }
-        catch (const ompl::Exception &e)
+        catch (const std::invalid_argument &e)
         {
             throw EnvironmentError(file, lineOf(*this, "motion_validation"), "motion_validation", e.what());
         }

@@ -3,7 +3,8 @@
 #include "ompl_ext/spaces/DubinsStateSpace.h"
 
 #include <ompl/base/SpaceInformation.h>
-#include <ompl/util/Exception.h>
+
+#include <stdexcept>
 
 namespace ompl_ext
 {
@@ -19,9 +20,9 @@ namespace ompl_ext
                 return [reedsShepp](const ob::State *a, const ob::State *b, double *last) {
                     return reedsShepp->curveSatisfiesBounds(a, b, last);
                 };
-            throw ompl::Exception("CurveBoundsMotionValidator needs ompl_ext::DubinsStateSpace or "
-                                  "ompl_ext::ReedsSheppStateSpace, got '" +
-                                  space->getName() + "'");
+            throw std::invalid_argument("CurveBoundsMotionValidator needs ompl_ext::DubinsStateSpace or "
+                                        "ompl_ext::ReedsSheppStateSpace, got '" +
+                                        space->getName() + "'");
         }
     }  // namespace
 
@@ -30,7 +31,7 @@ namespace ompl_ext
       : ob::MotionValidator(si), inner_(std::move(inner)), curveSatisfiesBounds_(curveCheck(si->getStateSpace().get()))
     {
         if (!inner_)
-            throw ompl::Exception("CurveBoundsMotionValidator: no inner motion validator");
+            throw std::invalid_argument("CurveBoundsMotionValidator: no inner motion validator");
     }
 
     bool CurveBoundsMotionValidator::checkMotion(const ob::State *s1, const ob::State *s2) const

@@ -1,11 +1,10 @@
 #include "ompl_ext/spaces/DubinsStateSpace.h"
 
-#include <ompl/util/Exception.h>
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -216,8 +215,8 @@ namespace ompl_ext
       : ob::DubinsStateSpace(turningRadius, isSymmetric)
     {
         if (!(turningRadius > 0.0) || !std::isfinite(turningRadius))
-            throw ompl::Exception("ompl_ext::DubinsStateSpace: turning radius must be positive and finite, got " +
-                                  std::to_string(turningRadius));
+            throw std::invalid_argument("ompl_ext::DubinsStateSpace: turning radius must be positive and finite, got " +
+                                        std::to_string(turningRadius));
         setName("OmplExtDubins" + getName());
     }
 

@@ -1,7 +1,6 @@
 #include "ompl_ext/spaces/SphereStateSpace.h"
 
 #include <ompl/base/ProjectionEvaluator.h>
-#include <ompl/util/Exception.h>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>

@@ -352,9 +352,10 @@ TEST(MarginValidityChecker, ValidIffTheDistanceIsAtLeastTheMargin)
     }
     EXPECT_GT(near, 10u) << "some states must be in contact-free but inside the margin";
     auto si = w.si;
-    EXPECT_THROW(oc::PlanarValidityChecker(si, w.checker->world(), oc::PlanarRobot::point(), -0.1), ompl::Exception);
+    EXPECT_THROW(oc::PlanarValidityChecker(si, w.checker->world(), oc::PlanarRobot::point(), -0.1),
+                 std::invalid_argument);
     EXPECT_THROW(oc::PlanarValidityChecker(si, w.checker->world(), oc::PlanarRobot::point(), std::nan("")),
-                 ompl::Exception);
+                 std::invalid_argument);
 }
 
 // OMPL 1.5.2 gives a Dubins loop between two nearby poses one segment (issue #811); here a discrete check

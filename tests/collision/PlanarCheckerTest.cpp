@@ -352,7 +352,7 @@ TEST(PlanarValidityChecker, RejectsUnsupportedSpacesAndDegenerateShapes)
 {
     auto si = std::make_shared<ob::SpaceInformation>(std::make_shared<ob::RealVectorStateSpace>(3));
     EXPECT_THROW(oc::PlanarValidityChecker(si, std::make_shared<oc::PlanarWorld>(), oc::PlanarRobot::point()),
-                 ompl::Exception);
+                 std::invalid_argument);
     oc::PlanarWorld world;
     EXPECT_THROW(world.add(oc::Box{{0, 0}, {0, 1}, 0}), std::invalid_argument);
     EXPECT_THROW(world.add(oc::Circle{{0, 0}, -1}), std::invalid_argument);

@@ -166,9 +166,9 @@ TEST(DubinsStateSpace, OmplMotionValidatorIsSafeWithThisSpace)
 
 TEST(DubinsStateSpace, RejectsBadTurningRadius)
 {
-    EXPECT_THROW(ompl_ext::DubinsStateSpace(0.0), ompl::Exception);
-    EXPECT_THROW(ompl_ext::DubinsStateSpace(-1.0), ompl::Exception);
-    EXPECT_THROW(ompl_ext::DubinsStateSpace(std::nan("")), ompl::Exception);
+    EXPECT_THROW(ompl_ext::DubinsStateSpace(0.0), std::invalid_argument);
+    EXPECT_THROW(ompl_ext::DubinsStateSpace(-1.0), std::invalid_argument);
+    EXPECT_THROW(ompl_ext::DubinsStateSpace(std::nan("")), std::invalid_argument);
 }
 
 namespace
@@ -283,7 +283,7 @@ TEST(CurveBoundsMotionValidator, RejectsCurvesThatLeaveTheBoundsBetweenSamples)
     si->setup();
     EXPECT_THROW(ompl_ext::CurveBoundsMotionValidator(
                      std::make_shared<ob::SpaceInformation>(std::make_shared<ob::SE2StateSpace>()), sampled),
-                 ompl::Exception);
+                 std::invalid_argument);
     ompl::RNG rng(5);
     ob::ScopedState<> a(space), b(space), last(space);
     unsigned int caught = 0;

@@ -62,8 +62,8 @@ namespace ompl_ext::collision
         /** \brief Upper bound on how far any point of the robot moves per unit of t on the motion s1 → s2. */
         using SweepBound = std::function<double(const ob::State *s1, const ob::State *s2)>;
 
-        /** \brief Throws ompl::Exception if the validity checker is not a MarginValidityChecker, no sweep bound is
-            given, or budgetFactor is 0. */
+        /** \brief Throws std::invalid_argument if the validity checker is not a MarginValidityChecker, no sweep bound
+           is given, or budgetFactor is 0. */
         CertifiedMotionValidator(const ob::SpaceInformationPtr &si, SweepBound sweepBound,
                                  unsigned int budgetFactor = 4);
 
@@ -81,7 +81,7 @@ namespace ompl_ext::collision
 
         /** \brief The sweep bound for a planar robot whose points lie within \e boundingRadius of its origin: on
             R² |Δp|; on SE(2) |Δp| + r·|Δθ|; on ompl_ext::DubinsStateSpace L·(1 + r/ρ) with L the curve length.
-            Throws ompl::Exception for other spaces (Reeds-Shepp: OMPL 1.5.2's distance is not always the length
+            Throws std::invalid_argument for other spaces (Reeds-Shepp: OMPL 1.5.2's distance is not always the length
             of its own curves, so no bound is known). */
         static SweepBound planarSweepBound(const ob::SpaceInformationPtr &si, double boundingRadius);
 

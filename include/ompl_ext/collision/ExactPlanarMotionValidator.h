@@ -13,7 +13,7 @@ namespace ompl_ext::collision
         interpolation moves the position along the straight segment; a disc's orientation does not matter). A motion is
         valid iff its end state is valid and the robot keeps at least the checker's margin δ (and more than 0) from
         every obstacle all along the segment — touching a corner is a collision. No resolution is involved, so paths
-        cannot cut corners. Throws ompl::Exception on other spaces, robots or mesh obstacles. */
+        cannot cut corners. Throws std::invalid_argument on other spaces, robots or mesh obstacles. */
     class ExactPlanarMotionValidator : public ob::MotionValidator
     {
     public:

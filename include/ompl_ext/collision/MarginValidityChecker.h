@@ -19,7 +19,7 @@ namespace ompl_ext::collision
     class MarginValidityChecker : public ob::StateValidityChecker
     {
     public:
-        /** \brief Throws ompl::Exception unless \e margin is finite and >= 0. */
+        /** \brief Throws std::invalid_argument unless \e margin is finite and >= 0. */
         MarginValidityChecker(const ob::SpaceInformationPtr &si, double margin);
 
         /** \brief Lower bound on the distance to contact (0 in contact or out of bounds). */

@@ -20,7 +20,7 @@ namespace ompl_ext::collision
     class PlanarValidityChecker : public MarginValidityChecker
     {
     public:
-        /** \brief Throws ompl::Exception if the space is neither R² nor SE(2)-like, or the margin is negative. */
+        /** \brief Throws std::invalid_argument if the space is neither R² nor SE(2)-like, or the margin is negative. */
         PlanarValidityChecker(const ob::SpaceInformationPtr &si, PlanarWorldPtr world, PlanarRobot robot,
                               double margin = 0.0);
 

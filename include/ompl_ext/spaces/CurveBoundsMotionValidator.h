@@ -19,7 +19,7 @@ namespace ompl_ext
     class CurveBoundsMotionValidator : public ob::MotionValidator
     {
     public:
-        /** \brief Throws ompl::Exception if \e si's space is not ompl_ext::DubinsStateSpace or
+        /** \brief Throws std::invalid_argument if \e si's space is not ompl_ext::DubinsStateSpace or
             ompl_ext::ReedsSheppStateSpace, or \e inner is null. */
         CurveBoundsMotionValidator(const ob::SpaceInformationPtr &si, ob::MotionValidatorPtr inner);
 
