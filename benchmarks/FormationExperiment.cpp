@@ -22,6 +22,7 @@
 #include <limits>
 
 using namespace ompl_ext;
+namespace ob = ompl::base;
 namespace fs = std::filesystem;
 namespace og = ompl::geometric;
 namespace oe = ompl_ext::environment;

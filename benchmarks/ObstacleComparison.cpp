@@ -27,6 +27,8 @@
 #include <sstream>
 
 using namespace ompl_ext;
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
 
 namespace
 {

@@ -15,6 +15,8 @@
 #include <iostream>
 
 using namespace ompl_ext;
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
 
 namespace
 {

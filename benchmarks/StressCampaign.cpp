@@ -36,6 +36,8 @@
 #include <vector>
 
 using namespace ompl_ext;
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
 
 namespace
 {

@@ -12,6 +12,7 @@
 #include <vector>
 
 using namespace ompl_ext;
+namespace ob = ompl::base;
 
 namespace
 {

@@ -18,6 +18,7 @@
 #include <set>
 
 using namespace ompl_ext;
+namespace ob = ompl::base;
 namespace fs = std::filesystem;
 namespace og = ompl::geometric;
 namespace oe = ompl_ext::environment;

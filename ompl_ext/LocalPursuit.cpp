@@ -15,6 +15,9 @@
 
 namespace ompl_ext
 {
+    namespace ob = ompl::base;
+    namespace og = ompl::geometric;
+
     namespace
     {
         /** The pursuit's tuning constants, in one place as ompl::magic keeps OMPL's. */

@@ -12,6 +12,9 @@
 
 namespace ompl_ext
 {
+    namespace ob = ompl::base;
+    namespace og = ompl::geometric;
+
     namespace
     {
         /** The seed planners: the registry's that stop at a first solution (not asymptotically optimal). */

@@ -13,6 +13,8 @@
 #include <tuple>
 
 using namespace ompl_ext;
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
 using test::makeSpaceInformation;
 using test::randomPath;
 

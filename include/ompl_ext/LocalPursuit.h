@@ -13,9 +13,6 @@
 
 namespace ompl_ext
 {
-    namespace ob = ompl::base;
-    namespace og = ompl::geometric;
-
     OMPL_CLASS_FORWARD(LocalPursuit);
 
     /** \brief What an iteration callback asks for, as ceres::CallbackReturnType. */
@@ -74,7 +71,7 @@ namespace ompl_ext
             /** \brief Called after each accepted iteration with the new, shorter path (in the input's
                 direction), as ceres::IterationCallback is: lets an anytime planner report progress, and stop the
                 run once a path is good enough. Optional. */
-            std::function<CallbackReturn(const og::PathGeometric &path)> iterationCallback;
+            std::function<CallbackReturn(const ompl::geometric::PathGeometric &path)> iterationCallback;
 
             /** \brief True if every field is in its documented range; otherwise false and, if \e why is not
                 null, a message naming the field, its value and the constraint. */
@@ -126,16 +123,17 @@ namespace ompl_ext
         };
 
         /** \brief Optimiser for paths of \e si with default Options. */
-        explicit LocalPursuit(const ob::SpaceInformationPtr &si);
+        explicit LocalPursuit(const ompl::base::SpaceInformationPtr &si);
 
         /** \brief Optimiser for paths of \e si. Throws std::invalid_argument if \e options is not valid. */
-        LocalPursuit(const ob::SpaceInformationPtr &si, const Options &options);
+        LocalPursuit(const ompl::base::SpaceInformationPtr &si, const Options &options);
 
         /** \brief Shorten \e path in place until convergence, Options::maxIterations or \e ptc. */
-        Summary optimize(og::PathGeometric &path, const ob::PlannerTerminationCondition &ptc) const;
+        Summary optimize(ompl::geometric::PathGeometric &path,
+                         const ompl::base::PlannerTerminationCondition &ptc) const;
 
         /** \brief Shorten \e path in place with no time limit. */
-        Summary optimize(og::PathGeometric &path) const;
+        Summary optimize(ompl::geometric::PathGeometric &path) const;
 
         const Options &options() const
         {
@@ -147,12 +145,12 @@ namespace ompl_ext
 
         /** \brief The Options as named parameters ("separation", "step", "min_separation_fraction",
             "max_iterations", "relative_tolerance", "alternate_direction"), as OMPL planners expose theirs. */
-        ob::ParamSet &params()
+        ompl::base::ParamSet &params()
         {
             return params_;
         }
 
-        const ob::SpaceInformationPtr &getSpaceInformation() const
+        const ompl::base::SpaceInformationPtr &getSpaceInformation() const
         {
             return si_;
         }
@@ -160,9 +158,9 @@ namespace ompl_ext
     private:
         void declareParams();
 
-        ob::SpaceInformationPtr si_;
+        ompl::base::SpaceInformationPtr si_;
         Options options_;
-        ob::ParamSet params_;
+        ompl::base::ParamSet params_;
     };
 
     /** \brief Name of a termination type, e.g. "CONVERGED". */

@@ -31,15 +31,15 @@ namespace ompl_ext
 
         Does not support: approximate solutions (it reports only exact ones), multiple threads, and goals a
         seed planner cannot sample or reach (those of the seed planner's own limits). */
-    class LocalPursuitPlanner : public ob::Planner
+    class LocalPursuitPlanner : public ompl::base::Planner
     {
     public:
-        explicit LocalPursuitPlanner(const ob::SpaceInformationPtr &si);
+        explicit LocalPursuitPlanner(const ompl::base::SpaceInformationPtr &si);
         ~LocalPursuitPlanner() override;
 
-        ob::PlannerStatus solve(const ob::PlannerTerminationCondition &ptc) override;
+        ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition &ptc) override;
         void clear() override;
-        void getPlannerData(ob::PlannerData &data) const override;
+        void getPlannerData(ompl::base::PlannerData &data) const override;
 
         /** \brief The planner that proposes paths, by name: rrtconnect (default), rrt, prm, lazyprm, est,
             kpiece. Throws std::invalid_argument for another name. */
@@ -78,18 +78,18 @@ namespace ompl_ext
         }
 
     private:
-        ob::PlannerPtr allocateSeedPlanner() const;
+        ompl::base::PlannerPtr allocateSeedPlanner() const;
 
         /** Keeps \e path if it beats the best so far and reports it to the ProblemDefinition; true if the
             objective is then satisfied. */
-        bool offer(const og::PathGeometric &path, const ob::OptimizationObjectivePtr &objective);
+        bool offer(const ompl::geometric::PathGeometric &path, const ompl::base::OptimizationObjectivePtr &objective);
 
         std::string seedPlanner_{"rrtconnect"};
         bool simplifySeed_{false};
         LocalPursuit pursuit_;
         std::atomic<double> bestCost_;
         std::atomic<unsigned int> iterations_{0};
-        std::shared_ptr<og::PathGeometric> best_;
+        std::shared_ptr<ompl::geometric::PathGeometric> best_;
     };
 }  // namespace ompl_ext
 

@@ -15,6 +15,8 @@
 
 namespace ompl_ext::collision
 {
+    namespace ob = ompl::base;
+
     namespace
     {
         /** Budget when the margin is 0 (no scale to relate the sweep to). */

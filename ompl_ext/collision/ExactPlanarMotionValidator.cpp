@@ -10,6 +10,8 @@
 
 namespace ompl_ext::collision
 {
+    namespace ob = ompl::base;
+
     ExactPlanarMotionValidator::ExactPlanarMotionValidator(const ob::SpaceInformationPtr &si,
                                                            PlanarValidityCheckerPtr checker)
       : ob::MotionValidator(si), checker_(std::move(checker))

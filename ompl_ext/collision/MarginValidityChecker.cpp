@@ -7,6 +7,8 @@
 
 namespace ompl_ext::collision
 {
+    namespace ob = ompl::base;
+
     MarginValidityChecker::MarginValidityChecker(const ob::SpaceInformationPtr &si, double margin)
       : ob::StateValidityChecker(si), margin_(margin)
     {

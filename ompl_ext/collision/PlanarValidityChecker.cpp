@@ -9,6 +9,8 @@
 
 namespace ompl_ext::collision
 {
+    namespace ob = ompl::base;
+
     PlanarValidityChecker::PlanarValidityChecker(const ob::SpaceInformationPtr &si, PlanarWorldPtr world,
                                                  PlanarRobot robot, double margin)
       : MarginValidityChecker(si, margin)

@@ -13,6 +13,8 @@
 
 namespace ompl_ext::collision
 {
+    namespace ob = ompl::base;
+
     SphereCapValidityChecker::SphereCapValidityChecker(const ob::SpaceInformationPtr &si,
                                                        std::vector<SphericalCap> caps, double bodyRadius,
                                                        std::vector<std::shared_ptr<fcl::CollisionObjectd>> fclObstacles,

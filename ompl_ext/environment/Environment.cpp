@@ -25,6 +25,9 @@
 
 namespace ompl_ext::environment
 {
+    namespace ob = ompl::base;
+    namespace og = ompl::geometric;
+
     namespace
     {
         /** Width of the thinnest obstacle (for the automatic resolution); +inf if unknown (meshes). */

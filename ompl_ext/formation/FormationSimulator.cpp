@@ -10,6 +10,9 @@
 
 namespace ompl_ext::formation
 {
+    namespace ob = ompl::base;
+    namespace og = ompl::geometric;
+
     namespace
     {
         double *values(ob::State *s)

@@ -8,6 +8,8 @@
 
 namespace ompl_ext
 {
+    namespace ob = ompl::base;
+
     namespace
     {
         std::function<bool(const ob::State *, const ob::State *, double *)> curveCheck(const ob::StateSpace *space)

@@ -10,6 +10,8 @@
 
 namespace ompl_ext
 {
+    namespace ob = ompl::base;
+
     namespace
     {
         using Path = ob::DubinsStateSpace::DubinsPath;

@@ -12,6 +12,8 @@
 
 namespace ompl_ext
 {
+    namespace ob = ompl::base;
+
     namespace
     {
         constexpr double pi = boost::math::constants::pi<double>();

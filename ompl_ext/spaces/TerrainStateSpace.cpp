@@ -9,6 +9,8 @@
 
 namespace ompl_ext
 {
+    namespace ob = ompl::base;
+
     struct TerrainStateSpace::Curve
     {
         const TerrainStateSpace *space{nullptr};

@@ -13,6 +13,8 @@
 #include <limits>
 
 using namespace ompl_ext;
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
 namespace fs = std::filesystem;
 namespace oe = ompl_ext::environment;
 namespace of = ompl_ext::formation;

@@ -13,6 +13,7 @@
 #include <vector>
 
 using namespace ompl_ext;
+namespace ob = ompl::base;
 using ompl_ext::test::makeSpaceInformation;
 
 namespace

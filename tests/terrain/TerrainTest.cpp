@@ -17,6 +17,7 @@
 #include <limits>
 
 using namespace ompl_ext;
+namespace ob = ompl::base;
 namespace og = ompl::geometric;
 
 namespace

@@ -12,8 +12,6 @@
 
 namespace ompl_ext::collision
 {
-    namespace ob = ompl::base;
-
     /** \brief The outcome of certifying one motion, in the style of FCL's result structs. */
     struct MotionCertificate
     {
@@ -56,25 +54,26 @@ namespace ompl_ext::collision
         The contact distances of the last few motion ends are remembered (a planner or optimiser checks many
         motions from one state), so a repeated start or end state costs no query. The cache is guarded by a
         mutex: an instance may be shared between threads. */
-    class CertifiedMotionValidator : public ob::MotionValidator
+    class CertifiedMotionValidator : public ompl::base::MotionValidator
     {
     public:
         /** \brief Upper bound on how far any point of the robot moves per unit of t on the motion s1 → s2. */
-        using SweepBound = std::function<double(const ob::State *s1, const ob::State *s2)>;
+        using SweepBound = std::function<double(const ompl::base::State *s1, const ompl::base::State *s2)>;
 
         /** \brief Throws std::invalid_argument if the validity checker is not a MarginValidityChecker, no sweep bound
            is given, or budgetFactor is 0. */
-        CertifiedMotionValidator(const ob::SpaceInformationPtr &si, SweepBound sweepBound,
+        CertifiedMotionValidator(const ompl::base::SpaceInformationPtr &si, SweepBound sweepBound,
                                  unsigned int budgetFactor = 4);
 
-        bool checkMotion(const ob::State *s1, const ob::State *s2) const override;
+        bool checkMotion(const ompl::base::State *s1, const ompl::base::State *s2) const override;
 
-        bool checkMotion(const ob::State *s1, const ob::State *s2,
-                         std::pair<ob::State *, double> &lastValid) const override;
+        bool checkMotion(const ompl::base::State *s1, const ompl::base::State *s2,
+                         std::pair<ompl::base::State *, double> &lastValid) const override;
 
         /** \brief Certify the motion s1 → s2; \e fromStart certifies left to right (for a certified prefix),
             otherwise midpoints come first. */
-        MotionCertificate certify(const ob::State *s1, const ob::State *s2, bool fromStart = false) const;
+        MotionCertificate certify(const ompl::base::State *s1, const ompl::base::State *s2,
+                                  bool fromStart = false) const;
 
         /** \brief The query budget of a motion with sweep bound \e sweep. */
         unsigned int budget(double sweep) const;
@@ -83,24 +82,24 @@ namespace ompl_ext::collision
             R² |Δp|; on SE(2) |Δp| + r·|Δθ|; on ompl_ext::DubinsStateSpace L·(1 + r/ρ) with L the curve length.
             Throws std::invalid_argument for other spaces (Reeds-Shepp: OMPL 1.5.2's distance is not always the length
             of its own curves, so no bound is known). */
-        static SweepBound planarSweepBound(const ob::SpaceInformationPtr &si, double boundingRadius);
+        static SweepBound planarSweepBound(const ompl::base::SpaceInformationPtr &si, double boundingRadius);
 
         /** \brief The sweep bound on ompl_ext::SphereStateSpace: the great-circle angle (clearance in radians). */
-        static SweepBound sphereSweepBound(const ob::SpaceInformationPtr &si);
+        static SweepBound sphereSweepBound(const ompl::base::SpaceInformationPtr &si);
 
         ~CertifiedMotionValidator() override;
 
     private:
         /** The contact distance of \e state, from the cache if it holds an equal state. */
-        double cachedContactDistance(const ob::State *state) const;
+        double cachedContactDistance(const ompl::base::State *state) const;
 
         /** True if a state with contact distance \e contact is valid; asks the validity checker only when the
             contact distance alone does not decide (it is below the margin, or the state is out of bounds). */
-        bool isValidEnd(const ob::State *state, double contact) const;
+        bool isValidEnd(const ompl::base::State *state, double contact) const;
 
         struct CacheEntry
         {
-            ob::State *state{nullptr};
+            ompl::base::State *state{nullptr};
             double contactDistance{0.0};
         };
 

@@ -14,16 +14,16 @@ namespace ompl_ext::collision
         valid iff its end state is valid and the robot keeps at least the checker's margin δ (and more than 0) from
         every obstacle all along the segment — touching a corner is a collision. No resolution is involved, so paths
         cannot cut corners. Throws std::invalid_argument on other spaces, robots or mesh obstacles. */
-    class ExactPlanarMotionValidator : public ob::MotionValidator
+    class ExactPlanarMotionValidator : public ompl::base::MotionValidator
     {
     public:
-        ExactPlanarMotionValidator(const ob::SpaceInformationPtr &si, PlanarValidityCheckerPtr checker);
+        ExactPlanarMotionValidator(const ompl::base::SpaceInformationPtr &si, PlanarValidityCheckerPtr checker);
 
-        bool checkMotion(const ob::State *s1, const ob::State *s2) const override;
+        bool checkMotion(const ompl::base::State *s1, const ompl::base::State *s2) const override;
 
         /** \brief As above; on failure \e lastValid gets the last valid fraction (to 1e-9) and its state. */
-        bool checkMotion(const ob::State *s1, const ob::State *s2,
-                         std::pair<ob::State *, double> &lastValid) const override;
+        bool checkMotion(const ompl::base::State *s1, const ompl::base::State *s2,
+                         std::pair<ompl::base::State *, double> &lastValid) const override;
 
     private:
         /** True if the straight motion of the position from s1 to s2 keeps clear of every obstacle. */

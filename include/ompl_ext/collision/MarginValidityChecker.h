@@ -6,8 +6,6 @@
 
 namespace ompl_ext::collision
 {
-    namespace ob = ompl::base;
-
     OMPL_CLASS_FORWARD(MarginValidityChecker);
 
     /** \brief A state validity checker with a clearance margin δ: a state is valid iff it is in bounds and its
@@ -16,17 +14,17 @@ namespace ompl_ext::collision
         sweep bound of CertifiedMotionValidator; OMPL's clearance() is how far the state is from becoming invalid,
         contactDistance() − δ. The margin is what makes certification cheap: a motion whose contact distance stays
         at least δ is certified with O(B·L/δ) distance queries. */
-    class MarginValidityChecker : public ob::StateValidityChecker
+    class MarginValidityChecker : public ompl::base::StateValidityChecker
     {
     public:
         /** \brief Throws std::invalid_argument unless \e margin is finite and >= 0. */
-        MarginValidityChecker(const ob::SpaceInformationPtr &si, double margin);
+        MarginValidityChecker(const ompl::base::SpaceInformationPtr &si, double margin);
 
         /** \brief Lower bound on the distance to contact (0 in contact or out of bounds). */
-        virtual double contactDistance(const ob::State *state) const = 0;
+        virtual double contactDistance(const ompl::base::State *state) const = 0;
 
         /** \brief contactDistance() − margin(), at least 0. */
-        double clearance(const ob::State *state) const override;
+        double clearance(const ompl::base::State *state) const override;
 
         /** \brief The clearance margin δ. */
         double margin() const

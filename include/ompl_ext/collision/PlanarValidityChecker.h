@@ -8,8 +8,6 @@
 
 namespace ompl_ext::collision
 {
-    namespace ob = ompl::base;
-
     OMPL_CLASS_FORWARD(PlanarValidityChecker);
 
     /** \brief A state is valid if it is inside the space's bounds and the robot is at least the margin δ away
@@ -21,15 +19,15 @@ namespace ompl_ext::collision
     {
     public:
         /** \brief Throws std::invalid_argument if the space is neither R² nor SE(2)-like, or the margin is negative. */
-        PlanarValidityChecker(const ob::SpaceInformationPtr &si, PlanarWorldPtr world, PlanarRobot robot,
+        PlanarValidityChecker(const ompl::base::SpaceInformationPtr &si, PlanarWorldPtr world, PlanarRobot robot,
                               double margin = 0.0);
 
-        bool isValid(const ob::State *state) const override;
+        bool isValid(const ompl::base::State *state) const override;
 
-        double contactDistance(const ob::State *state) const override;
+        double contactDistance(const ompl::base::State *state) const override;
 
         /** \brief (x, y, yaw) of \e state (yaw 0 on R²). */
-        Eigen::Vector3d pose(const ob::State *state) const;
+        Eigen::Vector3d pose(const ompl::base::State *state) const;
 
         const PlanarWorldPtr &world() const
         {
@@ -46,7 +44,7 @@ namespace ompl_ext::collision
         PlanarRobot robot_;
         PlanarBody body_;
         bool isSE2_;
-        ob::RealVectorBounds bounds_{2};
+        ompl::base::RealVectorBounds bounds_{2};
     };
 }  // namespace ompl_ext::collision
 

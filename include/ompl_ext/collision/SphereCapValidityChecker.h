@@ -12,8 +12,6 @@
 
 namespace ompl_ext::collision
 {
-    namespace ob = ompl::base;
-
     /** \brief The points of the unit sphere within angle \e angularRadius of the unit vector \e center. */
     struct SphericalCap
     {
@@ -32,14 +30,14 @@ namespace ompl_ext::collision
     class SphereCapValidityChecker : public MarginValidityChecker
     {
     public:
-        SphereCapValidityChecker(const ob::SpaceInformationPtr &si, std::vector<SphericalCap> caps,
+        SphereCapValidityChecker(const ompl::base::SpaceInformationPtr &si, std::vector<SphericalCap> caps,
                                  double bodyRadius = 0.0,
                                  std::vector<std::shared_ptr<fcl::CollisionObjectd>> fclObstacles = {},
                                  double margin = 0.0);
 
-        bool isValid(const ob::State *state) const override;
+        bool isValid(const ompl::base::State *state) const override;
 
-        double contactDistance(const ob::State *state) const override;
+        double contactDistance(const ompl::base::State *state) const override;
 
         const std::vector<SphericalCap> &caps() const
         {

@@ -16,9 +16,6 @@
 
 namespace ompl_ext::environment
 {
-    namespace ob = ompl::base;
-    namespace og = ompl::geometric;
-
     /** \brief A problem file that cannot be used. what() reads "FILE:LINE: KEY: problem" (LINE 1-based, 0 if
         unknown). */
     class EnvironmentError : public std::runtime_error
@@ -118,7 +115,8 @@ namespace ompl_ext::environment
     };
 
     /** \brief A planning problem (README "Environment files"): space, robot, obstacles, start, goal and optional known
-        lengths. Loaded from YAML or an OMPL.app .cfg (see EnvironmentLoader.h) and turned into an og::SimpleSetup. */
+        lengths. Loaded from YAML or an OMPL.app .cfg (see EnvironmentLoader.h) and turned into an
+       ompl::geometric::SimpleSetup. */
     struct Environment
     {
         std::string name;
@@ -150,11 +148,11 @@ namespace ompl_ext::environment
             two samples is within δ/2 of a sample that is δ from obstacles). Throws EnvironmentError (key
             "clearance" for a negative or NaN margin; "start"/"goal" if start or goal is out of bounds, in
             collision, or closer than δ to an obstacle). */
-        og::SimpleSetupPtr makeSimpleSetup() const;
+        ompl::geometric::SimpleSetupPtr makeSimpleSetup() const;
 
         /** \brief The initial path from initialPath, checked against \e si (every state valid, every motion
             valid). Throws EnvironmentError naming the file and row. */
-        og::PathGeometric loadInitialPath(const ob::SpaceInformationPtr &si) const;
+        ompl::geometric::PathGeometric loadInitialPath(const ompl::base::SpaceInformationPtr &si) const;
 
         /** \brief Set the clearance margin δ (as --clearance does). A known optimum or best length belongs to the
             file's margin: if \e margin differs from it, they are dropped. */

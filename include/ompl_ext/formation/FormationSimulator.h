@@ -11,9 +11,6 @@
 
 namespace ompl_ext::formation
 {
-    namespace ob = ompl::base;
-    namespace og = ompl::geometric;
-
     OMPL_CLASS_FORWARD(FormationSimulator);
 
     /** \brief How a robot moves. */
@@ -79,7 +76,7 @@ namespace ompl_ext::formation
         {
             std::vector<TripSummary> trips;
             /** \brief The initial trail, then every new trail in the order laid (trip 1's followers, trip 2's...). */
-            std::vector<og::PathGeometric> trails;
+            std::vector<ompl::geometric::PathGeometric> trails;
             std::vector<Sample> trajectory;  ///< every robot at every time step
             unsigned int collisions{0};      ///< invalid recorded positions or motions (must be 0)
             bool allAtTarget{false};         ///< every robot ended the last trip at its target
@@ -88,11 +85,11 @@ namespace ompl_ext::formation
 
         /** Throws std::invalid_argument (naming the field) if \e options is not valid, or if unicycles are asked
             for on a space that is not 2D real-vector. */
-        FormationSimulator(ob::SpaceInformationPtr si, const Options &options);
+        FormationSimulator(ompl::base::SpaceInformationPtr si, const Options &options);
 
         /** \brief Simulate Options::trips trips from \e initialTrail (start → target). Throws
             std::invalid_argument if the trail has fewer than 2 states or its start or target is invalid. */
-        Summary run(const og::PathGeometric &initialTrail) const;
+        Summary run(const ompl::geometric::PathGeometric &initialTrail) const;
 
         const Options &options() const
         {
@@ -100,7 +97,7 @@ namespace ompl_ext::formation
         }
 
     private:
-        ob::SpaceInformationPtr si_;
+        ompl::base::SpaceInformationPtr si_;
         Options options_;
     };
 }  // namespace ompl_ext::formation

@@ -8,37 +8,35 @@
 
 namespace ompl_ext
 {
-    namespace ob = ompl::base;
-
     OMPL_CLASS_FORWARD(CurveBoundsMotionValidator);
 
     /** \brief A motion check for the Dubins and Reeds-Shepp spaces of this library: \e inner's check (discrete or
         certified) and, in closed form, that the curve keeps its position in the space's bounds between the states
         \e inner looks at. A car's curve is made of arcs, and an arc between two poses in the bounds can leave them:
         OMPL's DubinsMotionValidator and ReedsSheppMotionValidator test samples only. */
-    class CurveBoundsMotionValidator : public ob::MotionValidator
+    class CurveBoundsMotionValidator : public ompl::base::MotionValidator
     {
     public:
         /** \brief Throws std::invalid_argument if \e si's space is not ompl_ext::DubinsStateSpace or
             ompl_ext::ReedsSheppStateSpace, or \e inner is null. */
-        CurveBoundsMotionValidator(const ob::SpaceInformationPtr &si, ob::MotionValidatorPtr inner);
+        CurveBoundsMotionValidator(const ompl::base::SpaceInformationPtr &si, ompl::base::MotionValidatorPtr inner);
 
-        bool checkMotion(const ob::State *s1, const ob::State *s2) const override;
+        bool checkMotion(const ompl::base::State *s1, const ompl::base::State *s2) const override;
 
         /** \brief On a motion \e inner accepts whose curve leaves the bounds, \e lastValid is the last point before
             that where the curve's position is extreme (the curve stays in the bounds up to it). */
-        bool checkMotion(const ob::State *s1, const ob::State *s2,
-                         std::pair<ob::State *, double> &lastValid) const override;
+        bool checkMotion(const ompl::base::State *s1, const ompl::base::State *s2,
+                         std::pair<ompl::base::State *, double> &lastValid) const override;
 
         /** \brief The wrapped check. */
-        const ob::MotionValidatorPtr &inner() const
+        const ompl::base::MotionValidatorPtr &inner() const
         {
             return inner_;
         }
 
     private:
-        ob::MotionValidatorPtr inner_;
-        std::function<bool(const ob::State *, const ob::State *, double *)> curveSatisfiesBounds_;
+        ompl::base::MotionValidatorPtr inner_;
+        std::function<bool(const ompl::base::State *, const ompl::base::State *, double *)> curveSatisfiesBounds_;
     };
 }  // namespace ompl_ext
 

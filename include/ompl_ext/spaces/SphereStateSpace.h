@@ -7,22 +7,20 @@
 
 namespace ompl_ext
 {
-    namespace ob = ompl::base;
-
     OMPL_CLASS_FORWARD(SphereStateSpace);
 
     /** \brief Uniform sampler on the unit sphere: normalised Gaussian vectors (uniform), a uniform point of the
         geodesic cap of the given radius (near), and the exponential map of a tangent Gaussian (gaussian). */
-    class SphereStateSampler : public ob::StateSampler
+    class SphereStateSampler : public ompl::base::StateSampler
     {
     public:
-        explicit SphereStateSampler(const ob::StateSpace *space) : ob::StateSampler(space)
+        explicit SphereStateSampler(const ompl::base::StateSpace *space) : ompl::base::StateSampler(space)
         {
         }
 
-        void sampleUniform(ob::State *state) override;
-        void sampleUniformNear(ob::State *state, const ob::State *near, double distance) override;
-        void sampleGaussian(ob::State *state, const ob::State *mean, double stdDev) override;
+        void sampleUniform(ompl::base::State *state) override;
+        void sampleUniformNear(ompl::base::State *state, const ompl::base::State *near, double distance) override;
+        void sampleGaussian(ompl::base::State *state, const ompl::base::State *mean, double stdDev) override;
     };
 
     /** \brief The unit sphere S² with its round metric.
@@ -36,11 +34,11 @@ namespace ompl_ext
           t = 0 and t = 1 return a and b exactly; for antipodal a, b (no unique geodesic) u is a fixed tangent
           determined by a alone, so the result is deterministic.
         - bounds: a state satisfies them when |p| = 1 (within 1e-9); enforceBounds normalises p if it does not. */
-    class SphereStateSpace : public ob::StateSpace
+    class SphereStateSpace : public ompl::base::StateSpace
     {
     public:
         /** \brief A point of S², stored as a unit vector. */
-        class StateType : public ob::State
+        class StateType : public ompl::base::State
         {
         public:
             double x() const
@@ -76,20 +74,21 @@ namespace ompl_ext
         unsigned int getDimension() const override;
         double getMaximumExtent() const override;
         double getMeasure() const override;
-        void enforceBounds(ob::State *state) const override;
-        bool satisfiesBounds(const ob::State *state) const override;
-        void copyState(ob::State *destination, const ob::State *source) const override;
+        void enforceBounds(ompl::base::State *state) const override;
+        bool satisfiesBounds(const ompl::base::State *state) const override;
+        void copyState(ompl::base::State *destination, const ompl::base::State *source) const override;
         unsigned int getSerializationLength() const override;
-        void serialize(void *serialization, const ob::State *state) const override;
-        void deserialize(ob::State *state, const void *serialization) const override;
-        double distance(const ob::State *state1, const ob::State *state2) const override;
-        bool equalStates(const ob::State *state1, const ob::State *state2) const override;
-        void interpolate(const ob::State *from, const ob::State *to, double t, ob::State *state) const override;
-        ob::StateSamplerPtr allocDefaultStateSampler() const override;
-        ob::State *allocState() const override;
-        void freeState(ob::State *state) const override;
-        double *getValueAddressAtIndex(ob::State *state, unsigned int index) const override;
-        void printState(const ob::State *state, std::ostream &out) const override;
+        void serialize(void *serialization, const ompl::base::State *state) const override;
+        void deserialize(ompl::base::State *state, const void *serialization) const override;
+        double distance(const ompl::base::State *state1, const ompl::base::State *state2) const override;
+        bool equalStates(const ompl::base::State *state1, const ompl::base::State *state2) const override;
+        void interpolate(const ompl::base::State *from, const ompl::base::State *to, double t,
+                         ompl::base::State *state) const override;
+        ompl::base::StateSamplerPtr allocDefaultStateSampler() const override;
+        ompl::base::State *allocState() const override;
+        void freeState(ompl::base::State *state) const override;
+        double *getValueAddressAtIndex(ompl::base::State *state, unsigned int index) const override;
+        void printState(const ompl::base::State *state, std::ostream &out) const override;
         void printSettings(std::ostream &out) const override;
 
         /** \brief Registers the embedding (x, y, z) as the default projection. */

@@ -9,8 +9,6 @@
 
 namespace ompl_ext
 {
-    namespace ob = ompl::base;
-
     OMPL_CLASS_FORWARD(TerrainStateSpace);
 
     /** \brief A height-field surface z = h(x, y) with its induced metric g = I + ∇h∇hᵀ. States are chart points
@@ -37,7 +35,7 @@ namespace ompl_ext
         with m = interpolate(a, b, ½) land on interpolate(a, b, ¾), but a discrete geodesic solved again from its
         midpoint lies near the first one, not on it (positions along a curve are first-order accurate where its
         length is second-order). The endpoints and the traced length are tested in tests/terrain instead. */
-    class TerrainStateSpace : public ob::RealVectorStateSpace
+    class TerrainStateSpace : public ompl::base::RealVectorStateSpace
     {
     public:
         /** \brief Discretisation of the geodesic solver. */
@@ -57,8 +55,9 @@ namespace ompl_ext
         /** With default Options. */
         explicit TerrainStateSpace(terrain::HeightFieldPtr surface);
 
-        double distance(const ob::State *a, const ob::State *b) const override;
-        void interpolate(const ob::State *from, const ob::State *to, double t, ob::State *state) const override;
+        double distance(const ompl::base::State *a, const ompl::base::State *b) const override;
+        void interpolate(const ompl::base::State *from, const ompl::base::State *to, double t,
+                         ompl::base::State *state) const override;
         double getMaximumExtent() const override;
         bool hasSymmetricDistance() const override
         {
@@ -77,10 +76,10 @@ namespace ompl_ext
         void sanityChecks() const override;
 
         /** \brief The chart nodes of the curve from a to b (first a, last b). */
-        std::vector<Eigen::Vector2d> geodesic(const ob::State *a, const ob::State *b) const;
+        std::vector<Eigen::Vector2d> geodesic(const ompl::base::State *a, const ompl::base::State *b) const;
 
         /** \brief Surface height at a state. */
-        double height(const ob::State *state) const;
+        double height(const ompl::base::State *state) const;
 
         const terrain::HeightFieldPtr &surface() const
         {
