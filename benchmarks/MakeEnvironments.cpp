@@ -142,26 +142,9 @@ namespace
         oe::loadYamlEnvironment(file).makeSimpleSetup();  // round trip: start and goal valid
         std::cout << "wrote " << file << "\n";
     }
-}  // namespace
 
-int main(int argc, char **argv)
-{
-    CLI::App app{"Write the bundled environments of ompl_ext"};
-    std::string out = "environments", testData = "tests/data";
-    app.add_option("--out", out, "directory for the environments")->capture_default_str();
-    app.add_option("--test-data", testData, "directory for the loader's test fixtures")->capture_default_str();
-    CLI11_PARSE(app, argc, argv);
-    fs::create_directories(out);
-    fs::create_directories(testData);
-    const fs::path dir(out);
-
-    // The car mesh, written with Assimp (Collada).
-    const std::string carFile = (dir / "car.dae").string();
-    oc::saveMesh(carMesh(carFile), carFile);
-    const oc::PlanarRobot car = oc::PlanarRobot::fromMesh(oc::loadMesh(carFile));
-    const oc::PlanarRobot carBox = oc::PlanarRobot::box(1.0, 0.5);
-
-    // paper_r2 and paper_s2 (the paper's two experiments), with the paper's initial paths.
+    /** paper_r2: the paper's R² experiment, with its initial path. */
+    void writePaperR2(const fs::path &dir)
     {
         oe::Environment env = planar("paper_r2", oe::SpaceType::R2, {5.0, 3.0});
         env.low = {-1.0, -2.0};
@@ -173,8 +156,11 @@ int main(int argc, char **argv)
         env.motionCheck = oe::MotionCheck::EXACT;
         save(env, dir);
     }
-    const double pi = M_PI;
+
+    /** paper_s2 (the paper's S² experiment, with its initial path) and s2_caps. */
+    void writePaperS2AndCaps(const fs::path &dir)
     {
+        const double pi = M_PI;
         oe::Environment env;
         env.name = "paper_s2";
         env.spaceType = oe::SpaceType::S2;
@@ -189,7 +175,6 @@ int main(int argc, char **argv)
         writePath(env.initialPath, {sphere(pi, pi / 2), sphere(4.2, 1.1), sphere(0.55, 2.2)});
         env.motionCheck = oe::MotionCheck::CERTIFIED;
         save(env, dir);
-
         // s2_caps: the paper's start and goal with three caps on and beside the great circle between them.
         env.name = "s2_caps";
         env.optimum.reset();
@@ -207,7 +192,8 @@ int main(int argc, char **argv)
         save(env, dir);
     }
 
-    // boxes_r2: 12 seeded boxes, point robot; optimum by the visibility graph.
+    /** boxes_r2: 12 seeded boxes, point robot; optimum by the visibility graph. */
+    void writeBoxesR2(const fs::path &dir)
     {
         oe::Environment env = planar("boxes_r2", oe::SpaceType::R2, {10.0, 10.0});
         env.start = {0.5, 0.5};
@@ -229,7 +215,8 @@ int main(int argc, char **argv)
         save(env, dir);
     }
 
-    // maze_se2: a 6 × 6 seeded maze of 3 m cells, a car-sized box.
+    /** maze_se2: a 6 × 6 seeded maze of 3 m cells, a car-sized box. */
+    void writeMazeSe2(const fs::path &dir, const oc::PlanarRobot &carBox)
     {
         oe::Environment env = planar("maze_se2", oe::SpaceType::SE2, {18.0, 18.0});
         env.obstacles = maze(6, 3.0, 0.3, 2026);
@@ -240,8 +227,11 @@ int main(int argc, char **argv)
         save(env, dir);
     }
 
-    // bugtrap_se2: a C-shaped polygon around the start, opening away from the goal (a classic bug trap); the car mesh.
+    /** bugtrap_se2: a C-shaped polygon around the start, opening away from the goal (a classic bug trap); the car
+        mesh. */
+    void writeBugtrapSe2(const fs::path &dir, const oc::PlanarRobot &car)
     {
+        const double pi = M_PI;
         oe::Environment env = planar("bugtrap_se2", oe::SpaceType::SE2, {20.0, 20.0});
         env.obstacles.emplace_back(
             oc::Polygon{{{5, 5}, {12, 5}, {12, 15}, {5, 15}, {5, 14}, {11, 14}, {11, 6}, {5, 6}}});
@@ -252,8 +242,10 @@ int main(int argc, char **argv)
         save(env, dir);
     }
 
-    // random_polygons_se2: 16 seeded star-shaped polygons.
+    /** random_polygons_se2: 16 seeded star-shaped polygons. */
+    void writeRandomPolygonsSe2(const fs::path &dir, const oc::PlanarRobot &carBox)
     {
+        const double pi = M_PI;
         oe::Environment env = planar("random_polygons_se2", oe::SpaceType::SE2, {20.0, 20.0});
         ompl::RNG rng(16);
         while (env.obstacles.size() < 16)
@@ -277,7 +269,8 @@ int main(int argc, char **argv)
         save(env, dir);
     }
 
-    // barriers_se2 and dubins_barriers: four walls with gaps at alternating heights.
+    /** barriers_se2 and dubins_barriers: four walls with gaps at alternating heights. */
+    void writeBarriers(const fs::path &dir, const oc::PlanarRobot &carBox)
     {
         oe::Environment env = planar("barriers_se2", oe::SpaceType::SE2, {20.0, 10.0});
         for (int i = 0; i < 4; ++i)
@@ -303,8 +296,9 @@ int main(int argc, char **argv)
         save(env, dir);
     }
 
-    // Terrain (README "Uneven terrain"): each with a long wandering initial trail (the paper's exploring leader) and
-    // its reference length: exact on the corrugated surface (it unrolls), else the refined grid geodesic.
+    /** Terrain (README "Uneven terrain"): each with a long wandering initial trail (the paper's exploring leader)
+        and its reference length: exact on the corrugated surface (it unrolls), else the refined grid geodesic. */
+    void writeTerrainWorlds(const fs::path &dir)
     {
         const auto terrainEnv = [&](const std::string &name, const oe::TerrainSurface &surface, Vector2d start,
                                     Vector2d goal) {
@@ -337,13 +331,11 @@ int main(int argc, char **argv)
         corrugated.amplitude = 1.0;
         corrugated.frequency = 3.0;
         terrainEnv("terrain_corrugated", corrugated, {1.0, 1.0}, {4.0, 9.0});
-
         // A pass between two hills, and a pit beside the way.
         oe::TerrainSurface hills;
         hills.type = oe::SurfaceType::GAUSSIANS;
         hills.hills = {{{4.0, 6.0}, 1.2, 2.0}, {{6.5, 3.5}, 1.2, 2.0}, {{7.5, 7.5}, 1.0, -1.5}};
         terrainEnv("terrain_hills", hills, {1.0, 1.5}, {9.0, 8.5});
-
         // A real-looking height map: seeded fractal noise (octaves of random Gaussian bumps) with a ridge
         // across the way, sampled 101 x 101 at 0.1 m and written as CSV.
         ompl::RNG rng(20261215);
@@ -381,7 +373,8 @@ int main(int argc, char **argv)
         terrainEnv("terrain_heightmap", heightmap, {1.0, 1.0}, {9.0, 9.0});
     }
 
-    // Loader test fixtures in OMPL.app's format: a two-box world and a small robot, as Collada.
+    /** Loader test fixtures in OMPL.app's format: a two-box world and a small robot, as Collada. */
+    void writeLoaderFixtures(const std::string &testData)
     {
         const fs::path data(testData);
         oc::TriangleMesh world = oc::extrude(oc::Polygon{{{3, -4}, {4, -4}, {4, 4}, {3, 4}}}, -1, 1);
@@ -400,5 +393,33 @@ int main(int argc, char **argv)
                "mem_limit = 1000.0\nrun_count = 2\n\n[planner]\nrrtconnect =\n";
         std::cout << "wrote " << (data / "tiny.cfg").string() << "\n";
     }
+}  // namespace
+
+int main(int argc, char **argv)
+{
+    CLI::App app{"Write the bundled environments of ompl_ext"};
+    std::string out = "environments", testData = "tests/data";
+    app.add_option("--out", out, "directory for the environments")->capture_default_str();
+    app.add_option("--test-data", testData, "directory for the loader's test fixtures")->capture_default_str();
+    CLI11_PARSE(app, argc, argv);
+    fs::create_directories(out);
+    fs::create_directories(testData);
+    const fs::path dir(out);
+
+    // The car mesh, written with Assimp (Collada).
+    const std::string carFile = (dir / "car.dae").string();
+    oc::saveMesh(carMesh(carFile), carFile);
+    const oc::PlanarRobot car = oc::PlanarRobot::fromMesh(oc::loadMesh(carFile));
+    const oc::PlanarRobot carBox = oc::PlanarRobot::box(1.0, 0.5);
+
+    writePaperR2(dir);
+    writePaperS2AndCaps(dir);
+    writeBoxesR2(dir);
+    writeMazeSe2(dir, carBox);
+    writeBugtrapSe2(dir, car);
+    writeRandomPolygonsSe2(dir, carBox);
+    writeBarriers(dir, carBox);
+    writeTerrainWorlds(dir);
+    writeLoaderFixtures(testData);
     return 0;
 }

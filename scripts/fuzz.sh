@@ -16,7 +16,9 @@ read -r -a targets <<< "${FUZZ_TARGETS:-${all_targets[*]}}"
 commit=$(git rev-parse --short HEAD 2>/dev/null || echo unknown)
 CXX=clang++-14 cmake -S . -B build/fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DOMPL_EXT_BUILD_FUZZERS=ON \
   -DOMPL_EXT_BUILD_TESTS=OFF -DOMPL_EXT_BUILD_BENCHMARKS=OFF
-cmake --build build/fuzz -j"$jobs" --target "${targets[@]}"
+# One build of every target (CMake builds a --target list one make run at a time, re-reading the tree between
+# them), so all the targets come from the same sources.
+cmake --build build/fuzz -j"$jobs"
 
 corpus=build/fuzz/corpus
 mkdir -p build/fuzz/artifacts "${all_targets[@]/#/$corpus/}"

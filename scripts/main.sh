@@ -70,7 +70,7 @@ ompl_benchmark_statistics "$out"/logs_terrain/*.log -d "$out/terrain_benchmark.d
 # The full campaign also fuzzes the file readers (libFuzzer, clang 14; see scripts/fuzz.sh) for the report:
 # 10^6 inputs per target, at most 45 minutes each.
 if [ "$mode" = full ]; then
-  bash scripts/fuzz.sh 2700 1000000 || echo "fuzzing found failures: see build/fuzz/ and the report"
+  bash scripts/fuzz.sh 3600 1000000 || echo "fuzzing found failures: see build/fuzz/ and the report"
   cp build/fuzz/summary.csv "$out/fuzz.csv"
 fi
 /usr/bin/python3 benchmarks/make_report.py "$out" "$command"
