@@ -10,139 +10,171 @@
 // The writer of the YAML environment format, the inverse of loadYamlEnvironment.
 namespace ompl_ext::environment
 {
-    namespace fs = std::filesystem;
+    namespace
+    {
+        namespace fs = std::filesystem;
+
+        /** \e path relative to \e file's directory when it lies below it, else as it is. */
+        std::string relative(const std::string &file, const std::string &path)
+        {
+            const fs::path rel = fs::path(path).lexically_relative(fs::path(file).parent_path());
+            return rel.empty() || *rel.begin() == ".." ? path : rel.string();
+        }
+
+        void pair(YAML::Emitter &out, double a, double b)
+        {
+            out << YAML::Flow << YAML::BeginSeq << a << b << YAML::EndSeq;
+        }
+
+        /** `space`: type, bounds, turning radius, surface. */
+        void writeSpace(YAML::Emitter &out, const Environment &env, const std::string &file)
+        {
+            out << YAML::Key << "space" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "type"
+                << YAML::Value << toString(env.spaceType);
+            if (env.spaceType != SpaceType::S2)
+            {
+                out << YAML::Key << "bounds" << YAML::Value << YAML::BeginMap << YAML::Key << "low" << YAML::Value;
+                pair(out, env.low.x(), env.low.y());
+                out << YAML::Key << "high" << YAML::Value;
+                pair(out, env.high.x(), env.high.y());
+                out << YAML::EndMap;
+            }
+            if (isCar(env.spaceType))
+                out << YAML::Key << "turning_radius" << YAML::Value << env.turningRadius;
+            if (env.spaceType == SpaceType::TERRAIN)
+            {
+                const TerrainSurface &surface = env.surface;
+                out << YAML::Key << "surface" << YAML::Value << YAML::BeginMap << YAML::Key << "type" << YAML::Value
+                    << toString(surface.type);
+                if (surface.type == SurfaceType::CORRUGATED)
+                    out << YAML::Key << "amplitude" << YAML::Value << surface.amplitude << YAML::Key << "frequency"
+                        << YAML::Value << surface.frequency;
+                else if (surface.type == SurfaceType::GAUSSIANS)
+                {
+                    out << YAML::Key << "hills" << YAML::Value << YAML::BeginSeq;
+                    for (const auto &hill : surface.hills)
+                    {
+                        out << YAML::Flow << YAML::BeginMap << YAML::Key << "center" << YAML::Value;
+                        pair(out, hill.center.x(), hill.center.y());
+                        out << YAML::Key << "sigma" << YAML::Value << hill.sigma << YAML::Key << "height" << YAML::Value
+                            << hill.height << YAML::EndMap;
+                    }
+                    out << YAML::EndSeq;
+                }
+                else
+                    out << YAML::Key << "file" << YAML::Value << relative(file, surface.file) << YAML::Key
+                        << "metres_per_pixel" << YAML::Value << surface.metresPerPixel << YAML::Key << "height_scale"
+                        << YAML::Value << surface.heightScale;
+                out << YAML::EndMap;
+            }
+            out << YAML::EndMap;
+        }
+
+        /** `robot`: a point or disc on S², else the planar robot (a mesh by its source file). */
+        void writeRobot(YAML::Emitter &out, const Environment &env, const std::string &file)
+        {
+            out << YAML::Key << "robot" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "type";
+            if (env.spaceType == SpaceType::S2)
+            {
+                if (env.bodyRadius > 0.0)
+                    out << YAML::Value << "disc" << YAML::Key << "radius" << YAML::Value << env.bodyRadius;
+                else
+                    out << YAML::Value << "point";
+            }
+            else
+                switch (env.robot.type)
+                {
+                    case collision::PlanarRobot::Type::POINT:
+                        out << YAML::Value << "point";
+                        break;
+                    case collision::PlanarRobot::Type::DISC:
+                        out << YAML::Value << "disc" << YAML::Key << "radius" << YAML::Value << env.robot.radius;
+                        break;
+                    case collision::PlanarRobot::Type::BOX:
+                        out << YAML::Value << "box" << YAML::Key << "size" << YAML::Value;
+                        pair(out, env.robot.size.x(), env.robot.size.y());
+                        break;
+                    case collision::PlanarRobot::Type::MESH:
+                        out << YAML::Value << "mesh" << YAML::Key << "file" << YAML::Value
+                            << relative(file, env.robot.mesh.source);
+                        break;
+                }
+            out << YAML::EndMap;
+        }
+
+        /** `obstacles`: planar shapes (meshes by their source files), then S² caps. */
+        void writeObstacles(YAML::Emitter &out, const Environment &env, const std::string &file)
+        {
+            out << YAML::Key << "obstacles" << YAML::Value << YAML::BeginSeq;
+            for (const collision::PlanarObstacle &o : env.obstacles)
+            {
+                out << YAML::Flow << YAML::BeginMap;
+                if (const auto *box = std::get_if<collision::Box>(&o))
+                {
+                    out << YAML::Key << "type" << YAML::Value << "box" << YAML::Key << "center" << YAML::Value;
+                    pair(out, box->center.x(), box->center.y());
+                    out << YAML::Key << "size" << YAML::Value;
+                    pair(out, box->size.x(), box->size.y());
+                    out << YAML::Key << "yaw" << YAML::Value << box->yaw;
+                }
+                else if (const auto *circle = std::get_if<collision::Circle>(&o))
+                {
+                    out << YAML::Key << "type" << YAML::Value << "circle" << YAML::Key << "center" << YAML::Value;
+                    pair(out, circle->center.x(), circle->center.y());
+                    out << YAML::Key << "radius" << YAML::Value << circle->radius;
+                }
+                else if (const auto *polygon = std::get_if<collision::Polygon>(&o))
+                {
+                    out << YAML::Key << "type" << YAML::Value << "polygon" << YAML::Key << "vertices" << YAML::Value
+                        << YAML::BeginSeq;
+                    for (const Eigen::Vector2d &v : polygon->vertices)
+                        pair(out, v.x(), v.y());
+                    out << YAML::EndSeq;
+                }
+                else
+                    out << YAML::Key << "type" << YAML::Value << "mesh" << YAML::Key << "file" << YAML::Value
+                        << relative(file, std::get<collision::TriangleMesh>(o).source);
+                out << YAML::EndMap;
+            }
+            for (const collision::SphericalCap &cap : env.caps)
+            {
+                out << YAML::Flow << YAML::BeginMap << YAML::Key << "type" << YAML::Value << "cap" << YAML::Key
+                    << "center" << YAML::Value;
+                pair(out, std::atan2(cap.center.y(), cap.center.x()) + (cap.center.y() < 0 ? 2 * M_PI : 0.0),
+                     std::acos(std::clamp(cap.center.z(), -1.0, 1.0)));
+                out << YAML::Key << "radius" << YAML::Value << cap.angularRadius << YAML::EndMap;
+            }
+            out << YAML::EndSeq;
+        }
+
+        /** Start, goal, known lengths, initial path and the checking settings. */
+        void writeProblem(YAML::Emitter &out, const Environment &env, const std::string &file)
+        {
+            out << YAML::Key << "start" << YAML::Value << YAML::Flow << env.start;
+            out << YAML::Key << "goal" << YAML::Value << YAML::Flow << env.goal;
+            if (env.optimum)
+                out << YAML::Key << "optimum" << YAML::Value << *env.optimum;
+            if (env.bestKnown)
+                out << YAML::Key << "best_known" << YAML::Value << *env.bestKnown;
+            if (!env.initialPath.empty())
+                out << YAML::Key << "initial_path" << YAML::Value << relative(file, env.initialPath);
+            out << YAML::Key << "motion_validation" << YAML::Value << toString(env.motionCheck);
+            if (env.resolution > 0.0)
+                out << YAML::Key << "resolution" << YAML::Value << env.resolution;
+            if (env.clearance > 0.0)
+                out << YAML::Key << "clearance" << YAML::Value << env.clearance;
+        }
+    }  // namespace
 
     void saveYamlEnvironment(const Environment &env, const std::string &file)
     {
-        const auto relative = [&](const std::string &path) {
-            const fs::path rel = fs::path(path).lexically_relative(fs::path(file).parent_path());
-            return rel.empty() || *rel.begin() == ".." ? path : rel.string();
-        };
-        const auto pair = [](YAML::Emitter &out, double a, double b) {
-            out << YAML::Flow << YAML::BeginSeq << a << b << YAML::EndSeq;
-        };
         YAML::Emitter out;
         out.SetDoublePrecision(12);
         out << YAML::BeginMap << YAML::Key << "name" << YAML::Value << env.name;
-        out << YAML::Key << "space" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "type" << YAML::Value
-            << toString(env.spaceType);
-        if (env.spaceType != SpaceType::S2)
-        {
-            out << YAML::Key << "bounds" << YAML::Value << YAML::BeginMap << YAML::Key << "low" << YAML::Value;
-            pair(out, env.low.x(), env.low.y());
-            out << YAML::Key << "high" << YAML::Value;
-            pair(out, env.high.x(), env.high.y());
-            out << YAML::EndMap;
-        }
-        if (isCar(env.spaceType))
-            out << YAML::Key << "turning_radius" << YAML::Value << env.turningRadius;
-        if (env.spaceType == SpaceType::TERRAIN)
-        {
-            const TerrainSurface &surface = env.surface;
-            out << YAML::Key << "surface" << YAML::Value << YAML::BeginMap << YAML::Key << "type" << YAML::Value
-                << toString(surface.type);
-            if (surface.type == SurfaceType::CORRUGATED)
-                out << YAML::Key << "amplitude" << YAML::Value << surface.amplitude << YAML::Key << "frequency"
-                    << YAML::Value << surface.frequency;
-            else if (surface.type == SurfaceType::GAUSSIANS)
-            {
-                out << YAML::Key << "hills" << YAML::Value << YAML::BeginSeq;
-                for (const auto &hill : surface.hills)
-                {
-                    out << YAML::Flow << YAML::BeginMap << YAML::Key << "center" << YAML::Value;
-                    pair(out, hill.center.x(), hill.center.y());
-                    out << YAML::Key << "sigma" << YAML::Value << hill.sigma << YAML::Key << "height" << YAML::Value
-                        << hill.height << YAML::EndMap;
-                }
-                out << YAML::EndSeq;
-            }
-            else
-                out << YAML::Key << "file" << YAML::Value << relative(surface.file) << YAML::Key << "metres_per_pixel"
-                    << YAML::Value << surface.metresPerPixel << YAML::Key << "height_scale" << YAML::Value
-                    << surface.heightScale;
-            out << YAML::EndMap;
-        }
-        out << YAML::EndMap;
-        out << YAML::Key << "robot" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "type";
-        if (env.spaceType == SpaceType::S2)
-        {
-            if (env.bodyRadius > 0.0)
-                out << YAML::Value << "disc" << YAML::Key << "radius" << YAML::Value << env.bodyRadius;
-            else
-                out << YAML::Value << "point";
-        }
-        else
-            switch (env.robot.type)
-            {
-                case collision::PlanarRobot::Type::POINT:
-                    out << YAML::Value << "point";
-                    break;
-                case collision::PlanarRobot::Type::DISC:
-                    out << YAML::Value << "disc" << YAML::Key << "radius" << YAML::Value << env.robot.radius;
-                    break;
-                case collision::PlanarRobot::Type::BOX:
-                    out << YAML::Value << "box" << YAML::Key << "size" << YAML::Value;
-                    pair(out, env.robot.size.x(), env.robot.size.y());
-                    break;
-                case collision::PlanarRobot::Type::MESH:
-                    out << YAML::Value << "mesh" << YAML::Key << "file" << YAML::Value
-                        << relative(env.robot.mesh.source);
-                    break;
-            }
-        out << YAML::EndMap;
-        out << YAML::Key << "obstacles" << YAML::Value << YAML::BeginSeq;
-        for (const collision::PlanarObstacle &o : env.obstacles)
-        {
-            out << YAML::Flow << YAML::BeginMap;
-            if (const auto *box = std::get_if<collision::Box>(&o))
-            {
-                out << YAML::Key << "type" << YAML::Value << "box" << YAML::Key << "center" << YAML::Value;
-                pair(out, box->center.x(), box->center.y());
-                out << YAML::Key << "size" << YAML::Value;
-                pair(out, box->size.x(), box->size.y());
-                out << YAML::Key << "yaw" << YAML::Value << box->yaw;
-            }
-            else if (const auto *circle = std::get_if<collision::Circle>(&o))
-            {
-                out << YAML::Key << "type" << YAML::Value << "circle" << YAML::Key << "center" << YAML::Value;
-                pair(out, circle->center.x(), circle->center.y());
-                out << YAML::Key << "radius" << YAML::Value << circle->radius;
-            }
-            else if (const auto *polygon = std::get_if<collision::Polygon>(&o))
-            {
-                out << YAML::Key << "type" << YAML::Value << "polygon" << YAML::Key << "vertices" << YAML::Value
-                    << YAML::BeginSeq;
-                for (const Eigen::Vector2d &v : polygon->vertices)
-                    pair(out, v.x(), v.y());
-                out << YAML::EndSeq;
-            }
-            else
-                out << YAML::Key << "type" << YAML::Value << "mesh" << YAML::Key << "file" << YAML::Value
-                    << relative(std::get<collision::TriangleMesh>(o).source);
-            out << YAML::EndMap;
-        }
-        for (const collision::SphericalCap &cap : env.caps)
-        {
-            out << YAML::Flow << YAML::BeginMap << YAML::Key << "type" << YAML::Value << "cap" << YAML::Key << "center"
-                << YAML::Value;
-            pair(out, std::atan2(cap.center.y(), cap.center.x()) + (cap.center.y() < 0 ? 2 * M_PI : 0.0),
-                 std::acos(std::clamp(cap.center.z(), -1.0, 1.0)));
-            out << YAML::Key << "radius" << YAML::Value << cap.angularRadius << YAML::EndMap;
-        }
-        out << YAML::EndSeq;
-        out << YAML::Key << "start" << YAML::Value << YAML::Flow << env.start;
-        out << YAML::Key << "goal" << YAML::Value << YAML::Flow << env.goal;
-        if (env.optimum)
-            out << YAML::Key << "optimum" << YAML::Value << *env.optimum;
-        if (env.bestKnown)
-            out << YAML::Key << "best_known" << YAML::Value << *env.bestKnown;
-        if (!env.initialPath.empty())
-            out << YAML::Key << "initial_path" << YAML::Value << relative(env.initialPath);
-        out << YAML::Key << "motion_validation" << YAML::Value << toString(env.motionCheck);
-        if (env.resolution > 0.0)
-            out << YAML::Key << "resolution" << YAML::Value << env.resolution;
-        if (env.clearance > 0.0)
-            out << YAML::Key << "clearance" << YAML::Value << env.clearance;
+        writeSpace(out, env, file);
+        writeRobot(out, env, file);
+        writeObstacles(out, env, file);
+        writeProblem(out, env, file);
         out << YAML::EndMap;
         std::ofstream stream(file);
         if (!stream)
