@@ -71,64 +71,56 @@ namespace
         return copy;
     }
 
-}  // namespace
+    /** What the command line asks for. */
+    struct Settings
+    {
+        std::vector<std::string> files;
+        std::string out{"results/obstacle_comparison.csv"};
+        unsigned int runs{20};
+        std::uint_fast32_t seed{1};
+        double timeLimit{10.0}, clearance{-1.0};
+        std::string check{"file"};
+    };
 
-int main(int argc, char **argv)
-{
-    CLI::App app{"Compare LocalPursuit with PathSimplifier among obstacles, on the same raw RRTConnect paths"};
-    std::vector<std::string> files;
-    std::string out = "results/obstacle_comparison.csv";
-    unsigned int runs = 20;
-    std::uint_fast32_t seed = 1;
-    double timeLimit = 10.0, clearance = -1.0;
-    std::string check = "file";
-    app.add_option("environments", files, "environment files")->required()->check(CLI::ExistingFile);
-    app.add_option("--out", out, "CSV file to write")->capture_default_str();
-    app.add_option("--runs", runs, "raw paths per environment")->check(CLI::PositiveNumber)->capture_default_str();
-    app.add_option("--seed", seed, "seed of OMPL's random numbers")->capture_default_str();
-    app.add_option("--time", timeLimit, "seconds allowed per optimisation")
-        ->check(CLI::PositiveNumber)
-        ->capture_default_str();
-    app.add_option("--clearance", clearance, "clearance margin δ (default: the environment file's)")
-        ->check(CLI::NonNegativeNumber);
-    app.add_option("--motion-check", check, "motion check for the optimisers: the file's own, or one for all")
-        ->check(CLI::IsMember({"file", "discrete", "exact", "certified"}))
-        ->capture_default_str();
-    CLI11_PARSE(app, argc, argv);
-    ompl::RNG::setSeed(seed);
-    ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
-    if (std::filesystem::path(out).has_parent_path())
-        std::filesystem::create_directories(std::filesystem::path(out).parent_path());
+    /** A point robot in R² among boxes and polygons: the visibility graph gives the optimum. */
+    bool hasVisibilityGraphOptimum(const oe::Environment &env)
+    {
+        return env.spaceType == oe::SpaceType::R2 && env.robot.type == oc::PlanarRobot::Type::POINT &&
+               !env.obstacles.empty() && std::all_of(env.obstacles.begin(), env.obstacles.end(), [](const auto &o) {
+                   return std::holds_alternative<oc::Box>(o) || std::holds_alternative<oc::Polygon>(o);
+               });
+    }
 
-    std::ofstream csv(out);
-    csv << std::setprecision(10)
-        << "problem,run,method,motion_check,strict_check,initial_length,final_length,final_states,optimum,seconds,"
-           "motion_checks,valid,valid_strict,valid_fine,clearance,seconds_to_simplifymax\n";
-    // What the margin costs in length, where the visibility graph gives the optimum (point robots in R² among
-    // boxes and polygons): clearance_cost.csv beside the output, if any problem has such an optimum.
-    std::ostringstream cost;
-    cost << std::setprecision(12);
-    for (const std::string &file : files)
+    /** What the margin costs in length: the visibility-graph optimum at 0, ½, 1, 2 and 5 times the margin. */
+    void writeClearanceCost(const oe::Environment &env, std::ostream &cost)
+    {
+        for (double factor : {0.0, 0.5, 1.0, 2.0, 5.0})
+        {
+            const oc::VisibilityGraph graph(env.obstacles, env.low, env.high, 1e-9, factor * env.clearance);
+            cost << env.name << ',' << factor * env.clearance << ','
+                 << oc::VisibilityGraph::length(
+                        graph.shortestPath({env.start[0], env.start[1]}, {env.goal[0], env.goal[1]}))
+                 << '\n';
+        }
+    }
+
+    /** The problem in \e file with the command line's motion check and margin. */
+    oe::Environment loadProblem(const Settings &settings, const std::string &file, std::ostream &cost)
     {
         oe::Environment env = oe::loadEnvironment(file);
-        const bool graphable = env.spaceType == oe::SpaceType::R2 && env.robot.type == oc::PlanarRobot::Type::POINT &&
-                               !env.obstacles.empty() &&
-                               std::all_of(env.obstacles.begin(), env.obstacles.end(), [](const auto &o) {
-                                   return std::holds_alternative<oc::Box>(o) || std::holds_alternative<oc::Polygon>(o);
-                               });
-        if (graphable && env.clearance > 0.0)
-            for (double factor : {0.0, 0.5, 1.0, 2.0, 5.0})
-            {
-                const oc::VisibilityGraph graph(env.obstacles, env.low, env.high, 1e-9, factor * env.clearance);
-                cost << env.name << ',' << factor * env.clearance << ','
-                     << oc::VisibilityGraph::length(
-                            graph.shortestPath({env.start[0], env.start[1]}, {env.goal[0], env.goal[1]}))
-                     << '\n';
-            }
-        if (check != "file")
-            oe::fromString(check, &env.motionCheck);  // CLI11 has checked the name
-        if (clearance >= 0.0)
-            env.setClearance(clearance);
+        if (hasVisibilityGraphOptimum(env) && env.clearance > 0.0)
+            writeClearanceCost(env, cost);
+        if (settings.check != "file")
+            oe::fromString(settings.check, &env.motionCheck);  // CLI11 has checked the name
+        if (settings.clearance >= 0.0)
+            env.setClearance(settings.clearance);
+        return env;
+    }
+
+    /** settings.runs raw RRTConnect paths of \e env, each optimised by every method, one CSV row per method and
+        path; false if RRTConnect found no path. */
+    bool compareOnProblem(const Settings &settings, const oe::Environment &env, std::ostream &csv)
+    {
         const og::SimpleSetupPtr setup = env.makeSimpleSetup();
         const ob::SpaceInformationPtr &si = setup->getSpaceInformation();
         auto counter = std::make_shared<CountingMotionValidator>(si, si->getMotionValidator());
@@ -152,7 +144,7 @@ int main(int argc, char **argv)
             return ompl_ext::CallbackReturn::CONTINUE;
         };
         const LocalPursuit pursuit(si, options);
-        const auto ptc = [&] { return ob::timedPlannerTerminationCondition(timeLimit); };
+        const auto ptc = [&] { return ob::timedPlannerTerminationCondition(settings.timeLimit); };
         const std::vector<std::pair<std::string, Optimizer>> methods{
             {"simplifyMax", [&](og::PathGeometric &p) { simplifier.simplifyMax(p); }},
             {"LocalPursuit", [&](og::PathGeometric &p) { pursuit.optimize(p, ptc()); }},
@@ -162,7 +154,7 @@ int main(int argc, char **argv)
                  pursuit.optimize(p, ptc());
              }},
         };
-        for (unsigned int run = 0; run < runs; ++run)
+        for (unsigned int run = 0; run < settings.runs; ++run)
         {
             auto planner = std::make_shared<og::RRTConnect>(si);
             planner->setProblemDefinition(setup->getProblemDefinition());
@@ -171,7 +163,7 @@ int main(int argc, char **argv)
             if (planner->solve(ob::timedPlannerTerminationCondition(10.0)) != ob::PlannerStatus::EXACT_SOLUTION)
             {
                 std::cerr << env.name << ": RRTConnect found no path in run " << run << std::endl;
-                return 1;
+                return false;
             }
             const og::PathGeometric raw = *setup->getProblemDefinition()->getSolutionPath()->as<og::PathGeometric>();
             for (const auto &[name, optimize] : methods)
@@ -197,7 +189,49 @@ int main(int argc, char **argv)
                     simplifyMaxLength = path.length();
             }
         }
-        std::cout << env.name << ": " << runs << " raw paths compared" << std::endl;
+        return true;
+    }
+}  // namespace
+
+int main(int argc, char **argv)
+{
+    CLI::App app{"Compare LocalPursuit with PathSimplifier among obstacles, on the same raw RRTConnect paths"};
+    Settings settings;
+    app.add_option("environments", settings.files, "environment files")->required()->check(CLI::ExistingFile);
+    app.add_option("--out", settings.out, "CSV file to write")->capture_default_str();
+    app.add_option("--runs", settings.runs, "raw paths per environment")
+        ->check(CLI::PositiveNumber)
+        ->capture_default_str();
+    app.add_option("--seed", settings.seed, "seed of OMPL's random numbers")->capture_default_str();
+    app.add_option("--time", settings.timeLimit, "seconds allowed per optimisation")
+        ->check(CLI::PositiveNumber)
+        ->capture_default_str();
+    app.add_option("--clearance", settings.clearance, "clearance margin δ (default: the environment file's)")
+        ->check(CLI::NonNegativeNumber);
+    app.add_option("--motion-check", settings.check, "motion check for the optimisers: the file's own, or one for all")
+        ->check(CLI::IsMember({"file", "discrete", "exact", "certified"}))
+        ->capture_default_str();
+    CLI11_PARSE(app, argc, argv);
+    ompl::RNG::setSeed(settings.seed);
+    ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+    const fs::path out(settings.out);
+    if (out.has_parent_path())
+        fs::create_directories(out.parent_path());
+
+    std::ofstream csv(out);
+    csv << std::setprecision(10)
+        << "problem,run,method,motion_check,strict_check,initial_length,final_length,final_states,optimum,seconds,"
+           "motion_checks,valid,valid_strict,valid_fine,clearance,seconds_to_simplifymax\n";
+    // What the margin costs in length, where the visibility graph gives the optimum (point robots in R² among
+    // boxes and polygons): clearance_cost.csv beside the output, if any problem has such an optimum.
+    std::ostringstream cost;
+    cost << std::setprecision(12);
+    for (const std::string &file : settings.files)
+    {
+        const oe::Environment env = loadProblem(settings, file, cost);
+        if (!compareOnProblem(settings, env, csv))
+            return 1;
+        std::cout << env.name << ": " << settings.runs << " raw paths compared" << std::endl;
     }
     if (!cost.str().empty())
         std::ofstream(fs::path(out).replace_filename("clearance_cost.csv")) << "problem,clearance,optimum\n"
