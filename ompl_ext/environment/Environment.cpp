@@ -1,5 +1,7 @@
 #include "ompl_ext/environment/Environment.h"
 
+#include "ompl_ext/PlannerRegistry.h"
+
 #include "ompl_ext/spaces/TerrainStateSpace.h"
 #include "ompl_ext/terrain/GridHeightMap.h"
 
@@ -194,10 +196,10 @@ namespace ompl_ext::environment
     template <typename Enum>
     std::string allNames()
     {
-        std::string names;
+        std::vector<std::string> names;
         for (const auto &entry : Names<Enum>::table)
-            names += (names.empty() ? "" : ", ") + std::string(entry.second);
-        return names;
+            names.emplace_back(entry.second);
+        return joinNames(names);
     }
     template std::string allNames<SpaceType>();
     template std::string allNames<SurfaceType>();

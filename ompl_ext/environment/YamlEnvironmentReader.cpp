@@ -1,6 +1,7 @@
 #include "ompl_ext/environment/EnvironmentLoader.h"
 
 #include "FileSupport.h"
+#include "ompl_ext/PlannerRegistry.h"
 #include "ompl_ext/collision/Geometry2D.h"
 #include "ompl_ext/collision/MeshLoader.h"
 
@@ -53,10 +54,9 @@ namespace ompl_ext::environment
                     const std::string key = keyName(entry.first, context);
                     if (allowed.count(key) == 0)
                     {
-                        std::string list;
-                        for (const std::string &a : allowed)
-                            list += (list.empty() ? "" : ", ") + a;
-                        fail(entry.first, join(context, key), "unknown key (allowed: " + list + ")");
+                        fail(entry.first, join(context, key),
+                             "unknown key (allowed: " +
+                                 joinNames(std::vector<std::string>(allowed.begin(), allowed.end())) + ")");
                     }
                 }
             }
