@@ -76,6 +76,7 @@ namespace
                      options.separation = p.length() / 10.0;
                      options.step = options.separation / 10.0;
                      options.maxIterations = 1000;
+                     options.relativeTolerance = 1e-6;
                      return LocalPursuit(si, options).optimize(p).inputCheckSeconds;
                  });
              }},

@@ -190,8 +190,10 @@ namespace ompl_ext
             }
 
             /** Standing on the trail at the target with nothing farther in sight: walk the trail itself, a step
-                or to its next vertex. Points inside a valid motion need not be valid states (with a clearance
-                margin only the motion's samples keep it), but the trail's vertices are. False if neither passes. */
+                or to its next vertex. Points inside a valid motion need not be valid states, nor motions from them
+                valid (with a clearance margin only the motion's samples keep it), but the trail's vertices are. If
+                neither passes, step back: replace the follower's last state by the motion from the one before it
+                to the next vertex (backtrack()). False if that fails too. */
             bool walkTrail()
             {
                 const double nextVertex = trail_.nextVertexArc(targetArc_);
@@ -206,6 +208,31 @@ namespace ompl_ext
                     }
                     if (arc >= nextVertex)
                         break;
+                }
+                return backtrack(nextVertex);
+            }
+
+            /** The follower stands on the trail at the target, off its vertices, and cannot leave (the motions
+                from it are not certifiable so close to an obstacle). Drops its last state and aims from the one before
+                at a trail vertex: the end of the target's segment, else its start, whose motion onward is the
+                leader's own. Either way the trip goes on; the iteration keeps its result only if it is no longer. */
+            bool backtrack(double nextVertexArc)
+            {
+                const std::size_t last = current();
+                if (last == 0 || spliceStates_ == follower_.getStateCount())
+                    return false;  // at the start, or standing on the vertex a splice would resume from
+                for (const double arc : {nextVertexArc, trail_.previousVertexArc(targetArc_)})
+                {
+                    trail_.pointAt(arc, probe_.get());
+                    if (arc > 0.0 && checkMotion_(follower_.getState(last - 1), probe_.get()))
+                    {
+                        si_->freeState(follower_.getStates().back());
+                        follower_.getStates().pop_back();
+                        si_->copyState(q_.get(), follower_.getState(last - 1));
+                        aimAt(arc, true);
+                        followerAtTarget_ = false;
+                        return true;
+                    }
                 }
                 return false;
             }
@@ -236,34 +263,39 @@ namespace ompl_ext
                 return std::max(visible, magic::kMinCornerFraction * maxFraction);
             }
 
-            /** At most one step toward the target, along the space's interpolation. If checkMotion rejects a full
-                step (a discrete check can pass a motion and fail part of it; with a margin the states inside a
-                valid motion need not keep it), the follower goes the whole way to the target if that motion
-                passes: that lowers D by as much as it lengthens the trail, so the length bound holds. Within a step of
-                the target there is no such fallback: a rejected move there blocks the follower (false), and the
-                schedule then tries a shorter separation. */
+            /** At most one step toward the target, along the space's interpolation: to the corner if the target is
+                behind one, else a full step. A state inside a valid motion need not be valid (with a clearance margin
+                only the motion's samples keep it, and a discrete check can pass a motion and fail part of it), so if
+                checkMotion rejects that move the follower tries the full step, then the whole way to the target.
+                Going the whole way lowers D by as much as it lengthens the trail, so the length bound holds. False
+                if no move passes: the follower is blocked and the schedule tries a shorter separation. */
             bool moveTowardTarget()
             {
                 const double d = si_->distance(q_.get(), target_.get());
-                const double fraction = cornerFraction(d <= step_ ? 1.0 : step_ / d, d);
-                ob::State *next = si_->allocState();
-                bool reachesTarget = fraction >= 1.0;
-                if (reachesTarget)
-                    si_->copyState(next, target_.get());
-                else
-                    si_->getStateSpace()->interpolate(q_.get(), target_.get(), fraction, next);
-                if (!(reachesTarget && targetCheckedFrom_ == current()) && !checkMotion_(q_.get(), next))
+                const double stepFraction = d <= step_ ? 1.0 : step_ / d;
+                double tried = -1.0;
+                for (const double fraction : {cornerFraction(stepFraction, d), stepFraction, 1.0})
                 {
-                    if (d <= step_ || !(targetCheckedFrom_ == current() || checkMotion_(q_.get(), target_.get())))
-                    {
-                        si_->freeState(next);
-                        return false;
-                    }
-                    si_->copyState(next, target_.get());
-                    reachesTarget = true;
+                    if (fraction > tried && moveAlong(fraction))
+                        return true;
+                    tried = fraction;
                 }
-                follower_.getStates().push_back(next);
-                si_->copyState(q_.get(), next);
+                return false;
+            }
+
+            /** Moves to \e fraction of the way to the target if checkMotion passes that motion (the whole way was
+                checked already if the target was checked from here). */
+            bool moveAlong(double fraction)
+            {
+                const bool reachesTarget = fraction >= 1.0;
+                if (reachesTarget)
+                    si_->copyState(probe_.get(), target_.get());
+                else
+                    si_->getStateSpace()->interpolate(q_.get(), target_.get(), fraction, probe_.get());
+                if (!(reachesTarget && targetCheckedFrom_ == current()) && !checkMotion_(q_.get(), probe_.get()))
+                    return false;
+                follower_.append(probe_.get());
+                si_->copyState(q_.get(), probe_.get());
                 followerAtTarget_ = reachesTarget;
                 if (const std::size_t vertex = trail_.vertexAt(targetArc_);
                     followerAtTarget_ && vertex != Trail::kNoVertex)
@@ -589,10 +621,10 @@ namespace ompl_ext
                 if (options_.iterationCallback && options_.iterationCallback(path) == CallbackReturn::STOP)
                     return finish(Termination::CALLBACK_STOP, "the iteration callback asked to stop");
             }
-            // The automatic schedule keeps a separation while it pays (0.1% per iteration), halves it while
-            // iterations still improve, and stops once one improves by less than the tolerance or Δ reaches its
-            // floor; a fixed separation runs to tolerance. A spliced trail was blocked on the way: it is
-            // kept if shorter, but like a rejected one it asks for a smaller separation.
+            // The automatic schedule keeps a separation while its trips pay (each clean, i.e. not blocked, and
+            // shortening the path by 0.1%, or by the tolerance if larger) and halves it otherwise, down to its
+            // floor, where trips run while they pay the tolerance; so does a fixed separation. Either stops once
+            // an accepted trip shortens the path by less than the tolerance. A spliced trail is kept if shorter.
             const bool clean = record.accepted && outcome == PursuitOutcome::REACHED_GOAL;
             const double keepSeparationAbove =
                 automatic && separation > minSeparation ?
@@ -600,15 +632,16 @@ namespace ompl_ext
                     options_.relativeTolerance;
             if (clean && improvement >= keepSeparationAbove)
                 continue;
-            if (automatic && separation > minSeparation && !(clean && improvement < options_.relativeTolerance))
+            const bool stalled = record.accepted && improvement < options_.relativeTolerance;
+            if (automatic && separation > minSeparation && !stalled)
             {
                 separation = std::max(0.5 * separation, minSeparation);
                 continue;
             }
             return finish(Termination::CONVERGED,
-                          record.accepted ? "relative improvement below tolerance" :
-                                            "the last iteration was rejected (its follower was blocked or its trail "
-                                            "was longer) and the separation cannot shrink further");
+                          stalled || !automatic ? "relative improvement below tolerance" :
+                                                  "the last iteration was rejected (its follower was blocked or its "
+                                                  "trail was longer) and the separation cannot shrink further");
         }
         return finish(Termination::MAX_ITERATIONS, "reached maxIterations = " + std::to_string(options_.maxIterations));
     }

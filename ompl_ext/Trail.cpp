@@ -38,4 +38,10 @@ namespace ompl_ext
         const auto upper = std::upper_bound(arc_.begin(), arc_.end(), s);
         return upper == arc_.end() ? length() : *upper;
     }
+
+    double Trail::previousVertexArc(double s) const
+    {
+        const auto upper = std::upper_bound(arc_.begin(), arc_.end(), s);
+        return upper == arc_.begin() ? 0.0 : *(upper - 1);
+    }
 }  // namespace ompl_ext

@@ -59,9 +59,11 @@ namespace ompl_ext
             /** \brief Maximum number of iterations (trips of a follower). Must be >= 1. */
             unsigned int maxIterations{100};
 
-            /** \brief Stop when an iteration shortens the path by less than this fraction of its length (with
-                the automatic schedule: at the smallest Δ). In [0, 1). */
-            double relativeTolerance{1e-6};
+            /** \brief Stop when an accepted iteration shortens the path by less than this fraction of its length.
+                The default stops once an iteration gains less than 0.1%: among obstacles the first iterations
+                gain tens of percent and later ones cost as much for a few hundredths; set it lower to converge
+                further. In [0, 1). */
+            double relativeTolerance{1e-3};
 
             /** \brief Shuttle: pursue the reversed path every other iteration, as the paper's robots drive back
                 and forth. Only for spaces with a symmetric distance. The result is returned in the input's

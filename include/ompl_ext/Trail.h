@@ -56,6 +56,9 @@ namespace ompl_ext
         /** \brief Arc length of the first vertex strictly beyond \e s (the length if none). */
         double nextVertexArc(double s) const;
 
+        /** \brief Arc length of the last vertex at or before \e s (0 if s is before the start). */
+        double previousVertexArc(double s) const;
+
     private:
         ompl::base::SpaceInformationPtr si_;
         std::vector<const ompl::base::State *> states_;
