@@ -5,6 +5,8 @@
 #
 #   bash scripts/main.sh          quick: fewer runs and shorter budgets, into build/results-quick/
 #   bash scripts/main.sh --full   the full campaign, into results/ (what the repository holds)
+#   FUZZ=0 bash scripts/main.sh --full   the same without the fuzzing (about an hour less); results/fuzz.csv is
+#                                        kept, and each of its rows names the commit it ran at
 set -euo pipefail
 cd "$(dirname "$0")/.."
 mode=quick
@@ -15,6 +17,7 @@ case "${1:-}" in
 esac
 if [ "$mode" = full ]; then
   out=results command="bash scripts/main.sh --full"
+  [ "${FUZZ:-1}" = 0 ] && command="FUZZ=0 $command"
   compare_runs=20 obstacle_runs=20 certified_runs=20 terrain_runs=10
   bench_runs=5 bench_time=10 terrain_bench_runs=5 terrain_bench_time=5
   terrain_bench_worlds=(environments/terrain_*.yaml)
@@ -68,8 +71,8 @@ ompl_benchmark_statistics "$out"/logs_terrain/*.log -d "$out/terrain_benchmark.d
 ./build/release/ompl_ext_stress --runs "$stress_runs" --jobs "$jobs" --seed 1 --out "$out/stress.csv" \
   || echo "ompl_ext_stress found failures: see $out/stress.csv and the report"
 # The full campaign also fuzzes the file readers (libFuzzer, clang 14; see scripts/fuzz.sh) for the report:
-# 10^6 inputs per target, at most 45 minutes each.
-if [ "$mode" = full ]; then
+# 10^6 inputs per target, at most 60 minutes each (FUZZ=0 skips it).
+if [ "$mode" = full ] && [ "${FUZZ:-1}" != 0 ]; then
   bash scripts/fuzz.sh 3600 1000000 || echo "fuzzing found failures: see build/fuzz/ and the report"
   cp build/fuzz/summary.csv "$out/fuzz.csv"
 fi
