@@ -107,7 +107,7 @@ namespace ompl_ext::benchmarks
             return false;
         if (env_.spaceType == environment::SpaceType::S2)
         {
-            const auto *s = state->as<SphereStateSpace::StateType>();
+            const auto *s = state->as<spaces::SphereStateSpace::StateType>();
             const Eigen::Vector3d p(s->x(), s->y(), s->z());
             for (const oc::SphericalCap &cap : env_.caps)
                 if (!(std::acos(std::clamp(p.normalized().dot(cap.center.normalized()), -1.0, 1.0)) >

@@ -166,8 +166,8 @@ namespace
         env.spaceType = oe::SpaceType::S2;
         env.start = {pi, pi / 2};
         env.goal = {0.55, 2.2};
-        auto space = std::make_shared<ompl_ext::SphereStateSpace>();
-        ompl::base::ScopedState<ompl_ext::SphereStateSpace> a(space), b(space);
+        auto space = std::make_shared<ompl_ext::spaces::SphereStateSpace>();
+        ompl::base::ScopedState<ompl_ext::spaces::SphereStateSpace> a(space), b(space);
         a->setLongitudeColatitude(pi, pi / 2);
         b->setLongitudeColatitude(0.55, 2.2);
         env.optimum = space->distance(a.get(), b.get());
@@ -180,7 +180,7 @@ namespace
         env.optimum.reset();
         env.initialPath.clear();
         env.bodyRadius = 0.02;
-        ompl::base::ScopedState<ompl_ext::SphereStateSpace> on(space);
+        ompl::base::ScopedState<ompl_ext::spaces::SphereStateSpace> on(space);
         for (const auto &[t, sideways, radius] : {std::tuple{0.5, 0.05, 0.35}, {0.2, -0.25, 0.2}, {0.8, 0.3, 0.25}})
         {
             space->interpolate(a.get(), b.get(), t, on.get());

@@ -35,7 +35,7 @@ namespace
             out << name << ',' << trip << ',' << i << ',';
             if (name == "paper_s2")
             {
-                const auto *p = s->as<SphereStateSpace::StateType>();
+                const auto *p = s->as<spaces::SphereStateSpace::StateType>();
                 out << p->x() << ',' << p->y() << ',' << p->z() << '\n';
             }
             else

@@ -38,8 +38,8 @@ namespace ompl_ext::bench
             space->setBounds(planarBounds(-2.0, 6.0, -3.0, 4.0));
             auto si = boundedSpaceInformation(space);
             if (name == "dubins_open")
-                si->setMotionValidator(
-                    std::make_shared<CurveBoundsMotionValidator>(si, std::make_shared<ob::DubinsMotionValidator>(si)));
+                si->setMotionValidator(std::make_shared<spaces::CurveBoundsMotionValidator>(
+                    si, std::make_shared<ob::DubinsMotionValidator>(si)));
             si->setup();
             ob::ScopedState<ob::SE2StateSpace> start(space), goal(space);
             start->setXY(0.0, 0.0);
@@ -73,10 +73,10 @@ namespace ompl_ext::bench
 
     Problem paperS2()
     {
-        auto space = std::make_shared<SphereStateSpace>();
+        auto space = std::make_shared<spaces::SphereStateSpace>();
         auto si = boundedSpaceInformation(space);
         si->setup();
-        ob::ScopedState<SphereStateSpace> start(space), via(space), goal(space);
+        ob::ScopedState<spaces::SphereStateSpace> start(space), via(space), goal(space);
         start->setLongitudeColatitude(M_PI, M_PI / 2.0);
         via->setLongitudeColatitude(4.2, 1.1);
         goal->setLongitudeColatitude(0.55, 2.2);
@@ -93,7 +93,7 @@ namespace ompl_ext::bench
 
     Problem dubinsOpen()
     {
-        return se2Like("dubins_open", std::make_shared<ompl_ext::DubinsStateSpace>(0.5));
+        return se2Like("dubins_open", std::make_shared<ompl_ext::spaces::DubinsStateSpace>(0.5));
     }
 
     std::vector<Problem> openSpaceProblems()

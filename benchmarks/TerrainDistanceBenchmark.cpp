@@ -22,10 +22,10 @@ namespace
         const double chart = static_cast<double>(state.range(1));
         auto surface = std::make_shared<terrain::CorrugatedSurface>(1.0, 3.0, Eigen::Vector2d(0.0, 0.0),
                                                                     Eigen::Vector2d(10.0, 10.0));
-        TerrainStateSpace::Options options;
+        spaces::TerrainStateSpace::Options options;
         options.segmentLength = surface->featureLength() / piecesPerFeature;
         options.maxSegments = 1024;
-        auto space = std::make_shared<TerrainStateSpace>(surface, options);
+        auto space = std::make_shared<spaces::TerrainStateSpace>(surface, options);
         space->setup();
         // 64 pairs at the given chart distance, alternated so no call hits the one-curve cache.
         ompl::RNG rng(1);

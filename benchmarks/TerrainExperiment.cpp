@@ -122,7 +122,7 @@ int main(int argc, char **argv)
                       << " of the reference after " << trips << " trips\n";
         }
         // Heights on a 101 x 101 grid, for the shaded pictures.
-        const auto &space = *si->getStateSpace()->as<TerrainStateSpace>();
+        const auto &space = *si->getStateSpace()->as<spaces::TerrainStateSpace>();
         std::ofstream heights(fs::path(outDir) / ("terrain_heights_" + env.name + ".csv"));
         heights.precision(6);
         for (int i = 0; i <= 100; ++i)

@@ -40,14 +40,14 @@ namespace ompl_ext::test
             return space;
         }
         if (name == "s2")
-            return std::make_shared<SphereStateSpace>();
+            return std::make_shared<spaces::SphereStateSpace>();
         std::shared_ptr<ob::SE2StateSpace> space;
         if (name == "se2")
             space = std::make_shared<ob::SE2StateSpace>();
         else if (name == "dubins")
-            space = std::make_shared<DubinsStateSpace>(1.0);
+            space = std::make_shared<spaces::DubinsStateSpace>(1.0);
         else if (name == "reedsshepp")
-            space = std::make_shared<ReedsSheppStateSpace>(1.0);
+            space = std::make_shared<spaces::ReedsSheppStateSpace>(1.0);
         else
             throw std::invalid_argument("unknown test space " + name);
         space->setBounds(bounds);
@@ -61,11 +61,11 @@ namespace ompl_ext::test
         const ob::SpaceInformation *raw = si.get();
         si->setStateValidityChecker([raw](const ob::State *s) { return raw->satisfiesBounds(s); });
         if (name == "dubins")
-            si->setMotionValidator(
-                std::make_shared<CurveBoundsMotionValidator>(si, std::make_shared<ob::DubinsMotionValidator>(si)));
+            si->setMotionValidator(std::make_shared<spaces::CurveBoundsMotionValidator>(
+                si, std::make_shared<ob::DubinsMotionValidator>(si)));
         else if (name == "reedsshepp")
-            si->setMotionValidator(
-                std::make_shared<CurveBoundsMotionValidator>(si, std::make_shared<ob::ReedsSheppMotionValidator>(si)));
+            si->setMotionValidator(std::make_shared<spaces::CurveBoundsMotionValidator>(
+                si, std::make_shared<ob::ReedsSheppMotionValidator>(si)));
         si->setup();
         return si;
     }
@@ -74,9 +74,10 @@ namespace ompl_ext::test
     inline void randomState(const ob::SpaceInformationPtr &si, ompl::RNG &rng, ob::State *state)
     {
         const ob::StateSpacePtr &space = si->getStateSpace();
-        if (dynamic_cast<SphereStateSpace *>(space.get()) != nullptr)
+        if (dynamic_cast<spaces::SphereStateSpace *>(space.get()) != nullptr)
         {
-            state->as<SphereStateSpace::StateType>()->setXYZ(rng.gaussian01(), rng.gaussian01(), rng.gaussian01());
+            state->as<spaces::SphereStateSpace::StateType>()->setXYZ(rng.gaussian01(), rng.gaussian01(),
+                                                                     rng.gaussian01());
             return;
         }
         if (space->getType() == ob::STATE_SPACE_REAL_VECTOR)

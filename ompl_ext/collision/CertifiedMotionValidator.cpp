@@ -193,7 +193,7 @@ namespace ompl_ext::collision
     {
         const ob::StateSpacePtr space = si->getStateSpace();
         const double r = boundingRadius;
-        if (const auto *dubins = dynamic_cast<const DubinsStateSpace *>(space.get()))
+        if (const auto *dubins = dynamic_cast<const spaces::DubinsStateSpace *>(space.get()))
         {
             // The curve is traversed at constant speed L per unit t and turns at rate L/ρ.
             const double rho = dubins->getTurningRadius();
@@ -203,7 +203,7 @@ namespace ompl_ext::collision
         }
         if (dynamic_cast<const ob::DubinsStateSpace *>(space.get()) != nullptr)
             throw std::invalid_argument(
-                "CertifiedMotionValidator: use ompl_ext::DubinsStateSpace (OMPL 1.5.2's can abort)");
+                "CertifiedMotionValidator: use ompl_ext::spaces::DubinsStateSpace (OMPL 1.5.2's can abort)");
         if (dynamic_cast<const ob::ReedsSheppStateSpace *>(space.get()) != nullptr)
             throw std::invalid_argument("CertifiedMotionValidator: no sweep bound for Reeds-Shepp spaces");
         if (typeid(*space) == typeid(ob::SE2StateSpace))
@@ -222,8 +222,9 @@ namespace ompl_ext::collision
     CertifiedMotionValidator::SweepBound CertifiedMotionValidator::sphereSweepBound(const ob::SpaceInformationPtr &si)
     {
         const ob::StateSpacePtr space = si->getStateSpace();
-        if (dynamic_cast<const SphereStateSpace *>(space.get()) == nullptr)
-            throw std::invalid_argument("CertifiedMotionValidator: sphereSweepBound needs ompl_ext::SphereStateSpace");
+        if (dynamic_cast<const spaces::SphereStateSpace *>(space.get()) == nullptr)
+            throw std::invalid_argument(
+                "CertifiedMotionValidator: sphereSweepBound needs ompl_ext::spaces::SphereStateSpace");
         return [space](const ob::State *a, const ob::State *b) { return space->distance(a, b); };
     }
 }  // namespace ompl_ext::collision

@@ -24,8 +24,8 @@ namespace ompl_ext::collision
       , bodyRadius_(bodyRadius)
       , fclObstacles_(std::move(fclObstacles))
     {
-        if (dynamic_cast<const SphereStateSpace *>(si->getStateSpace().get()) == nullptr)
-            throw std::invalid_argument("SphereCapValidityChecker needs ompl_ext::SphereStateSpace");
+        if (dynamic_cast<const spaces::SphereStateSpace *>(si->getStateSpace().get()) == nullptr)
+            throw std::invalid_argument("SphereCapValidityChecker needs ompl_ext::spaces::SphereStateSpace");
         if (!(bodyRadius_ >= 0.0) || !std::isfinite(bodyRadius_))
             throw std::invalid_argument("SphereCapValidityChecker: body radius must be finite and >= 0");
         for (SphericalCap &cap : caps_)
@@ -41,7 +41,7 @@ namespace ompl_ext::collision
 
     double SphereCapValidityChecker::contactDistance(const ob::State *state) const
     {
-        const auto *s = state->as<SphereStateSpace::StateType>();
+        const auto *s = state->as<spaces::SphereStateSpace::StateType>();
         const Eigen::Vector3d p(s->x(), s->y(), s->z());
         if (!p.allFinite())
             return 0.0;

@@ -87,7 +87,7 @@ namespace ompl_ext::environment
         {
             const ob::StateSpacePtr &space = state.getSpace();
             if (env.spaceType == SpaceType::S2)
-                state->as<SphereStateSpace::StateType>()->setLongitudeColatitude(values.at(0), values.at(1));
+                state->as<spaces::SphereStateSpace::StateType>()->setLongitudeColatitude(values.at(0), values.at(1));
             else if (env.spaceType == SpaceType::R2 || env.spaceType == SpaceType::TERRAIN)
             {
                 state[0] = values.at(0);
@@ -284,7 +284,7 @@ namespace ompl_ext::environment
         bounds.setHigh(0, high.x());
         bounds.setHigh(1, high.y());
         if (spaceType == SpaceType::S2)
-            space = std::make_shared<SphereStateSpace>();
+            space = std::make_shared<spaces::SphereStateSpace>();
         else if (spaceType == SpaceType::R2)
         {
             auto r2 = std::make_shared<ob::RealVectorStateSpace>(2);
@@ -295,7 +295,7 @@ namespace ompl_ext::environment
         {
             try
             {
-                space = std::make_shared<TerrainStateSpace>(surface.make(low, high));
+                space = std::make_shared<spaces::TerrainStateSpace>(surface.make(low, high));
             }
             catch (const std::exception &e)
             {
@@ -308,9 +308,9 @@ namespace ompl_ext::environment
             if (spaceType == SpaceType::SE2)
                 se2 = std::make_shared<ob::SE2StateSpace>();
             else if (spaceType == SpaceType::DUBINS)
-                se2 = std::make_shared<DubinsStateSpace>(turningRadius);
+                se2 = std::make_shared<spaces::DubinsStateSpace>(turningRadius);
             else if (spaceType == SpaceType::REEDS_SHEPP)
-                se2 = std::make_shared<ReedsSheppStateSpace>(turningRadius);
+                se2 = std::make_shared<spaces::ReedsSheppStateSpace>(turningRadius);
             else
                 throw EnvironmentError(file, lineOf(*this, "space"), "space.type", "unknown space type");
             se2->setBounds(bounds);
@@ -372,7 +372,7 @@ namespace ompl_ext::environment
             throw EnvironmentError(file, lineOf(*this, "motion_validation"), "motion_validation", e.what());
         }
         if (isCar(spaceType))
-            si->setMotionValidator(std::make_shared<CurveBoundsMotionValidator>(si, si->getMotionValidator()));
+            si->setMotionValidator(std::make_shared<spaces::CurveBoundsMotionValidator>(si, si->getMotionValidator()));
         si->setup();
 
         ob::ScopedState<> s(space), g(space);

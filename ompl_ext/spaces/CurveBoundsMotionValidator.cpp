@@ -6,7 +6,7 @@
 
 #include <stdexcept>
 
-namespace ompl_ext
+namespace ompl_ext::spaces
 {
     namespace ob = ompl::base;
 
@@ -22,8 +22,8 @@ namespace ompl_ext
                 return [reedsShepp](const ob::State *a, const ob::State *b, double *last) {
                     return reedsShepp->curveSatisfiesBounds(a, b, last);
                 };
-            throw std::invalid_argument("CurveBoundsMotionValidator needs ompl_ext::DubinsStateSpace or "
-                                        "ompl_ext::ReedsSheppStateSpace, got '" +
+            throw std::invalid_argument("CurveBoundsMotionValidator needs ompl_ext::spaces::DubinsStateSpace or "
+                                        "ompl_ext::spaces::ReedsSheppStateSpace, got '" +
                                         space->getName() + "'");
         }
     }  // namespace
@@ -64,4 +64,4 @@ namespace ompl_ext
         }
         return false;
     }
-}  // namespace ompl_ext
+}  // namespace ompl_ext::spaces

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-namespace ompl_ext
+namespace ompl_ext::spaces
 {
     namespace ob = ompl::base;
 
@@ -217,8 +217,9 @@ namespace ompl_ext
       : ob::DubinsStateSpace(turningRadius, isSymmetric)
     {
         if (!(turningRadius > 0.0) || !std::isfinite(turningRadius))
-            throw std::invalid_argument("ompl_ext::DubinsStateSpace: turning radius must be positive and finite, got " +
-                                        std::to_string(turningRadius));
+            throw std::invalid_argument(
+                "ompl_ext::spaces::DubinsStateSpace: turning radius must be positive and finite, got " +
+                std::to_string(turningRadius));
         setName("OmplExtDubins" + getName());
     }
 
@@ -354,4 +355,4 @@ namespace ompl_ext
     {
         return curveSegmentCount(*this, distance(state1, state2));
     }
-}  // namespace ompl_ext
+}  // namespace ompl_ext::spaces

@@ -10,7 +10,7 @@
 #include <cmath>
 #include <cstring>
 
-namespace ompl_ext
+namespace ompl_ext::spaces
 {
     namespace ob = ompl::base;
 
@@ -262,4 +262,4 @@ namespace ompl_ext
     {
         registerDefaultProjection(std::make_shared<SphereProjection>(this));
     }
-}  // namespace ompl_ext
+}  // namespace ompl_ext::spaces

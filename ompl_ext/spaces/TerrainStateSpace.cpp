@@ -7,7 +7,7 @@
 #include <limits>
 #include <stdexcept>
 
-namespace ompl_ext
+namespace ompl_ext::spaces
 {
     namespace ob = ompl::base;
 
@@ -152,4 +152,4 @@ namespace ompl_ext
     {
         return surface_->height(point(state));
     }
-}  // namespace ompl_ext
+}  // namespace ompl_ext::spaces

@@ -164,7 +164,7 @@ namespace
         bounds.setLow(-20.0);
         bounds.setHigh(30.0);
         std::shared_ptr<ob::SE2StateSpace> space =
-            dubins ? std::make_shared<ompl_ext::DubinsStateSpace>(0.8) : std::make_shared<ob::SE2StateSpace>();
+            dubins ? std::make_shared<ompl_ext::spaces::DubinsStateSpace>(0.8) : std::make_shared<ob::SE2StateSpace>();
         space->setBounds(bounds);
         auto si = std::make_shared<ob::SpaceInformation>(space);
         auto world = std::make_shared<oc::PlanarWorld>();
@@ -369,9 +369,9 @@ TEST(DubinsAndReedsSheppDiscreteChecks, SampleTheWholeCurve)
     {
         std::shared_ptr<ob::SE2StateSpace> space;
         if (reedsShepp)
-            space = std::make_shared<ompl_ext::ReedsSheppStateSpace>(1.0);
+            space = std::make_shared<ompl_ext::spaces::ReedsSheppStateSpace>(1.0);
         else
-            space = std::make_shared<ompl_ext::DubinsStateSpace>(1.0);
+            space = std::make_shared<ompl_ext::spaces::DubinsStateSpace>(1.0);
         space->setBounds(bounds);
         space->setLongestValidSegmentFraction(0.01);
         space->setup();

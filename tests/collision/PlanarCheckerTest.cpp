@@ -295,8 +295,9 @@ TEST(CertifiedMotionValidator, AcceptedMotionsAreCollisionFreeOnSE2AndDubins)
             ob::RealVectorBounds bounds(2);
             bounds.setLow(0.0);
             bounds.setHigh(10.0);
-            std::shared_ptr<ob::SE2StateSpace> space =
-                dubins ? std::make_shared<ompl_ext::DubinsStateSpace>(0.8) : std::make_shared<ob::SE2StateSpace>();
+            std::shared_ptr<ob::SE2StateSpace> space = dubins ?
+                                                           std::make_shared<ompl_ext::spaces::DubinsStateSpace>(0.8) :
+                                                           std::make_shared<ob::SE2StateSpace>();
             space->setBounds(bounds);
             auto si = std::make_shared<ob::SpaceInformation>(space);
             auto world = std::make_shared<oc::PlanarWorld>();

@@ -40,9 +40,9 @@ namespace
           {-2.1512648840804118, -0.37578608520060963, -2.0943977843394803}}},
     }};
 
-    std::shared_ptr<ompl_ext::DubinsStateSpace> makeSpace(double radius)
+    std::shared_ptr<ompl_ext::spaces::DubinsStateSpace> makeSpace(double radius)
     {
-        auto space = std::make_shared<ompl_ext::DubinsStateSpace>(radius);
+        auto space = std::make_shared<ompl_ext::spaces::DubinsStateSpace>(radius);
         ob::RealVectorBounds bounds(2);
         bounds.setLow(-20.0);
         bounds.setHigh(20.0);
@@ -63,7 +63,7 @@ TEST_P(DubinsAgreement, EqualsOmplLengthOnRandomPairs)
     const double radius = 0.5 + GetParam() % 3;
     auto ours = makeSpace(radius);
     auto ompls = std::make_shared<ob::DubinsStateSpace>(radius);
-    auto oursSymmetric = std::make_shared<ompl_ext::DubinsStateSpace>(radius, true);
+    auto oursSymmetric = std::make_shared<ompl_ext::spaces::DubinsStateSpace>(radius, true);
     auto omplsSymmetric = std::make_shared<ob::DubinsStateSpace>(radius, true);
     ob::ScopedState<> a(ours), b(ours);
     const unsigned int pairs = 350000;
@@ -166,9 +166,9 @@ TEST(DubinsStateSpace, OmplMotionValidatorIsSafeWithThisSpace)
 
 TEST(DubinsStateSpace, RejectsBadTurningRadius)
 {
-    EXPECT_THROW(ompl_ext::DubinsStateSpace(0.0), std::invalid_argument);
-    EXPECT_THROW(ompl_ext::DubinsStateSpace(-1.0), std::invalid_argument);
-    EXPECT_THROW(ompl_ext::DubinsStateSpace(std::nan("")), std::invalid_argument);
+    EXPECT_THROW(ompl_ext::spaces::DubinsStateSpace(0.0), std::invalid_argument);
+    EXPECT_THROW(ompl_ext::spaces::DubinsStateSpace(-1.0), std::invalid_argument);
+    EXPECT_THROW(ompl_ext::spaces::DubinsStateSpace(std::nan("")), std::invalid_argument);
 }
 
 namespace
@@ -249,11 +249,12 @@ TEST(DubinsStateSpace, CurveBoundsAgreeWithDenseSampling)
     for (std::uint_fast32_t seed : {1u, 2u, 3u})
     {
         using Path = ob::DubinsStateSpace::DubinsPath;
-        EXPECT_GT(expectCurveBoundsAgreeWithSampling<Path>(std::make_shared<ompl_ext::DubinsStateSpace>(0.7), seed),
-                  20u);
         EXPECT_GT(
-            expectCurveBoundsAgreeWithSampling<Path>(std::make_shared<ompl_ext::DubinsStateSpace>(0.7, true), seed),
+            expectCurveBoundsAgreeWithSampling<Path>(std::make_shared<ompl_ext::spaces::DubinsStateSpace>(0.7), seed),
             20u);
+        EXPECT_GT(expectCurveBoundsAgreeWithSampling<Path>(
+                      std::make_shared<ompl_ext::spaces::DubinsStateSpace>(0.7, true), seed),
+                  20u);
     }
 }
 
@@ -261,7 +262,7 @@ TEST(ReedsSheppStateSpace, CurveBoundsAgreeWithDenseSampling)
 {
     for (std::uint_fast32_t seed : {1u, 2u, 3u})
         EXPECT_GT(expectCurveBoundsAgreeWithSampling<ob::ReedsSheppStateSpace::ReedsSheppPath>(
-                      std::make_shared<ompl_ext::ReedsSheppStateSpace>(0.7), seed),
+                      std::make_shared<ompl_ext::spaces::ReedsSheppStateSpace>(0.7), seed),
                   20u);
 }
 
@@ -269,7 +270,7 @@ TEST(ReedsSheppStateSpace, CurveBoundsAgreeWithDenseSampling)
 // rejected, and the last valid state it reports is reached inside the bounds.
 TEST(CurveBoundsMotionValidator, RejectsCurvesThatLeaveTheBoundsBetweenSamples)
 {
-    auto space = std::make_shared<ompl_ext::DubinsStateSpace>(0.7);
+    auto space = std::make_shared<ompl_ext::spaces::DubinsStateSpace>(0.7);
     ob::RealVectorBounds bounds(2);
     bounds.setLow(0.0);
     bounds.setHigh(4.0);
@@ -278,10 +279,10 @@ TEST(CurveBoundsMotionValidator, RejectsCurvesThatLeaveTheBoundsBetweenSamples)
     const ob::SpaceInformation *raw = si.get();
     si->setStateValidityChecker([raw](const ob::State *s) { return raw->satisfiesBounds(s); });
     auto sampled = std::make_shared<ob::DubinsMotionValidator>(si);
-    si->setMotionValidator(std::make_shared<ompl_ext::CurveBoundsMotionValidator>(si, sampled));
+    si->setMotionValidator(std::make_shared<ompl_ext::spaces::CurveBoundsMotionValidator>(si, sampled));
     si->setStateValidityCheckingResolution(0.05);
     si->setup();
-    EXPECT_THROW(ompl_ext::CurveBoundsMotionValidator(
+    EXPECT_THROW(ompl_ext::spaces::CurveBoundsMotionValidator(
                      std::make_shared<ob::SpaceInformation>(std::make_shared<ob::SE2StateSpace>()), sampled),
                  std::invalid_argument);
     ompl::RNG rng(5);

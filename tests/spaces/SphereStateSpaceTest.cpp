@@ -18,9 +18,9 @@ using ompl_ext::test::makeSpaceInformation;
 
 namespace
 {
-    using Sphere = SphereStateSpace::StateType;
+    using Sphere = spaces::SphereStateSpace::StateType;
 
-    std::array<double, 3> xyz(const ob::ScopedState<SphereStateSpace> &s)
+    std::array<double, 3> xyz(const ob::ScopedState<spaces::SphereStateSpace> &s)
     {
         return {s->x(), s->y(), s->z()};
     }
@@ -32,11 +32,11 @@ namespace
         {
             rng_.setLocalSeed(GetParam());
             si_ = makeSpaceInformation("s2");
-            space_ = std::static_pointer_cast<SphereStateSpace>(si_->getStateSpace());
+            space_ = std::static_pointer_cast<spaces::SphereStateSpace>(si_->getStateSpace());
         }
 
         ob::SpaceInformationPtr si_;
-        std::shared_ptr<SphereStateSpace> space_;
+        std::shared_ptr<spaces::SphereStateSpace> space_;
         ompl::RNG rng_;
     };
 }  // namespace
@@ -63,7 +63,7 @@ TEST_P(SphereStateSpaceTest, MetricAndInterpolationInvariants)
 TEST_P(SphereStateSpaceTest, MidpointLiesOnTheGreatCircle)
 {
     auto sampler = space_->allocStateSampler();
-    ob::ScopedState<SphereStateSpace> a(space_), b(space_), m(space_);
+    ob::ScopedState<spaces::SphereStateSpace> a(space_), b(space_), m(space_);
     for (int i = 0; i < 1000; ++i)
     {
         sampler->sampleUniform(a.get());
@@ -83,7 +83,7 @@ TEST_P(SphereStateSpaceTest, MidpointLiesOnTheGreatCircle)
 TEST_P(SphereStateSpaceTest, InterpolatesExactlyNearAndAtTheAntipode)
 {
     ompl::RNG &rng = rng_;
-    ob::ScopedState<SphereStateSpace> a(space_), b(space_), x(space_);
+    ob::ScopedState<spaces::SphereStateSpace> a(space_), b(space_), x(space_);
     for (double offset : {0.0, 1e-15, 1e-12, 1e-9, 1e-6, 1e-3})
     {
         a->setLongitudeColatitude(rng.uniformReal(0, 2 * M_PI), rng.uniformReal(0, M_PI));
@@ -105,7 +105,7 @@ TEST_P(SphereStateSpaceTest, UniformSamplerPassesChiSquare)
     // Uniform on S² ⇔ z uniform on [-1, 1] (Archimedes) and longitude uniform on [0, 2π), independently.
     constexpr int bins = 10, samples = 100000;
     auto sampler = space_->allocStateSampler();
-    ob::ScopedState<SphereStateSpace> s(space_);
+    ob::ScopedState<spaces::SphereStateSpace> s(space_);
     std::vector<int> zCount(bins, 0), lonCount(bins, 0);
     for (int i = 0; i < samples; ++i)
     {
@@ -129,7 +129,7 @@ TEST_P(SphereStateSpaceTest, UniformSamplerPassesChiSquare)
 TEST_P(SphereStateSpaceTest, NearSamplerStaysInTheCap)
 {
     auto sampler = space_->allocStateSampler();
-    ob::ScopedState<SphereStateSpace> centre(space_), s(space_);
+    ob::ScopedState<spaces::SphereStateSpace> centre(space_), s(space_);
     for (int i = 0; i < 1000; ++i)
     {
         sampler->sampleUniform(centre.get());
@@ -142,7 +142,7 @@ TEST_P(SphereStateSpaceTest, NearSamplerStaysInTheCap)
 TEST_P(SphereStateSpaceTest, LongitudeColatitudeRoundTrip)
 {
     ompl::RNG &rng = rng_;
-    ob::ScopedState<SphereStateSpace> s(space_);
+    ob::ScopedState<spaces::SphereStateSpace> s(space_);
     for (int i = 0; i < 1000; ++i)
     {
         const double lon = rng.uniformReal(0.0, 2 * M_PI), colat = rng.uniformReal(1e-6, M_PI - 1e-6);
@@ -157,7 +157,7 @@ TEST_P(SphereStateSpaceTest, LongitudeColatitudeRoundTrip)
 
 TEST_P(SphereStateSpaceTest, BoundsAndSerialization)
 {
-    ob::ScopedState<SphereStateSpace> s(space_), t(space_);
+    ob::ScopedState<spaces::SphereStateSpace> s(space_), t(space_);
     s->values[0] = 2.0;
     s->values[1] = 0.0;
     s->values[2] = 0.0;

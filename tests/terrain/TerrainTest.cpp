@@ -41,7 +41,7 @@ namespace
 
     ob::SpaceInformationPtr openTerrain(const terrain::HeightFieldPtr &surface)
     {
-        auto si = std::make_shared<ob::SpaceInformation>(std::make_shared<TerrainStateSpace>(surface));
+        auto si = std::make_shared<ob::SpaceInformation>(std::make_shared<spaces::TerrainStateSpace>(surface));
         si->setStateValidityChecker([si_ = si.get()](const ob::State *s) { return si_->satisfiesBounds(s); });
         si->setup();
         return si;
@@ -248,7 +248,7 @@ TEST(TerrainStateSpace, SanityChecksPass)
     for (const terrain::HeightFieldPtr &surface :
          {terrain::HeightFieldPtr(corrugated()), terrain::HeightFieldPtr(hills()), terrain::HeightFieldPtr(grid)})
     {
-        auto space = std::make_shared<TerrainStateSpace>(surface);
+        auto space = std::make_shared<spaces::TerrainStateSpace>(surface);
         space->setup();
         EXPECT_NO_THROW(space->sanityChecks()) << "surface with feature length " << surface->featureLength();
     }
@@ -258,8 +258,8 @@ TEST(TerrainStateSpace, SanityChecksPass)
 // clamped to maxSegments before conversion (undefined behaviour before, which the sanitizer build reports).
 TEST(TerrainStateSpace, AbsurdlyFineSurfacesStayDefined)
 {
-    auto space =
-        std::make_shared<TerrainStateSpace>(std::make_shared<terrain::CorrugatedSurface>(1.0, 1e113, kLow, kHigh));
+    auto space = std::make_shared<spaces::TerrainStateSpace>(
+        std::make_shared<terrain::CorrugatedSurface>(1.0, 1e113, kLow, kHigh));
     space->setup();
     ob::ScopedState<> a(space), b(space);
     a[0] = 1.0;
@@ -335,5 +335,5 @@ TEST(TerrainStateSpace, BadHeightMapsGiveClearErrors)
         terrain::GridHeightMap::load(writeFile("ok.pgm", "P5\n# a comment\n4 4\n65535\n" + pixels), 0.5, 0.01);
     EXPECT_EQ(map->rows(), 4);
     EXPECT_NEAR(map->height({0.5, 0.5}), 2.56, 1e-12);
-    EXPECT_THROW(TerrainStateSpace(nullptr), std::invalid_argument);
+    EXPECT_THROW(spaces::TerrainStateSpace(nullptr), std::invalid_argument);
 }

@@ -79,12 +79,13 @@ namespace ompl_ext::collision
         unsigned int budget(double sweep) const;
 
         /** \brief The sweep bound for a planar robot whose points lie within \e boundingRadius of its origin: on
-            R² |Δp|; on SE(2) |Δp| + r·|Δθ|; on ompl_ext::DubinsStateSpace L·(1 + r/ρ) with L the curve length.
+            R² |Δp|; on SE(2) |Δp| + r·|Δθ|; on ompl_ext::spaces::DubinsStateSpace L·(1 + r/ρ) with L the curve length.
             Throws std::invalid_argument for other spaces (Reeds-Shepp: OMPL 1.5.2's distance is not always the length
             of its own curves, so no bound is known). */
         static SweepBound planarSweepBound(const ompl::base::SpaceInformationPtr &si, double boundingRadius);
 
-        /** \brief The sweep bound on ompl_ext::SphereStateSpace: the great-circle angle (clearance in radians). */
+        /** \brief The sweep bound on ompl_ext::spaces::SphereStateSpace: the great-circle angle (clearance in radians).
+         */
         static SweepBound sphereSweepBound(const ompl::base::SpaceInformationPtr &si);
 
         ~CertifiedMotionValidator() override;

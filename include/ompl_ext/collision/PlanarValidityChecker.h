@@ -13,7 +13,7 @@ namespace ompl_ext::collision
     /** \brief A state is valid if it is inside the space's bounds and the robot is at least the margin δ away
         from every obstacle of the world (touching counts as contact even at δ = 0). Works on R² (a
         RealVectorStateSpace of dimension 2; the robot keeps yaw 0) and on SE(2) and the spaces derived from it
-        (Dubins, Reeds-Shepp, ompl_ext::DubinsStateSpace). contactDistance() is the smaller of PlanarWorld's
+        (Dubins, Reeds-Shepp, ompl_ext::spaces::DubinsStateSpace). contactDistance() is the smaller of PlanarWorld's
         distance (a lower bound on the true one) and the distance of the position to the edge of the bounds. */
     class PlanarValidityChecker : public MarginValidityChecker
     {

@@ -21,7 +21,7 @@ namespace ompl_ext::collision
 
     OMPL_CLASS_FORWARD(SphereCapValidityChecker);
 
-    /** \brief Validity on ompl_ext::SphereStateSpace: a small spherical body of geodesic radius \e bodyRadius
+    /** \brief Validity on ompl_ext::spaces::SphereStateSpace: a small spherical body of geodesic radius \e bodyRadius
         centred at the surface point must stay out of every spherical cap (exact, in closed form), and, if given,
         out of arbitrary 3D FCL objects (the body is then an `fcl::Sphered` of chord radius 2 sin(r/2)).
         A state is valid iff its contactDistance() is at least the margin δ (and positive). contactDistance() is

@@ -46,11 +46,11 @@ namespace ompl_ext::environment
     enum class SpaceType
     {
         R2,           ///< "r2": the plane
-        S2,           ///< "s2": the unit sphere (SphereStateSpace)
+        S2,           ///< "s2": the unit sphere (spaces::SphereStateSpace)
         SE2,          ///< "se2": a planar rigid body
-        DUBINS,       ///< "dubins": a forward-only car (DubinsStateSpace)
-        REEDS_SHEPP,  ///< "reedsshepp": a car that also reverses (ReedsSheppStateSpace)
-        TERRAIN       ///< "terrain": a height-field surface (TerrainStateSpace)
+        DUBINS,       ///< "dubins": a forward-only car (spaces::DubinsStateSpace)
+        REEDS_SHEPP,  ///< "reedsshepp": a car that also reverses (spaces::ReedsSheppStateSpace)
+        TERRAIN       ///< "terrain": a height-field surface (spaces::TerrainStateSpace)
     };
 
     /** \brief The kind of a terrain surface (`space.surface.type`). */

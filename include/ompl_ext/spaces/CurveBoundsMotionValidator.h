@@ -6,7 +6,7 @@
 
 #include <functional>
 
-namespace ompl_ext
+namespace ompl_ext::spaces
 {
     OMPL_CLASS_FORWARD(CurveBoundsMotionValidator);
 
@@ -17,8 +17,8 @@ namespace ompl_ext
     class CurveBoundsMotionValidator : public ompl::base::MotionValidator
     {
     public:
-        /** \brief Throws std::invalid_argument if \e si's space is not ompl_ext::DubinsStateSpace or
-            ompl_ext::ReedsSheppStateSpace, or \e inner is null. */
+        /** \brief Throws std::invalid_argument if \e si's space is not ompl_ext::spaces::DubinsStateSpace or
+            ompl_ext::spaces::ReedsSheppStateSpace, or \e inner is null. */
         CurveBoundsMotionValidator(const ompl::base::SpaceInformationPtr &si, ompl::base::MotionValidatorPtr inner);
 
         bool checkMotion(const ompl::base::State *s1, const ompl::base::State *s2) const override;
@@ -38,6 +38,6 @@ namespace ompl_ext
         ompl::base::MotionValidatorPtr inner_;
         std::function<bool(const ompl::base::State *, const ompl::base::State *, double *)> curveSatisfiesBounds_;
     };
-}  // namespace ompl_ext
+}  // namespace ompl_ext::spaces
 
 #endif

@@ -5,7 +5,7 @@
 #include <ompl/base/spaces/ReedsSheppStateSpace.h>
 #include <ompl/util/ClassForward.h>
 
-namespace ompl_ext
+namespace ompl_ext::spaces
 {
     OMPL_CLASS_FORWARD(DubinsStateSpace);
 
@@ -86,6 +86,6 @@ namespace ompl_ext
         the start/goal headings \e alpha, \e beta relative to the line joining them. Words whose end pose misses
         the goal (where OMPL 1.5.2 would abort) are skipped. */
     ompl::base::DubinsStateSpace::DubinsPath dubinsShortestPath(double d, double alpha, double beta);
-}  // namespace ompl_ext
+}  // namespace ompl_ext::spaces
 
 #endif

@@ -5,7 +5,7 @@
 #include <ompl/base/StateSpace.h>
 #include <ompl/util/ClassForward.h>
 
-namespace ompl_ext
+namespace ompl_ext::spaces
 {
     OMPL_CLASS_FORWARD(SphereStateSpace);
 
@@ -94,6 +94,6 @@ namespace ompl_ext
         /** \brief Registers the embedding (x, y, z) as the default projection. */
         void registerProjections() override;
     };
-}  // namespace ompl_ext
+}  // namespace ompl_ext::spaces
 
 #endif

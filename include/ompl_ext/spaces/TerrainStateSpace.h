@@ -7,7 +7,7 @@
 
 #include <vector>
 
-namespace ompl_ext
+namespace ompl_ext::spaces
 {
     OMPL_CLASS_FORWARD(TerrainStateSpace);
 
@@ -99,6 +99,6 @@ namespace ompl_ext
         Options options_;
         double segmentLength_;
     };
-}  // namespace ompl_ext
+}  // namespace ompl_ext::spaces
 
 #endif
