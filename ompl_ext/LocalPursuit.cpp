@@ -192,8 +192,8 @@ namespace ompl_ext
             /** Standing on the trail at the target with nothing farther in sight: walk the trail itself, a step
                 or to its next vertex. Points inside a valid motion need not be valid states, nor motions from them
                 valid (with a clearance margin only the motion's samples keep it), but the trail's vertices are. If
-                neither passes, step back: replace the follower's last state by the motion from the one before it
-                to the next vertex (backtrack()). False if that fails too. */
+                neither passes, step back: replace the follower's last state by a motion from the one before it
+                to a trail vertex (backtrack()). False if that fails too. */
             bool walkTrail()
             {
                 const double nextVertex = trail_.nextVertexArc(targetArc_);
@@ -638,10 +638,13 @@ namespace ompl_ext
                 separation = std::max(0.5 * separation, minSeparation);
                 continue;
             }
-            return finish(Termination::CONVERGED,
-                          stalled || !automatic ? "relative improvement below tolerance" :
-                                                  "the last iteration was rejected (its follower was blocked or its "
-                                                  "trail was longer) and the separation cannot shrink further");
+            if (stalled)
+                return finish(Termination::CONVERGED, "relative improvement below tolerance");
+            return finish(Termination::CONVERGED, record.accepted ?
+                                                      "the last trip was blocked (its trail was spliced) and the "
+                                                      "separation cannot shrink further" :
+                                                      "the last iteration was rejected (its follower was blocked or "
+                                                      "its trail was longer) and the separation cannot shrink further");
         }
         return finish(Termination::MAX_ITERATIONS, "reached maxIterations = " + std::to_string(options_.maxIterations));
     }
