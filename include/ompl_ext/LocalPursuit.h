@@ -45,9 +45,10 @@ namespace ompl_ext
         {
             /** \brief Separation Δ between leader and follower at departure. 0 (default) selects the automatic
                 schedule: Δ starts at the input path's length, so where the goal is reachable by one valid motion
-                the follower heads straight for it, and Δ (with ε) is halved whenever an iteration stops
-                improving, down to minSeparationFraction of the initial length. A positive value is used for
-                every iteration (the paper's setting). Must be >= 0. */
+                the follower heads straight for it, and Δ (with ε) is halved whenever a trip is blocked, rejected
+                or shortens the path by less than 0.1%, down to minSeparationFraction of the initial length (a trip
+                that gains less than relativeTolerance ends the run instead). A positive value is used for every
+                iteration (the paper's setting). Must be >= 0. */
             double separation{0.0};
 
             /** \brief Step ε of leader and follower. 0 (default) means ε = Δ. Must be >= 0. */
