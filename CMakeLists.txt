@@ -104,8 +104,10 @@ target_link_libraries(ompl_ext_optimize PRIVATE ompl_ext CLI11::CLI11 ompl_ext_w
 
 # The stress campaign (benchmarks/StressCampaign.cpp) is also a test, a seeded slice, so the tests build it too.
 if(OMPL_EXT_BUILD_BENCHMARKS OR OMPL_EXT_BUILD_TESTS)
-  add_executable(ompl_ext_stress benchmarks/StressCampaign.cpp benchmarks/FineCollisionCheck.cpp)
-  target_link_libraries(ompl_ext_stress PRIVATE ompl_ext CLI11::CLI11 ompl_ext_warnings)
+  find_package(nlohmann_json 3 REQUIRED)
+  add_executable(ompl_ext_stress benchmarks/StressCampaign.cpp benchmarks/FineCollisionCheck.cpp
+                                 benchmarks/RunSettings.cpp)
+  target_link_libraries(ompl_ext_stress PRIVATE ompl_ext CLI11::CLI11 nlohmann_json::nlohmann_json ompl_ext_warnings)
 endif()
 if(OMPL_EXT_BUILD_TESTS)
   enable_testing()

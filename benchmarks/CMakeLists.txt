@@ -1,20 +1,25 @@
 find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+
+add_library(ompl_ext_run_settings STATIC RunSettings.cpp)
+target_include_directories(ompl_ext_run_settings PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(ompl_ext_run_settings PUBLIC CLI11::CLI11 nlohmann_json::nlohmann_json PRIVATE ompl_ext_warnings)
 
 add_library(ompl_ext_benchmark_problems STATIC Problems.cpp)
 target_include_directories(ompl_ext_benchmark_problems PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ompl_ext_benchmark_problems PUBLIC ompl_ext::ompl_ext PRIVATE ompl_ext_warnings)
 
 add_executable(ompl_ext_paper PaperReproduction.cpp)
-target_link_libraries(ompl_ext_paper PRIVATE ompl_ext_benchmark_problems CLI11::CLI11 ompl_ext_warnings)
+target_link_libraries(ompl_ext_paper PRIVATE ompl_ext_run_settings ompl_ext_benchmark_problems CLI11::CLI11 ompl_ext_warnings)
 
 add_executable(ompl_ext_compare OptimizerComparison.cpp)
-target_link_libraries(ompl_ext_compare PRIVATE ompl_ext_benchmark_problems CLI11::CLI11 ompl_ext_warnings)
+target_link_libraries(ompl_ext_compare PRIVATE ompl_ext_run_settings ompl_ext_benchmark_problems CLI11::CLI11 ompl_ext_warnings)
 
 add_executable(ompl_ext_make_environments MakeEnvironments.cpp)
 target_link_libraries(ompl_ext_make_environments PRIVATE ompl_ext::ompl_ext CLI11::CLI11 ompl_ext_warnings)
 
 add_executable(ompl_ext_compare_obstacles ObstacleComparison.cpp FineCollisionCheck.cpp)
-target_link_libraries(ompl_ext_compare_obstacles PRIVATE ompl_ext::ompl_ext CLI11::CLI11 ompl_ext_warnings)
+target_link_libraries(ompl_ext_compare_obstacles PRIVATE ompl_ext_run_settings ompl_ext::ompl_ext CLI11::CLI11 ompl_ext_warnings)
 
 add_executable(ompl_ext_benchmark BenchmarkHarness.cpp)
 target_link_libraries(ompl_ext_benchmark PRIVATE ompl_ext::ompl_ext CLI11::CLI11 ompl_ext_warnings)
@@ -32,16 +37,16 @@ if(OMPL_EXT_BUILD_TESTS)
   set_tests_properties(BenchmarkHarness.ShardsOnSlurm PROPERTIES SKIP_RETURN_CODE 77 RUN_SERIAL TRUE TIMEOUT 600)
 endif()
 if(OMPL_EXT_BUILD_TESTS)
-  add_test(NAME Report.PlannerTableFromAFixedLog
-           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_report.py ${PROJECT_SOURCE_DIR})
+  add_test(NAME Report.SectionsOnFixtures
+           COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/report/test_report_sections.py ${PROJECT_SOURCE_DIR})
 endif()
 
 add_executable(ompl_ext_terrain TerrainExperiment.cpp)
-target_link_libraries(ompl_ext_terrain PRIVATE ompl_ext::ompl_ext CLI11::CLI11 ompl_ext_warnings)
+target_link_libraries(ompl_ext_terrain PRIVATE ompl_ext_run_settings ompl_ext::ompl_ext CLI11::CLI11 ompl_ext_warnings)
 
 find_package(benchmark REQUIRED)
 add_executable(ompl_ext_terrain_distance TerrainDistanceBenchmark.cpp)
 target_link_libraries(ompl_ext_terrain_distance PRIVATE ompl_ext::ompl_ext benchmark::benchmark ompl_ext_warnings)
 
 add_executable(ompl_ext_formation FormationExperiment.cpp)
-target_link_libraries(ompl_ext_formation PRIVATE ompl_ext::ompl_ext CLI11::CLI11 ompl_ext_warnings)
+target_link_libraries(ompl_ext_formation PRIVATE ompl_ext_run_settings ompl_ext::ompl_ext CLI11::CLI11 ompl_ext_warnings)

@@ -7,6 +7,7 @@
 // step). For LocalPursuit it also records when its anytime iterates first reached simplifyMax's length on the same raw
 // path. Writes obstacle_comparison.csv.
 #include "FineCollisionCheck.h"
+#include "RunSettings.h"
 
 #include "ompl_ext/LocalPursuit.h"
 #include "ompl_ext/collision/VisibilityGraph.h"
@@ -35,6 +36,13 @@ namespace
     namespace oe = ompl_ext::environment;
     namespace oc = ompl_ext::collision;
     namespace fs = std::filesystem;
+
+    /** Seconds RRTConnect may take for a raw path. */
+    constexpr double kRawPlanningSeconds = 10.0;
+    /** The independent re-check's samples per resolution step of a motion. */
+    constexpr unsigned int kFineSamplesPerStep = 50;
+    /** clearance_cost.csv: the margins, as multiples of the environment's, at which the optimum is computed. */
+    const std::vector<double> kClearanceCostFactors{0.0, 0.5, 1.0, 2.0, 5.0};
 
     /** Counts the motion checks an optimiser makes (PathSimplifier does not report them). */
     class CountingMotionValidator : public ob::MotionValidator
@@ -94,7 +102,7 @@ namespace
     /** What the margin costs in length: the visibility-graph optimum at 0, ½, 1, 2 and 5 times the margin. */
     void writeClearanceCost(const oe::Environment &env, std::ostream &cost)
     {
-        for (double factor : {0.0, 0.5, 1.0, 2.0, 5.0})
+        for (const double factor : kClearanceCostFactors)
         {
             const oc::VisibilityGraph graph(env.obstacles, env.low, env.high, 1e-9, factor * env.clearance);
             cost << env.name << ',' << factor * env.clearance << ','
@@ -131,7 +139,7 @@ namespace
         strictEnv.motionCheck = oe::strictestMotionCheck(env);
         const ob::SpaceInformationPtr strict = strictEnv.makeSimpleSetup()->getSpaceInformation();
 
-        const benchmarks::FineCollisionCheck fine(env, si);
+        const benchmarks::FineCollisionCheck fine(env, si, kFineSamplesPerStep);
 
         og::PathSimplifier simplifier(si);
         // LocalPursuit's anytime iterates: when did one first reach simplifyMax's length on this raw path?
@@ -160,7 +168,8 @@ namespace
             planner->setProblemDefinition(setup->getProblemDefinition());
             planner->setup();
             setup->getProblemDefinition()->clearSolutionPaths();
-            if (planner->solve(ob::timedPlannerTerminationCondition(10.0)) != ob::PlannerStatus::EXACT_SOLUTION)
+            if (planner->solve(ob::timedPlannerTerminationCondition(kRawPlanningSeconds)) !=
+                ob::PlannerStatus::EXACT_SOLUTION)
             {
                 std::cerr << env.name << ": RRTConnect found no path in run " << run << std::endl;
                 return false;
@@ -196,6 +205,7 @@ namespace
 int main(int argc, char **argv)
 {
     CLI::App app{"Compare LocalPursuit with PathSimplifier among obstacles, on the same raw RRTConnect paths"};
+    app.option_defaults()->always_capture_default();
     Settings settings;
     app.add_option("environments", settings.files, "environment files")->required()->check(CLI::ExistingFile);
     app.add_option("--out", settings.out, "CSV file to write")->capture_default_str();
@@ -218,6 +228,13 @@ int main(int argc, char **argv)
     if (out.has_parent_path())
         fs::create_directories(out.parent_path());
 
+    benchmarks::RunSettings run(app);
+    run.set("raw_planner", "RRTConnect")
+        .set("raw_planning_seconds", kRawPlanningSeconds)
+        .set("fine_samples_per_step", kFineSamplesPerStep)
+        .set("clearance_cost_factors", kClearanceCostFactors)
+        .set("inflated_arc_segments", oc::kInflatedArcSegments);
+    run.writeBeside(out.string());
     std::ofstream csv(out);
     csv << std::setprecision(10)
         << "problem,run,method,motion_check,strict_check,initial_length,final_length,final_states,optimum,seconds,"
@@ -234,7 +251,10 @@ int main(int argc, char **argv)
         std::cout << env.name << ": " << settings.runs << " raw paths compared" << std::endl;
     }
     if (!cost.str().empty())
-        std::ofstream(fs::path(out).replace_filename("clearance_cost.csv")) << "problem,clearance,optimum\n"
-                                                                            << cost.str();
+    {
+        const fs::path costFile = fs::path(out).replace_filename("clearance_cost.csv");
+        std::ofstream(costFile) << "problem,clearance,optimum\n" << cost.str();
+        run.writeBeside(costFile.string());
+    }
     return 0;
 }

@@ -5,6 +5,8 @@
 
 #include "ompl_ext/LocalPursuit.h"
 
+#include "RunSettings.h"
+
 #include <CLI/CLI.hpp>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/geometric/PathSimplifier.h>
@@ -27,6 +29,16 @@ namespace og = ompl::geometric;
 
 namespace
 {
+    /** LocalPursuit(fixed), the paper's regime: the separation is this fraction of the input's length... */
+    constexpr double kFixedSeparationFraction = 0.1;
+    /** ...and the step this fraction of the separation. */
+    constexpr double kFixedStepFraction = 0.1;
+    /** Seconds RRTConnect may take for a raw path. */
+    constexpr double kRawPlanningSeconds = 5.0;
+    /** Input sizes of the scaling run; from kSingleRepetitionStates states on, each optimiser runs once. */
+    const std::vector<unsigned int> kScalingStates{10, 30, 100, 300, 1000, 3000, 10000};
+    constexpr unsigned int kSingleRepetitionStates = 3000;
+
     /** Shortens a path in place; returns the seconds it spent validating its input (0 if it does not). */
     using Optimizer = std::function<double(og::PathGeometric &)>;
 
@@ -69,12 +81,11 @@ namespace
                  return Optimizer([lp](og::PathGeometric &p) { return lp->optimize(p).inputCheckSeconds; });
              }},
             {"LocalPursuit(fixed)",
-             // The paper's regime: a fixed separation (a tenth of the input length), ε = Δ/10.
              [](const ob::SpaceInformationPtr &si) {
                  return Optimizer([si](og::PathGeometric &p) {
                      LocalPursuit::Options options;
-                     options.separation = p.length() / 10.0;
-                     options.step = options.separation / 10.0;
+                     options.separation = kFixedSeparationFraction * p.length();
+                     options.step = kFixedStepFraction * options.separation;
                      options.maxIterations = 1000;
                      options.relativeTolerance = 1e-6;
                      return LocalPursuit(si, options).optimize(p).inputCheckSeconds;
@@ -114,12 +125,12 @@ namespace
     }
 
     /** A raw (unsimplified) RRTConnect path for \e problem. */
-    bool planRaw(const bench::Problem &problem, og::PathGeometric &path)
+    bool planRaw(const benchmarks::Problem &problem, og::PathGeometric &path)
     {
         og::SimpleSetup ss(problem.si);
         ss.setStartAndGoalStates(problem.start, problem.goal);
         ss.setPlanner(std::make_shared<og::RRTConnect>(problem.si));
-        if (ss.solve(5.0) != ob::PlannerStatus::EXACT_SOLUTION)
+        if (ss.solve(kRawPlanningSeconds) != ob::PlannerStatus::EXACT_SOLUTION)
             return false;
         path = ss.getSolutionPath();
         return true;
@@ -144,6 +155,7 @@ namespace
 int main(int argc, char **argv)
 {
     CLI::App app{"Compare LocalPursuit with PathSimplifier on the same raw RRTConnect paths"};
+    app.option_defaults()->always_capture_default();
     std::string outDir = "results";
     unsigned int runs = 20;
     unsigned int repeats = 5;
@@ -157,12 +169,21 @@ int main(int argc, char **argv)
     ompl::RNG::setSeed(seed);
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
     std::filesystem::create_directories(outDir);
+    benchmarks::RunSettings settings(app);
+    settings.set("raw_planner", "RRTConnect")
+        .set("raw_planning_seconds", kRawPlanningSeconds)
+        .set("fixed_separation_fraction", kFixedSeparationFraction)
+        .set("fixed_step_fraction", kFixedStepFraction)
+        .set("scaling_states", kScalingStates)
+        .set("single_repetition_states", kSingleRepetitionStates);
+    settings.writeBeside(outDir + "/optimizer_comparison.csv");
+    settings.writeBeside(outDir + "/scaling.csv");
 
     std::ofstream out(outDir + "/optimizer_comparison.csv");
     out << std::setprecision(10)
         << "problem,run,method,initial_length,initial_states,final_length,final_states,optimum,seconds,"
            "input_check_seconds,valid\n";
-    for (const bench::Problem &problem : bench::openSpaceProblems())
+    for (const benchmarks::Problem &problem : benchmarks::openSpaceProblems())
     {
         std::vector<std::pair<std::string, Optimizer>> optimizers;
         for (const Method &m : methods())
@@ -190,16 +211,17 @@ int main(int argc, char **argv)
     // Cost against input size, on R² without obstacles.
     std::ofstream scaling(outDir + "/scaling.csv");
     scaling << std::setprecision(10) << "method,states,seconds,final_length,optimum\n";
-    const bench::Problem r2 = bench::paperR2();
+    const benchmarks::Problem r2 = benchmarks::paperR2();
     ompl::RNG rng(seed);
-    for (unsigned int n : {10u, 30u, 100u, 300u, 1000u, 3000u, 10000u})
+    for (const unsigned int n : kScalingStates)
     {
         const og::PathGeometric input = zigzag(r2.si, n, rng);
         const double optimum = r2.si->distance(input.getState(0), input.getState(n - 1));
         for (const Method &m : methods())
         {
             og::PathGeometric result(r2.si);
-            const Timing timing = timeOptimizer(m.make(r2.si), input, n >= 3000 ? 1 : repeats, result);
+            const Timing timing =
+                timeOptimizer(m.make(r2.si), input, n >= kSingleRepetitionStates ? 1 : repeats, result);
             scaling << m.name << ',' << n << ',' << timing.seconds << ',' << result.length() << ',' << optimum << '\n';
         }
     }

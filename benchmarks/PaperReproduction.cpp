@@ -5,6 +5,8 @@
 #include "ompl_ext/LocalPursuit.h"
 #include "ompl_ext/spaces/SphereStateSpace.h"
 
+#include "RunSettings.h"
+
 #include <CLI/CLI.hpp>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/util/Console.h>
@@ -22,7 +24,7 @@ namespace
 {
     struct Experiment
     {
-        bench::Problem problem;
+        benchmarks::Problem problem;
         double separation;
         bool shuttle;
     };
@@ -50,6 +52,7 @@ namespace
 int main(int argc, char **argv)
 {
     CLI::App app{"Reproduce the paper's R² experiment and S² simulation with LocalPursuit"};
+    app.option_defaults()->always_capture_default();
     std::string outDir = "results";
     unsigned int trips = 60;
     unsigned int drawnTrips = 7;
@@ -69,10 +72,14 @@ int main(int argc, char **argv)
     paths << std::setprecision(10) << "problem,trip,index,x,y,z\n";
 
     // Paper §3: three robots 0.5 m apart shuttling between origin and target. §4: separation 0.57 on S².
-    const std::vector<Experiment> experiments{{bench::paperR2(), 0.5, true}, {bench::paperS2(), 0.57, false}};
+    const std::vector<Experiment> experiments{{benchmarks::paperR2(), 0.5, true}, {benchmarks::paperS2(), 0.57, false}};
+    benchmarks::RunSettings settings(app);
+    for (const Experiment &e : experiments)
+        settings.set(e.problem.name, nlohmann::json{{"separation", e.separation}, {"shuttle", e.shuttle}});
+    settings.writeBeside(outDir + "/paper_iterations.csv");
     for (const Experiment &e : experiments)
     {
-        const bench::Problem &p = e.problem;
+        const benchmarks::Problem &p = e.problem;
         LocalPursuit::Options options;
         options.separation = e.separation;
         options.step = stepFraction * e.separation;

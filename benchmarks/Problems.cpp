@@ -10,7 +10,7 @@
 
 #include <cmath>
 
-namespace ompl_ext::bench
+namespace ompl_ext::benchmarks
 {
     namespace
     {
@@ -100,4 +100,4 @@ namespace ompl_ext::bench
     {
         return {paperR2(), paperS2(), se2Open(), dubinsOpen()};
     }
-}  // namespace ompl_ext::bench
+}  // namespace ompl_ext::benchmarks

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-namespace ompl_ext::bench
+namespace ompl_ext::benchmarks
 {
     namespace ob = ompl::base;
     namespace og = ompl::geometric;
@@ -39,6 +39,6 @@ namespace ompl_ext::bench
 
     /** The four problems above, in that order. */
     std::vector<Problem> openSpaceProblems();
-}  // namespace ompl_ext::bench
+}  // namespace ompl_ext::benchmarks
 
 #endif

@@ -7,6 +7,7 @@
 // closed-form segment-ball distances on R^n and SE(3). Each world runs in its own process, so a crash is counted
 // (with the runs it took down) instead of ending the campaign. Writes one CSV row per space.
 #include "FineCollisionCheck.h"
+#include "RunSettings.h"
 
 #include "ompl_ext/LocalPursuit.h"
 #include "ompl_ext/environment/Environment.h"
@@ -102,12 +103,18 @@ namespace
         return o;
     }
 
-    /** None (within a safety limit of 0.5 s), a short time limit, or one that fires after a number of polls. */
+    /** The independent re-check's samples per resolution step of a motion. */
+    constexpr unsigned int kFineSamplesPerStep = 8;
+    /** The safety time limit of a run without a termination condition. */
+    constexpr double kSafetySeconds = 0.5;
+
+    /** None (within a safety limit of kSafetySeconds), a short time limit, or one that fires after a number of polls.
+     */
     ob::PlannerTerminationCondition randomTermination(ompl::RNG &rng)
     {
         const double kind = rng.uniformReal(0.0, 1.0);
         if (kind < 0.4)
-            return ob::timedPlannerTerminationCondition(0.5);
+            return ob::timedPlannerTerminationCondition(kSafetySeconds);
         if (kind < 0.7)
             return ob::timedPlannerTerminationCondition(std::pow(10.0, rng.uniformReal(-4.0, -1.0)));
         auto polls = std::make_shared<long>(static_cast<long>(std::pow(10.0, rng.uniformReal(0.0, 3.0))));
@@ -321,7 +328,7 @@ namespace
                 world.si = setup->getSpaceInformation();
                 world.pdef = setup->getProblemDefinition();
                 // 8 samples per resolution step of the validator: finer than it, and affordable at 10⁵ runs.
-                auto fine = std::make_shared<benchmarks::FineCollisionCheck>(env, world.si, 8);
+                auto fine = std::make_shared<benchmarks::FineCollisionCheck>(env, world.si, kFineSamplesPerStep);
                 world.independentlyValid = [fine](const og::PathGeometric &p) { return fine->pathIsFree(p); };
                 world.soundCheck = oe::motionCheckIsSound(env);
                 world.environment = &env;
@@ -532,6 +539,7 @@ namespace
 int main(int argc, char **argv)
 {
     CLI::App app{"Randomised LocalPursuit runs on every kind of space, each output re-checked independently"};
+    app.option_defaults()->always_capture_default();
     unsigned int runs = 100000, runsPerWorld = 50, jobs = 1;
     std::uint_fast32_t seed = 1;
     std::string out = "results/stress.csv";
@@ -559,6 +567,10 @@ int main(int argc, char **argv)
         std::cerr << "ompl_ext_stress: cannot write " << out << "\n";
         return 2;
     }
+    benchmarks::RunSettings(app)
+        .set("fine_samples_per_step", kFineSamplesPerStep)
+        .set("safety_seconds", kSafetySeconds)
+        .writeBeside(out);
     csv << "space,runs,longer,invalid,endpoint_changed,crashed,exceptions,rejected_input,invalid_inputs,"
            "invalid_unsound_check,seconds\n";
     Tally total;

@@ -9,6 +9,7 @@
 #include <ompl/util/RandomNumbers.h>
 
 #include <cmath>
+#include <string>
 #include <vector>
 
 using namespace ompl_ext;
@@ -16,6 +17,9 @@ namespace ob = ompl::base;
 
 namespace
 {
+    /** Point pairs per setting; the error is measured over all of them. */
+    constexpr std::size_t kPairs = 64;
+
     void terrainDistance(benchmark::State &state)
     {
         const double piecesPerFeature = static_cast<double>(state.range(0));
@@ -27,10 +31,10 @@ namespace
         options.maxSegments = 1024;
         auto space = std::make_shared<spaces::TerrainStateSpace>(surface, options);
         space->setup();
-        // 64 pairs at the given chart distance, alternated so no call hits the one-curve cache.
+        // kPairs pairs at the given chart distance, alternated so no call hits the one-curve cache.
         ompl::RNG rng(1);
         std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> pairs;
-        while (pairs.size() < 64)
+        while (pairs.size() < kPairs)
         {
             const Eigen::Vector2d a(rng.uniformReal(0.0, 10.0), rng.uniformReal(0.0, 10.0));
             const double angle = rng.uniformReal(0.0, 2.0 * M_PI);
@@ -59,7 +63,16 @@ namespace
 
 BENCHMARK(terrainDistance)
     ->ArgNames({"pieces_per_feature", "chart_distance"})
-    ->ArgsProduct({{4, 8, 16, 32}, {1, 4}})
+    ->ArgsProduct({{4, 8, spaces::TerrainStateSpace::kDefaultPiecesPerFeature, 32}, {1, 4}})
     ->Unit(benchmark::kMicrosecond);
 
-BENCHMARK_MAIN();
+int main(int argc, char **argv)
+{
+    benchmark::Initialize(&argc, argv);
+    benchmark::AddCustomContext("pairs", std::to_string(kPairs));
+    benchmark::AddCustomContext("default_pieces_per_feature",
+                                std::to_string(spaces::TerrainStateSpace::kDefaultPiecesPerFeature));
+    benchmark::RunSpecifiedBenchmarks();
+    benchmark::Shutdown();
+    return 0;
+}

@@ -7,6 +7,8 @@
 #include "ompl_ext/environment/EnvironmentLoader.h"
 #include "ompl_ext/spaces/TerrainStateSpace.h"
 
+#include "RunSettings.h"
+
 #include <CLI/CLI.hpp>
 #include <ompl/base/ScopedState.h>
 #include <ompl/base/goals/GoalState.h>
@@ -55,6 +57,7 @@ namespace
 int main(int argc, char **argv)
 {
     CLI::App app{"Local pursuit on terrain from long initial trails: trip lengths against the reference"};
+    app.option_defaults()->always_capture_default();
     std::vector<std::string> files;
     std::string outDir = "results";
     double separation = 1.0, stepFraction = 0.1;
@@ -71,6 +74,9 @@ int main(int argc, char **argv)
     CLI11_PARSE(app, argc, argv);
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
     fs::create_directories(outDir);
+    benchmarks::RunSettings(app)
+        .set("shuttle", true)
+        .writeBeside((fs::path(outDir) / "terrain_iterations.csv").string());
     std::ofstream iterations(fs::path(outDir) / "terrain_iterations.csv");
     std::ofstream paths(fs::path(outDir) / "terrain_paths.csv");
     iterations << "problem,initial,trip,length,reference,seconds\n";

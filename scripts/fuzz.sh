@@ -3,7 +3,8 @@
 # if RUNS is given, until it has executed RUNS inputs (SECONDS then caps it), two at a time, from corpora seeded
 # with the repository's own files. A crash, a hang, or an error that does not name its file (and, for
 # environment files, line and key) fails the run and leaves the input in build/fuzz/artifacts/. Writes
-# build/fuzz/summary.csv: target, seconds it ran, executions, corpus size, failed, and the commit it ran at.
+# build/fuzz/summary.csv: target, seconds it ran, executions, corpus size, failed, and the commit it ran at,
+# and its settings beside it (summary.settings.json).
 # FUZZ_TARGETS="A B" runs only those targets (default: all four).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -11,6 +12,7 @@ seconds=${1:-60}
 runs=${2:--1}
 bash scripts/install-deps.sh clang-14 libfuzzer-14-dev
 jobs=${JOBS:-2}
+hang_seconds=20 rss_limit_mb=4096   # an input that runs longer, or a process that grows larger, fails the target
 all_targets=(FuzzEnvironmentYaml FuzzOmplAppConfig FuzzInitialPath FuzzHeightMap)
 read -r -a targets <<< "${FUZZ_TARGETS:-${all_targets[*]}}"
 commit=$(git rev-parse --short HEAD 2>/dev/null || echo unknown)
@@ -34,7 +36,7 @@ printf '1P2\n4 4\n255\n0 10 20 30\n10 20 30 40\n20 30 40 50\n30 40 50 60\n' > "$
 run() {
   local target=$1 log=build/fuzz/$1.log status=0 start=$SECONDS
   ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 "build/fuzz/tests/fuzz/$target" \
-    -max_total_time="$seconds" -runs="$runs" -timeout=20 -rss_limit_mb=4096 -print_final_stats=1 \
+    -max_total_time="$seconds" -runs="$runs" -timeout="$hang_seconds" -rss_limit_mb="$rss_limit_mb" -print_final_stats=1 \
     -artifact_prefix="build/fuzz/artifacts/$target-" "$corpus/$target" > "$log" 2>&1 || status=$?
   local executions
   executions=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo 0)
@@ -50,5 +52,7 @@ for target in "${targets[@]}"; do   # the next target starts as soon as any runn
 done
 while [ "$(jobs -rp | wc -l)" -gt 0 ]; do wait -n || failed=1; done
 { echo "target,seconds,executions,corpus,failed,commit"; for t in "${targets[@]}"; do cat "build/fuzz/$t.summary"; done; } > build/fuzz/summary.csv
+printf '{"program": "scripts/fuzz.sh", "options": {"seconds": %s, "runs": %s}, "fixed": {"hang_seconds": %s, "rss_limit_mb": %s, "jobs": %s}}\n' \
+  "$seconds" "$runs" "$hang_seconds" "$rss_limit_mb" "$jobs" > build/fuzz/summary.settings.json
 cat build/fuzz/summary.csv
 exit "$failed"

@@ -75,6 +75,7 @@ ompl_benchmark_statistics "$out"/logs_terrain/*.log -d "$out/terrain_benchmark.d
 if [ "$mode" = full ] && [ "${FUZZ:-1}" != 0 ]; then
   bash scripts/fuzz.sh 3600 1000000 || echo "fuzzing found failures: see build/fuzz/ and the report"
   cp build/fuzz/summary.csv "$out/fuzz.csv"
+  cp build/fuzz/summary.settings.json "$out/fuzz.settings.json"
 fi
 /usr/bin/python3 benchmarks/make_report.py "$out" "$command"
 echo "main job ($mode) done: the report is $out/REPORT.md"

@@ -41,7 +41,8 @@ namespace ompl_ext::spaces
         if (options_.maxSegments == 0 || !(options_.segmentLength >= 0.0) || options_.maxIterations < 0)
             throw std::invalid_argument("TerrainStateSpace: maxSegments must be >= 1, segmentLength >= 0 and "
                                         "maxIterations >= 0");
-        segmentLength_ = options_.segmentLength > 0.0 ? options_.segmentLength : surface_->featureLength() / 16.0;
+        segmentLength_ = options_.segmentLength > 0.0 ? options_.segmentLength :
+                                                        surface_->featureLength() / kDefaultPiecesPerFeature;
         setName("Terrain" + getName());
         ob::RealVectorBounds bounds(2);
         for (int i = 0; i < 2; ++i)

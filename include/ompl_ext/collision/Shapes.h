@@ -81,11 +81,14 @@ namespace ompl_ext::collision
     /** \brief \e polygon extruded to a closed triangle mesh between heights \e zLow and \e zHigh. */
     TriangleMesh extrude(const Polygon &polygon, double zLow, double zHigh);
 
+    /** \brief Tangent segments per convex corner of inflatedOutline() by default. */
+    inline constexpr int kInflatedArcSegments = 16;
+
     /** \brief A polygon containing the points within \e margin of \e outline (counter-clockwise): edges pushed out by
         the margin, each convex corner's arc replaced by \e arcSegments tangent segments (so it circumscribes the
         rounded offset, within margin·(1/cos(φ/2k) − 1) of it), reflex corners where the pushed edges meet. */
     std::vector<Eigen::Vector2d> inflatedOutline(const std::vector<Eigen::Vector2d> &outline, double margin,
-                                                 int arcSegments = 16);
+                                                 int arcSegments = kInflatedArcSegments);
 
     /** \brief The obstacle's outline as a counter-clockwise polygon (boxes and polygons only). */
     std::vector<Eigen::Vector2d> outline(const PlanarObstacle &obstacle);

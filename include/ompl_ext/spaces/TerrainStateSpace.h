@@ -38,10 +38,14 @@ namespace ompl_ext::spaces
     class TerrainStateSpace : public ompl::base::RealVectorStateSpace
     {
     public:
+        /** \brief Curve pieces per surface feature length when Options::segmentLength is 0. */
+        static constexpr int kDefaultPiecesPerFeature = 16;
+
         /** \brief Discretisation of the geodesic solver. */
         struct Options
         {
-            /** \brief Chart length of one curve piece; 0 (default) = surface featureLength / 16. */
+            /** \brief Chart length of one curve piece; 0 (default) = surface featureLength / kDefaultPiecesPerFeature.
+             */
             double segmentLength{0.0};
             /** \brief Pieces per curve at most. */
             unsigned int maxSegments{64};

@@ -1,0 +1,315 @@
+"""Step 2 of the report: the figures, computed from loaded records. No file access and no formatting here, so
+each function can be tested on records made by hand (tests/report)."""
+import collections
+import math
+import statistics
+
+import numpy as np
+
+# The asymptotically optimal rivals; OMPL names BIT* and ABIT* kBITstar and kABITstar (k-nearest, the default).
+COMPETITORS = ("RRTstar", "InformedRRTstar", "BITstar", "kBITstar", "ABITstar", "kABITstar", "AITstar")
+# Budgets of the planner tables and of the headline [s].
+PLANNER_BUDGETS = (0.1, 0.5, 1.0, 2.0, 5.0, 10.0)
+HEADLINE_BUDGETS = (0.1, 1.0, 10.0)
+
+
+def median(values):
+    return statistics.median(values)
+
+
+def trips_to_within(rows, tolerance):
+    """The first trip whose ratio is within \\tolerance of 1, or None."""
+    for r in rows:
+        if float(r["ratio"]) <= 1.0 + tolerance:
+            return int(r["trip"])
+    return None
+
+
+def paper(iterations):
+    """Per problem: the first trips, the last, trips to within 1% and 0.1%, and the excess after trip 7."""
+    by_problem = collections.defaultdict(list)
+    for r in iterations:
+        by_problem[r["problem"]].append(r)
+    figures = {}
+    for problem, rows in by_problem.items():
+        trip7 = next((r for r in rows if r["trip"] == "7"), None)
+        figures[problem] = {
+            "separation": float(rows[0]["separation"]),
+            "step": float(rows[0]["step"]),
+            "optimum": float(rows[0]["optimum"]),
+            "first": [(int(r["trip"]), float(r["length"]), float(r["ratio"]), int(r["states"])) for r in rows[:8]],
+            "last": (int(rows[-1]["trip"]), float(rows[-1]["length"]), float(rows[-1]["ratio"])),
+            "within_1pct": trips_to_within(rows, 1e-2),
+            "within_01pct": trips_to_within(rows, 1e-3),
+            "excess_after_7": float(trip7["ratio"]) - 1.0 if trip7 else None,
+            "excess": [(int(r["trip"]), float(r["ratio"]) - 1.0) for r in rows],
+        }
+    return figures
+
+
+def by_problem_and_method(rows):
+    """Rows grouped by (problem, method), the problems and methods in order of appearance, and the run count."""
+    groups = collections.defaultdict(list)
+    for r in rows:
+        groups[(r["problem"], r["method"])].append(r)
+    problems = list(dict.fromkeys(r["problem"] for r in rows))
+    methods = list(dict.fromkeys(r["method"] for r in rows))
+    return groups, problems, methods, len({r["run"] for r in rows})
+
+
+def open_space_comparison(rows):
+    """One figure row per problem and method: length / optimum (median, max), valid count, median time, the
+    median per-path time ratio to simplifyMax, and LocalPursuit's share of time validating its input."""
+    groups, problems, methods, runs = by_problem_and_method(rows)
+    table = []
+    for p in problems:
+        reference = {r["run"]: float(r["seconds"]) for r in groups[(p, "simplifyMax")]}
+        for m in methods:
+            g = groups[(p, m)]
+            ratio = [float(r["final_length"]) / float(r["optimum"]) for r in g]
+            table.append({
+                "problem": p, "method": m,
+                "median_ratio": median(ratio), "max_ratio": max(ratio),
+                "valid": sum(int(r["valid"]) for r in g), "count": len(g),
+                "median_seconds": median(float(r["seconds"]) for r in g),
+                "time_ratio": median(float(r["seconds"]) / reference[r["run"]] for r in g),
+                "input_check_share": (median(float(r["input_check_seconds"]) / float(r["seconds"]) for r in g)
+                                      if m.startswith("LocalPursuit") else None),
+            })
+    return {"runs": runs, "rows": table}
+
+
+def obstacle_comparison(rows):
+    """Rows of every obstacle_comparison*.csv (their 'problem' becomes 'problem [check]'): the reference of each
+    problem (its optimum, else the shortest output that passes the strict check), and per problem and method the
+    length ratios, validity counts under the three checks, times, time to simplifyMax's length and checks."""
+    for r in rows:
+        r["problem"] = f"{r['problem']} [{r['motion_check']}]"
+    groups, problems, methods, runs = by_problem_and_method(rows)
+    references, table, ratios = {}, [], {}
+    for p in problems:
+        g_all = [r for r in rows if r["problem"] == p]
+        optimum = float(g_all[0]["optimum"])
+        base_name = p.split(" [")[0]
+        strict_valid = [float(r["final_length"]) for r in rows
+                        if r["problem"].split(" [")[0] == base_name and int(r["valid_strict"])]
+        if optimum == optimum:  # not NaN
+            references[p] = (optimum, "optimum")
+        else:
+            references[p] = (min(strict_valid or [float(r["final_length"]) for r in g_all]), "best known")
+        reference = references[p][0]
+        base = {r["run"]: float(r["seconds"]) for r in groups[(p, "simplifyMax")]}
+        for m in methods:
+            g = groups[(p, m)]
+            ratio = [float(r["final_length"]) / reference for r in g]
+            ratios[(p, m)] = ratio
+            reached = [float(r["seconds_to_simplifymax"]) for r in g
+                       if r.get("seconds_to_simplifymax", "nan") != "nan"]
+            table.append({
+                "problem": p, "method": m, "clearance": g[0].get("clearance", "0"), "strict": g[0]["strict_check"],
+                "median_ratio": median(ratio), "max_ratio": max(ratio), "count": len(g),
+                "valid": sum(int(r["valid"]) for r in g),
+                "valid_strict": sum(int(r["valid_strict"]) for r in g),
+                "valid_fine": sum(int(r.get("valid_fine", 0)) for r in g),
+                "median_seconds": median(float(r["seconds"]) for r in g),
+                "time_ratio": median(float(r["seconds"]) / base[r["run"]] for r in g),
+                "to_simplifymax": (median(reached), len(reached)) if reached else None,
+                "median_checks": median(int(r["motion_checks"]) for r in g),
+                "checks_per_motion": median(int(r["motion_checks"]) / max(1, int(r["final_states"]) - 1) for r in g),
+            })
+    return {"runs": runs, "problems": problems, "methods": methods, "references": references, "rows": table,
+            "ratios": ratios}
+
+
+def clearance_cost(rows):
+    """(problem, δ, optimum, optimum / optimum at δ = 0) per row of clearance_cost.csv."""
+    zero = {r["problem"]: float(r["optimum"]) for r in rows if float(r["clearance"]) == 0.0}
+    return [(r["problem"], r["clearance"], float(r["optimum"]), float(r["optimum"]) / zero[r["problem"]])
+            for r in rows]
+
+
+def cost_at(points, t):
+    """The best cost a run had reported by time t (infinite before its first solution)."""
+    best = math.inf
+    for pt, pc in points:
+        if pt <= t:
+            best = min(best, pc)
+    return best
+
+
+def final_cost(run):
+    return min((c for _, c in run), default=math.inf)
+
+
+def reference_cost(planners, optimum=None):
+    """The environment's exact optimum if it records one, else the best cost any planner reached."""
+    return optimum or min(final_cost(run) for runs in planners.values() for run in runs)
+
+
+def median_ratio(runs, t, reference):
+    return median(cost_at(run, t) / reference for run in runs)
+
+
+def planner_tables(curves, limits, optima):
+    """Per problem: its reference, run count and limit, the budgets, and per planner the median cost / reference
+    and solved count at each budget, median and quartile curves on a log time grid (0.01 s to the limit), and the
+    median time to within 1% of the reference."""
+    figures = {}
+    for problem in sorted(curves):
+        planners = curves[problem]
+        reference = reference_cost(planners, optima.get(problem))
+        limit = limits[problem]
+        budgets = [b for b in PLANNER_BUDGETS if b <= limit + 1e-9]
+        grid = np.geomspace(0.01, limit, 101)
+        rows = []
+        for planner, runs in planners.items():
+            cells = []
+            for b in budgets:
+                costs = [cost_at(run, b) / reference for run in runs]
+                cells.append((median(costs), sum(c < math.inf for c in costs), len(runs)))
+            ratios = np.array([[cost_at(run, t) / reference for t in grid] for run in runs])
+            first = [next((pt for pt, pc in run if pc <= 1.01 * reference), math.inf) for run in runs]
+            rows.append({"planner": planner, "cells": cells, "median_curve": np.median(ratios, axis=0),
+                         "low_curve": np.percentile(ratios, 25, axis=0),
+                         "high_curve": np.percentile(ratios, 75, axis=0),
+                         "to_1pct": (median(first), sum(f < math.inf for f in first), len(first)),
+                         "finals": [final_cost(run) / reference for run in runs],
+                         "solved_curve": [np.mean([cost_at(run, t) < math.inf for run in runs])
+                                          for t in np.linspace(0.0, limit, 101)]})
+        figures[problem] = {"reference": reference, "runs": len(next(iter(planners.values()))), "limit": limit,
+                            "budgets": budgets, "grid": grid, "rows": rows}
+    return figures
+
+
+def headline(curves, limits, optima):
+    """LocalPursuitPlanner against the best asymptotically optimal planner at each budget, the ratio of its 1 s
+    cost to the best rival's at the last budget, and whether it is at or below all of them; None if the
+    database lacks LocalPursuitPlanner or every rival."""
+    budgets = [b for b in HEADLINE_BUDGETS if all(b <= limit + 1e-9 for limit in limits.values())]
+    names = {p for planners in curves.values() for p in planners}
+    if "LocalPursuitPlanner" not in names or not names.intersection(COMPETITORS) or not budgets:
+        return None
+    last = budgets[-1]
+    rows = []
+    for problem in sorted(curves):
+        planners = curves[problem]
+        if "LocalPursuitPlanner" not in planners or not any(p in planners for p in COMPETITORS):
+            continue
+        reference = reference_cost(planners, optima.get(problem))
+        cells = []
+        for b in budgets:
+            lpp = median_ratio(planners["LocalPursuitPlanner"], b, reference)
+            others = {p: median_ratio(planners[p], b, reference) for p in COMPETITORS if p in planners}
+            best = min(others, key=others.get)
+            cells.append((lpp, others[best], best))
+        lpp1 = median_ratio(planners["LocalPursuitPlanner"], 1.0, reference)
+        best_last = min(median_ratio(planners[p], last, reference) for p in COMPETITORS if p in planners)
+        rows.append({"problem": problem, "cells": cells,
+                     "ratio": lpp1 / best_last if best_last < math.inf and lpp1 < math.inf else None,
+                     "at_or_below": lpp1 <= best_last})
+    return {"budgets": budgets, "last": last, "rivals": [p for p in COMPETITORS if p in names], "rows": rows}
+
+
+def shortest_paths(paths):
+    """{problem: {planner: (planar length, states)}}: each planner's shortest final path, by its (x, y) length."""
+    shortest = {}
+    for problem, planners in paths.items():
+        shortest[problem] = {}
+        for planner, runs in planners.items():
+            lengths = [(sum(math.dist(a[:2], b[:2]) for a, b in zip(states, states[1:])), states) for states in runs]
+            shortest[problem][planner] = min(lengths, key=lambda x: x[0])
+    return shortest
+
+
+def scaling(rows):
+    """The input sizes, and per method {states: (seconds, final length / optimum)}."""
+    by_method = collections.defaultdict(dict)
+    for r in rows:
+        by_method[r["method"]][int(r["states"])] = (float(r["seconds"]),
+                                                    float(r["final_length"]) / float(r["optimum"]))
+    return {"sizes": sorted({int(r["states"]) for r in rows}), "methods": dict(by_method),
+            "optimum": float(rows[0]["optimum"])}
+
+
+def terrain_trips(rows):
+    """Per (problem, initial trail): ratio to the reference per trip, the last trip, trips to 1% and 0.5%."""
+    by = collections.defaultdict(dict)
+    for r in rows:
+        by[(r["problem"], r["initial"])][int(r["trip"])] = float(r["length"]) / float(r["reference"])
+    figures = {}
+    for key, ratio in sorted(by.items()):
+        to = lambda tol: next((k for k in sorted(ratio) if ratio[k] <= 1 + tol), None)
+        figures[key] = {"ratio": ratio, "last": max(ratio), "to_1pct": to(0.01), "to_05pct": to(0.005)}
+    return figures
+
+
+def terrain_optimisers(rows, references):
+    """Per (problem, method): median and max length / reference and the median time ratio to simplifyMax."""
+    by = collections.defaultdict(list)
+    for r in rows:
+        by[(r["problem"], r["method"])].append(r)
+    table = []
+    for (problem, method), g in sorted(by.items()):
+        base = {r["run"]: float(r["seconds"]) for r in by[(problem, "simplifyMax")]}
+        ratio = [float(r["final_length"]) / references[problem] for r in g]
+        table.append((problem, method, median(ratio), max(ratio),
+                      median(float(r["seconds"]) / base[r["run"]] for r in g)))
+    return table
+
+
+def terrain_planners(curves, limits, optima):
+    """Per problem and planner: median final cost / reference and median times to within 5% and 0.5%."""
+    table = []
+    for problem in sorted(curves):
+        reference = reference_cost(curves[problem], optima.get(problem))
+        for planner, runs in curves[problem].items():
+            reach = lambda tol: median(next((t for t, c in run if c <= (1 + tol) * reference), math.inf)
+                                       for run in runs)
+            table.append((problem, planner, median(final_cost(run) / reference for run in runs), reach(0.05),
+                          reach(0.005), len(runs), limits[problem]))
+    return table
+
+
+def terrain_distance(benchmarks, default_pieces="16"):
+    """Google Benchmark rows (pieces per feature, chart distance, time / the default's, max relative error)."""
+    parse = lambda b: dict(kv.split(":") for kv in b["name"].split("/")[1:])
+    default = {parse(b)["chart_distance"]: b["real_time"] for b in benchmarks
+               if parse(b)["pieces_per_feature"] == default_pieces}
+    return [(parse(b)["pieces_per_feature"], parse(b)["chart_distance"],
+             b["real_time"] / default[parse(b)["chart_distance"]], b["max_rel_error"]) for b in benchmarks]
+
+
+def formation_trips(trails):
+    """Per trip: the newest trail / optimum of unicycles and holonomic robots, the path-level LocalPursuit, the
+    unicycles' minimum separation; the collisions per kinematics and the optimum."""
+    by = collections.defaultdict(dict)
+    for r in trails:
+        by[r["kinematics"]][int(r["trip"])] = r  # the last (newest) trail of each trip
+    optimum = float(trails[0]["optimum"])
+    table = []
+    for trip in sorted(by["unicycle"]):
+        u, h = by["unicycle"][trip], by["holonomic"].get(trip)
+        table.append((trip, float(u["length"]) / optimum, float(h["length"]) / optimum if h else None,
+                      float(h["path_level"]) / optimum if h else None, float(u["min_separation"])))
+    return {"rows": table, "optimum": optimum, "collisions": {r["kinematics"]: r["collisions"] for r in trails}}
+
+
+def formation_obstacles(rows):
+    """Per kinematics: newest trail / reference per trip, steps out of sight, collisions."""
+    figures = {}
+    for kinematics in ("holonomic", "unicycle"):
+        g = [r for r in rows if r["kinematics"] == kinematics]
+        figures[kinematics] = ([float(r["newest_trail"]) / float(r["reference"]) for r in g],
+                               sum(int(r["lost_sight_steps"]) for r in g), g[0]["collisions"] if g else None)
+    return figures
+
+
+STRESS_COUNTS = ("runs", "longer", "invalid", "endpoint_changed", "crashed", "exceptions", "rejected_input",
+                 "invalid_unsound_check", "invalid_inputs")
+
+
+def stress_totals(rows):
+    """The sum of every count column and of the optimiser time."""
+    totals = {k: sum(int(r[k]) for r in rows) for k in STRESS_COUNTS}
+    totals["seconds"] = sum(float(r["seconds"]) for r in rows)
+    return totals

@@ -1,0 +1,236 @@
+#!/usr/bin/python3
+"""ctest: each section of benchmarks/make_report.py (load → compute → render) on the small fixtures in
+tests/data/report, whose figures are chosen so that the expected numbers can be worked out by hand (see the
+comments in each test). The settings files there differ from the programs' defaults on purpose: the rendered
+prose must show the fixture's values, so a section that restates a setting instead of reading it fails.
+
+Usage: test_report_sections.py SOURCE_DIR
+"""
+import math
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+import unittest
+
+SOURCE = sys.argv.pop(1) if len(sys.argv) > 1 else os.path.join(os.path.dirname(__file__), "..", "..")
+sys.path.insert(0, os.path.join(SOURCE, "benchmarks"))
+import make_report  # noqa: E402
+from report import compute, load, render  # noqa: E402
+
+FIXTURES = os.path.join(SOURCE, "tests", "data", "report")
+
+
+def log_blocks(log):
+    """{planner: (property names, run lines, progress run lines)}, read from an OMPL benchmark log's own format."""
+    with open(log) as f:
+        lines = f.read().splitlines()
+    start = next(i for i, line in enumerate(lines) if line.endswith(" planners") and line.split()[0].isdigit())
+    out, i = {}, start + 1
+    while i < len(lines):
+        name = lines[i].replace("geometric_", "")
+        i += int(lines[i + 1].split()[0]) + 2
+        count = int(lines[i].split()[0])
+        names = lines[i + 1:i + 1 + count]
+        i += 1 + count
+        runs = int(lines[i].split()[0])
+        run_lines = lines[i + 1:i + 1 + runs]
+        i += 1 + runs
+        progress = []
+        if lines[i] != ".":
+            i += int(lines[i].split()[0]) + 1
+            n = int(lines[i].split()[0])
+            progress = lines[i + 1:i + 1 + n]
+            i += 1 + n
+        out[name] = (names, run_lines, progress)
+        i += 1  # "."
+    return out
+
+
+class Section(unittest.TestCase):
+    def setUp(self):
+        self.tmp = tempfile.TemporaryDirectory()
+        self.results = os.path.join(self.tmp.name, "results")
+        shutil.copytree(FIXTURES, self.results)
+
+    def tearDown(self):
+        self.tmp.cleanup()
+
+    def rendered(self, section):
+        out = []
+        section(self.results, out)
+        return "\n".join(out)
+
+
+class Load(Section):
+    def test_settings_merge_options_and_fixed_values(self):
+        settings = load.settings(self.results, "paper_iterations.csv")
+        self.assertEqual(settings["program"], "ompl_ext_paper")
+        self.assertEqual(settings["step_fraction"], 0.02)  # "--step-fraction" read as step_fraction
+        self.assertEqual(settings["paper_r2"], {"separation": 0.5, "shuttle": True})
+
+    def test_missing_settings_raise_instead_of_guessing(self):
+        os.remove(os.path.join(self.results, "stress.settings.json"))
+        with self.assertRaises(FileNotFoundError):
+            load.settings(self.results, "stress.csv")
+
+
+class Paper(Section):
+    def test_trips_to_tolerance_and_prose_from_settings(self):
+        figures = compute.paper(load.rows(self.results, "paper_iterations.csv"))["paper_r2"]
+        self.assertEqual(figures["within_1pct"], 6)  # ratio 1.009 at trip 6
+        self.assertEqual(figures["within_01pct"], 8)  # ratio 1.0009 at trip 8
+        self.assertAlmostEqual(figures["excess_after_7"], 0.004)
+        text = self.rendered(make_report.paper_section)
+        self.assertIn("step ε = Δ/50", text)
+        self.assertIn("R² (§3), Δ = 0.5, optimum 2.000000", text)
+        self.assertIn("Shuttling (even trips drive back): paper_r2", text)
+        self.assertTrue(os.path.exists(os.path.join(self.results, "paper_r2.png")))
+
+
+class OpenSpace(Section):
+    def test_ratios_times_and_settings(self):
+        rows = compute.open_space_comparison(load.rows(self.results, "optimizer_comparison.csv"))["rows"]
+        lp = next(r for r in rows if r["method"] == "LocalPursuit")
+        self.assertAlmostEqual(lp["median_ratio"], (1.01 + 1.02) / 2)
+        self.assertAlmostEqual(lp["time_ratio"], 2.0)  # per-path ratios 3 and 1
+        self.assertAlmostEqual(lp["input_check_share"], 0.375)  # shares 0.5 and 0.25
+        self.assertEqual((lp["valid"], lp["count"]), (1, 2))
+        text = self.rendered(make_report.open_space_section)
+        self.assertIn("median wall time of 7 repetitions", text)
+        self.assertIn("Δ = L₀/10 with ε = Δ/8", text)
+
+
+class Obstacles(Section):
+    def test_reference_is_the_shortest_strictly_valid_output(self):
+        figures = compute.obstacle_comparison(load.rows(self.results, "obstacle_comparison.csv"))
+        self.assertEqual(figures["references"]["maze [certified]"], (9.0, "best known"))
+        lp = next(r for r in figures["rows"] if r["method"] == "LocalPursuit")
+        self.assertAlmostEqual(lp["median_ratio"], (1.0 + 8.5 / 9) / 2)
+        self.assertAlmostEqual(lp["time_ratio"], 2.5)  # 4 and 1
+        self.assertEqual(lp["to_simplifymax"], (0.002, 1))
+        self.assertAlmostEqual(lp["checks_per_motion"], (20 + 15) / 2)  # 100 / 5 motions, 60 / 4
+        self.assertEqual((lp["valid"], lp["valid_strict"], lp["valid_fine"]), (2, 1, 2))
+        text = self.rendered(make_report.obstacle_section)
+        self.assertIn("at 40 samples per resolution step", text)
+        self.assertIn("at most 3 s per optimisation", text)
+        self.assertIn("with 12 tangent segments per corner arc", text)
+        self.assertIn("| boxes | 0.1 | 10.500000 | 1.05000 |", text)
+
+
+class Planners(Section):
+    def test_planner_table_from_a_fixed_log(self):
+        """tests/data/small_benchmark.log (boxes_r2, RRTConnect and LocalPursuitPlanner, 3 runs of 0.2 s), turned
+        into a database by ompl_benchmark_statistics: the table's cost at 0.1 s equals the median, worked out
+        here from the log's own lines, of each run's best cost by then over boxes_r2's optimum."""
+        log = os.path.join(SOURCE, "tests", "data", "small_benchmark.log")
+        subprocess.run(["ompl_benchmark_statistics", log, "-d", os.path.join(self.results, "benchmark.db")],
+                       check=True, capture_output=True)
+        reference = load.environment_value("boxes_r2")
+        costs = []
+        for line in log_blocks(log)["LocalPursuitPlanner"][2]:
+            samples = [s.split(",") for s in line.split(";") if s]
+            costs.append(min(float(c) for c, _, t, _ in samples if float(t) <= 0.1))
+        expected = sorted(costs)[1] / reference
+        text = self.rendered(make_report.planner_section)
+        self.assertIn(f"### boxes_r2 (reference {reference:.4f}, 3 runs, 0.2 s per run)", text)
+        self.assertIn(f"| LocalPursuitPlanner | {expected:.4f} (3/3) |", text)
+
+    def test_headline_compares_with_the_best_rival(self):
+        # Two problems' worth of runs as (time, cost) points: LPP reaches 1.0 at 1 s, RRT* 1.1 by 10 s.
+        curves = {"w": {"LocalPursuitPlanner": [[(0.5, 1.2), (1.0, 1.0)]] * 3,
+                        "RRTstar": [[(0.5, 1.5), (9.0, 1.1)]] * 3,
+                        "AITstar": [[(0.5, 1.4), (9.0, 1.2)]] * 3}}
+        head = compute.headline(curves, {"w": 10.0}, {"w": 1.0})
+        row = head["rows"][0]
+        self.assertAlmostEqual(row["ratio"], 1.0 / 1.1)
+        self.assertTrue(row["at_or_below"])
+        self.assertEqual(row["cells"][2][2], "RRTstar")  # the best rival at 10 s
+        self.assertEqual(compute.cost_at([(0.5, 2.0)], 0.4), math.inf)
+
+
+class Scaling(Section):
+    def test_table_and_settings(self):
+        figures = compute.scaling(load.rows(self.results, "scaling.csv"))
+        self.assertEqual(figures["sizes"], [10, 100])
+        self.assertAlmostEqual(figures["methods"]["simplifyMax"][100][1], 1.1)
+        text = self.rendered(make_report.scaling_section)
+        self.assertIn("one repetition at n ≥ 100", text)
+        self.assertIn("| LocalPursuit | 2.000 (1.0000) | – |", text)
+
+
+class Terrain(Section):
+    def test_trips_settings_and_distance_benchmark(self):
+        trips = compute.terrain_trips(load.rows(self.results, "terrain_iterations.csv"))
+        wandering = trips[("terrain_corrugated", "wandering")]
+        self.assertEqual((wandering["to_1pct"], wandering["to_05pct"], wandering["last"]), (2, 2, 2))
+        self.assertEqual(trips[("terrain_corrugated", "chart_line")]["to_1pct"], 1)
+        text = self.rendered(make_report.terrain_section)
+        self.assertIn("Δ = 1.5 m along the surface and ε = Δ/5, shuttling", text)
+        self.assertIn("relative to the default (8 pieces per feature length)", text)
+        self.assertIn("over 32 pairs", text)
+        self.assertIn("| 4 | 1 | 0.25 | 1.0e-03 |", text)
+
+    def test_optimiser_table(self):
+        rows = [{"problem": "t", "run": "0", "method": m, "final_length": length, "seconds": s}
+                for m, length, s in (("simplifyMax", "11", "1"), ("LocalPursuit", "10.5", "3"))]
+        table = compute.terrain_optimisers(rows, {"t": 10.0})
+        self.assertEqual(table[0][:2], ("t", "LocalPursuit"))
+        self.assertAlmostEqual(table[0][2], 1.05)
+        self.assertAlmostEqual(table[0][4], 3.0)
+
+
+class Formation(Section):
+    def test_newest_trails_and_settings(self):
+        figures = compute.formation_trips(load.rows(self.results, "formation_trails.csv"))
+        self.assertEqual(figures["optimum"], 4.0)
+        trip, unicycle, holonomic, path_level, separation = figures["rows"][1]
+        self.assertEqual(trip, 2)
+        self.assertAlmostEqual(unicycle, 4.2 / 4)  # the last trail of trip 2
+        self.assertAlmostEqual(holonomic, 4.1 / 4)
+        obstacles = compute.formation_obstacles(load.rows(self.results, "formation_obstacles.csv"))
+        self.assertEqual(obstacles["holonomic"][1], 4)  # 3 + 1 steps out of sight
+        self.assertAlmostEqual(obstacles["unicycle"][0][1], 1.2)
+        text = self.rendered(make_report.formation_section)
+        self.assertIn("dt = 0.02 s", text)
+        self.assertIn("Unicycles turn at most 6 rad/s", text)
+        self.assertIn("shuttle 2 times", text)
+        self.assertIn("30 trips at most", text)
+        self.assertIn("sensing range 2.5 m", text)
+        self.assertIn("Trail / optimum (4.0000)", text)
+        self.assertTrue(os.path.exists(os.path.join(self.results, "formation.html")))
+
+
+class Stress(Section):
+    def test_totals_and_settings(self):
+        totals = compute.stress_totals(load.rows(self.results, "stress.csv"))
+        self.assertEqual((totals["runs"], totals["invalid"], totals["invalid_unsound_check"]), (20, 1, 5))
+        self.assertAlmostEqual(totals["seconds"], 1.75)
+        text = self.rendered(make_report.stress_section)
+        self.assertIn("| **all** | 20 | 0 | 1 | 0 | 0 | 0 | 0 | 5 | 1 | 1.75 |", text)
+        self.assertIn("at 6 samples per resolution step", text)
+        self.assertIn("none within 0.75 s", text)
+
+
+class Fuzz(Section):
+    def test_rows_and_unrecorded_limits(self):
+        text = self.rendered(make_report.fuzz_section)
+        self.assertIn("| FuzzB | 11 | 900 | 4 | yes | abc1234 |", text)
+        self.assertIn("the limits were not recorded with this run", text)
+
+
+class WholeReport(Section):
+    def test_every_section_renders(self):
+        subprocess.run(["/usr/bin/python3", os.path.join(SOURCE, "benchmarks", "make_report.py"), self.results,
+                        "test"], check=True, capture_output=True)
+        with open(os.path.join(self.results, "REPORT.md")) as f:
+            report = f.read()
+        for heading in ("## The paper's experiments", "## Optimiser comparison v1", "## Optimiser comparison among "
+                        "obstacles", "## Cost against input size", "## Uneven terrain", "## The robot formation",
+                        "## Reliability at scale", "## Fuzzing"):
+            self.assertIn(heading, report)
+
+
+if __name__ == "__main__":
+    unittest.main(verbosity=2)
