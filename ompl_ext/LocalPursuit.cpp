@@ -362,6 +362,104 @@ namespace ompl_ext
             states.swap(kept);
         }
 
+        /** The separations a run pursues at: a fixed one, or (automatic) the path's length first, halved when a
+            trip stops paying, down to a floor. The run ends once an accepted trip shortens the path by less than
+            the relative tolerance, or when a trip at the floor (or at the fixed separation) is blocked or
+            rejected. */
+        class SeparationSchedule
+        {
+        public:
+            SeparationSchedule(const LocalPursuit::Options &options, double initialLength)
+              : options_(options)
+              , automatic_(options.separation <= 0.0)
+              , floor_(options.minSeparationFraction * initialLength)
+              , separation_(automatic_ ? initialLength : options.separation)
+            {
+            }
+
+            bool automatic() const
+            {
+                return automatic_;
+            }
+
+            double separation() const
+            {
+                return separation_;
+            }
+
+            double step() const
+            {
+                return options_.step > 0.0 ? std::min(options_.step, separation_) : separation_;
+            }
+
+            /** After a trip that shortened the path by the fraction \e improvement (0 if not \e accepted) and was
+                \e clean (reached the goal, not blocked): true to go on, perhaps at a halved separation; false to
+                stop, with the reason in \e why. A trip keeps its separation while it pays 0.1% (or the tolerance, if
+                larger) above the floor, the tolerance at it. */
+            bool next(bool accepted, bool clean, double improvement, std::string &why)
+            {
+                const bool aboveFloor = automatic_ && separation_ > floor_;
+                const double keepAbove = aboveFloor ?
+                                             std::max(options_.relativeTolerance, magic::kKeepSeparationImprovement) :
+                                             options_.relativeTolerance;
+                if (clean && improvement >= keepAbove)
+                    return true;
+                const bool stalled = accepted && improvement < options_.relativeTolerance;
+                if (aboveFloor && !stalled)
+                {
+                    separation_ = std::max(0.5 * separation_, floor_);
+                    return true;
+                }
+                if (stalled)
+                    why = "relative improvement below tolerance";
+                else
+                    why = accepted ? "the last trip was blocked (its trail was spliced) and the separation cannot "
+                                     "shrink further" :
+                                     "the last iteration was rejected (its follower was blocked or its trail was "
+                                     "longer) and the separation cannot shrink further";
+                return false;
+            }
+
+        private:
+            const LocalPursuit::Options &options_;
+            const bool automatic_;
+            const double floor_;
+            double separation_;
+        };
+
+        /** One iteration: a follower's trip behind \e path (behind it reversed when \e reversed, the follower's
+            trail then reversed back), its redundant states dropped, into \e follower; \e record gets its figures,
+            accepted if no longer than \e length. \e leader is scratch for the reversed path. */
+        PursuitOutcome runIteration(const ob::SpaceInformationPtr &si, const og::PathGeometric &path, double length,
+                                    bool reversed, const SeparationSchedule &schedule, MotionChecker &checkMotion,
+                                    const ob::PlannerTerminationCondition &ptc, og::PathGeometric &leader,
+                                    og::PathGeometric &follower, LocalPursuit::IterationSummary &record)
+        {
+            const ompl::time::point start = ompl::time::now();
+            checkMotion.reversed = reversed;
+            if (reversed)
+            {
+                leader = path;
+                leader.reverse();
+            }
+            record.separation = schedule.separation();
+            record.step = schedule.step();
+            const PursuitOutcome outcome =
+                Pursuit(si, reversed ? leader : path, record.separation, record.step, checkMotion, follower).run(ptc);
+            if (outcome == PursuitOutcome::REACHED_GOAL || outcome == PursuitOutcome::SPLICED)
+            {
+                dropRedundantStates(si, follower, checkMotion, schedule.automatic());
+                if (reversed)
+                    follower.reverse();
+                record.length = follower.length();
+                record.states = follower.getStateCount();
+                record.accepted = record.length <= length;
+            }
+            checkMotion.reversed = false;
+            record.seconds = ompl::time::seconds(ompl::time::now() - start);
+            return outcome;
+        }
+
         bool allFinite(const ob::StateSpacePtr &space, const ob::State *state)
         {
             std::vector<double> reals;
@@ -565,12 +663,8 @@ namespace ompl_ext
             return finish(Termination::INVALID_INPUT, why);
 
         summary.initialLength = path.length();
-        const bool automatic = options_.separation <= 0.0;
-        const double minSeparation = options_.minSeparationFraction * summary.initialLength;
-        double separation = automatic ? summary.initialLength : options_.separation;
-        auto stepFor = [&](double sep) { return options_.step > 0.0 ? std::min(options_.step, sep) : sep; };
+        SeparationSchedule schedule(options_, summary.initialLength);
         double length = summary.initialLength;
-
         og::PathGeometric leader(si_);
         og::PathGeometric follower(si_);
         for (unsigned int iteration = 1; iteration <= options_.maxIterations; ++iteration)
@@ -582,34 +676,14 @@ namespace ompl_ext
             if (ptc)
                 return finish(Termination::TERMINATION_CONDITION, "the termination condition fired");
 
-            const ompl::time::point iterationStart = ompl::time::now();
-            const bool reversed = options_.alternateDirection && iteration % 2 == 0;
-            checkMotion.reversed = reversed;
-            if (reversed)
-            {
-                leader = path;
-                leader.reverse();
-            }
             IterationSummary record;
             record.iteration = iteration;
-            record.separation = separation;
-            record.step = stepFor(separation);
+            const bool reversed = options_.alternateDirection && iteration % 2 == 0;
             const PursuitOutcome outcome =
-                Pursuit(si_, reversed ? leader : path, separation, record.step, checkMotion, follower).run(ptc);
+                runIteration(si_, path, length, reversed, schedule, checkMotion, ptc, leader, follower, record);
             if (outcome == PursuitOutcome::INTERRUPTED)
                 return finish(Termination::TERMINATION_CONDITION,
                               "the termination condition fired during iteration " + std::to_string(iteration));
-            if (outcome == PursuitOutcome::REACHED_GOAL || outcome == PursuitOutcome::SPLICED)
-            {
-                dropRedundantStates(si_, follower, checkMotion, automatic);
-                if (reversed)
-                    follower.reverse();
-                record.length = follower.length();
-                record.states = follower.getStateCount();
-                record.accepted = record.length <= length;
-            }
-            checkMotion.reversed = false;
-            record.seconds = ompl::time::seconds(ompl::time::now() - iterationStart);
             summary.iterations.push_back(record);
 
             double improvement = 0.0;
@@ -621,30 +695,10 @@ namespace ompl_ext
                 if (options_.iterationCallback && options_.iterationCallback(path) == CallbackReturn::STOP)
                     return finish(Termination::CALLBACK_STOP, "the iteration callback asked to stop");
             }
-            // The automatic schedule keeps a separation while its trips pay (each clean, i.e. not blocked, and
-            // shortening the path by 0.1%, or by the tolerance if larger) and halves it otherwise, down to its
-            // floor, where trips run while they pay the tolerance; so does a fixed separation. Either stops once
-            // an accepted trip shortens the path by less than the tolerance. A spliced trail is kept if shorter.
-            const bool clean = record.accepted && outcome == PursuitOutcome::REACHED_GOAL;
-            const double keepSeparationAbove =
-                automatic && separation > minSeparation ?
-                    std::max(options_.relativeTolerance, magic::kKeepSeparationImprovement) :
-                    options_.relativeTolerance;
-            if (clean && improvement >= keepSeparationAbove)
-                continue;
-            const bool stalled = record.accepted && improvement < options_.relativeTolerance;
-            if (automatic && separation > minSeparation && !stalled)
-            {
-                separation = std::max(0.5 * separation, minSeparation);
-                continue;
-            }
-            if (stalled)
-                return finish(Termination::CONVERGED, "relative improvement below tolerance");
-            return finish(Termination::CONVERGED, record.accepted ?
-                                                      "the last trip was blocked (its trail was spliced) and the "
-                                                      "separation cannot shrink further" :
-                                                      "the last iteration was rejected (its follower was blocked or "
-                                                      "its trail was longer) and the separation cannot shrink further");
+            std::string why;
+            if (!schedule.next(record.accepted, record.accepted && outcome == PursuitOutcome::REACHED_GOAL, improvement,
+                               why))
+                return finish(Termination::CONVERGED, why);
         }
         return finish(Termination::MAX_ITERATIONS, "reached maxIterations = " + std::to_string(options_.maxIterations));
     }

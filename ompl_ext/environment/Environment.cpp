@@ -275,120 +275,158 @@ namespace ompl_ext::environment
         return std::numeric_limits<double>::quiet_NaN();
     }
 
-    og::SimpleSetupPtr Environment::makeSimpleSetup() const
+    namespace
     {
-        ob::StateSpacePtr space;
-        ob::RealVectorBounds bounds(2);
-        bounds.setLow(0, low.x());
-        bounds.setLow(1, low.y());
-        bounds.setHigh(0, high.x());
-        bounds.setHigh(1, high.y());
-        if (spaceType == SpaceType::S2)
-            space = std::make_shared<spaces::SphereStateSpace>();
-        else if (spaceType == SpaceType::R2)
+        /** The automatic resolution: at most this fraction of the space's extent... */
+        constexpr double kMaxResolutionFraction = 0.01;
+        /** ...and at most this fraction of the thinnest feature (obstacle or robot) per segment. */
+        constexpr double kThinnestFeatureFraction = 0.25;
+
+        ob::StateSpacePtr makeStateSpace(const Environment &env)
         {
-            auto r2 = std::make_shared<ob::RealVectorStateSpace>(2);
-            r2->setBounds(bounds);
-            space = r2;
+            ob::RealVectorBounds bounds(2);
+            bounds.setLow(0, env.low.x());
+            bounds.setLow(1, env.low.y());
+            bounds.setHigh(0, env.high.x());
+            bounds.setHigh(1, env.high.y());
+            switch (env.spaceType)
+            {
+                case SpaceType::S2:
+                    return std::make_shared<spaces::SphereStateSpace>();
+                case SpaceType::R2:
+                {
+                    auto r2 = std::make_shared<ob::RealVectorStateSpace>(2);
+                    r2->setBounds(bounds);
+                    return r2;
+                }
+                case SpaceType::TERRAIN:
+                    try
+                    {
+                        return std::make_shared<spaces::TerrainStateSpace>(env.surface.make(env.low, env.high));
+                    }
+                    catch (const std::exception &e)
+                    {
+                        throw EnvironmentError(env.file, lineOf(env, "space"), "space.surface", e.what());
+                    }
+                case SpaceType::SE2:
+                case SpaceType::DUBINS:
+                case SpaceType::REEDS_SHEPP:
+                {
+                    std::shared_ptr<ob::SE2StateSpace> se2;
+                    if (env.spaceType == SpaceType::SE2)
+                        se2 = std::make_shared<ob::SE2StateSpace>();
+                    else if (env.spaceType == SpaceType::DUBINS)
+                        se2 = std::make_shared<spaces::DubinsStateSpace>(env.turningRadius);
+                    else
+                        se2 = std::make_shared<spaces::ReedsSheppStateSpace>(env.turningRadius);
+                    se2->setBounds(bounds);
+                    return se2;
+                }
+            }
+            throw EnvironmentError(env.file, lineOf(env, "space"), "space.type", "unknown space type");
         }
-        else if (spaceType == SpaceType::TERRAIN)
+
+        void setValidityChecker(const Environment &env, const ob::SpaceInformationPtr &si)
+        {
+            if (!(std::isfinite(env.clearance) && env.clearance >= 0.0))
+                throw EnvironmentError(env.file, lineOf(env, "clearance"), "clearance",
+                                       "must be finite and >= 0, got " + std::to_string(env.clearance));
+            if (env.spaceType == SpaceType::S2)
+                si->setStateValidityChecker(std::make_shared<collision::SphereCapValidityChecker>(
+                    si, env.caps, env.bodyRadius, std::vector<std::shared_ptr<fcl::CollisionObjectd>>{},
+                    env.clearance));
+            else
+                si->setStateValidityChecker(
+                    std::make_shared<collision::PlanarValidityChecker>(si, makeWorld(env), env.robot, env.clearance));
+        }
+
+        /** The file's resolution, else the automatic one: a fraction of the thinnest feature and, with a margin,
+            samples at most δ apart in sweep (which makes the discrete check sound at δ). */
+        double segmentFraction(const Environment &env, const ob::StateSpace &space)
+        {
+            if (env.resolution > 0.0)
+                return env.resolution;
+            double fraction = std::min(kMaxResolutionFraction,
+                                       kThinnestFeatureFraction * thinnestFeature(env) / space.getMaximumExtent());
+            if (env.clearance > 0.0 && !(env.obstacles.empty() && env.caps.empty()))
+                fraction = std::min(fraction, env.clearance / sweepPerUnitFraction(env, space));
+            return fraction;
+        }
+
+        void setMotionValidator(const Environment &env, const ob::SpaceInformationPtr &si)
         {
             try
             {
-                space = std::make_shared<spaces::TerrainStateSpace>(surface.make(low, high));
+                switch (env.motionCheck)
+                {
+                    case MotionCheck::DISCRETE:
+                        if (env.spaceType == SpaceType::DUBINS)
+                            si->setMotionValidator(std::make_shared<ob::DubinsMotionValidator>(si));
+                        else if (env.spaceType == SpaceType::REEDS_SHEPP)
+                            si->setMotionValidator(std::make_shared<ob::ReedsSheppMotionValidator>(si));
+                        break;
+                    case MotionCheck::EXACT:
+                        if (env.spaceType == SpaceType::TERRAIN)
+                            throw std::invalid_argument(
+                                "terrain motions are surface geodesics, not chart lines: use discrete");
+                        if (env.spaceType == SpaceType::S2)
+                            throw std::invalid_argument("no exact motion test on S²; use certified");
+                        si->setMotionValidator(std::make_shared<collision::ExactPlanarMotionValidator>(
+                            si,
+                            std::static_pointer_cast<collision::PlanarValidityChecker>(si->getStateValidityChecker())));
+                        break;
+                    case MotionCheck::CERTIFIED:
+                        if (env.spaceType == SpaceType::TERRAIN)
+                            throw std::invalid_argument("no certified motion check on terrain: use discrete");
+                        si->setMotionValidator(std::make_shared<collision::CertifiedMotionValidator>(
+                            si,
+                            env.spaceType == SpaceType::S2 ?
+                                collision::CertifiedMotionValidator::sphereSweepBound(si) :
+                                collision::CertifiedMotionValidator::planarSweepBound(si, env.robot.boundingRadius())));
+                        break;
+                }
             }
-            catch (const std::exception &e)
+            catch (const std::invalid_argument &e)
             {
-                throw EnvironmentError(file, lineOf(*this, "space"), "space.surface", e.what());
+                throw EnvironmentError(env.file, lineOf(env, "motion_validation"), "motion_validation", e.what());
             }
-        }
-        else
-        {
-            std::shared_ptr<ob::SE2StateSpace> se2;
-            if (spaceType == SpaceType::SE2)
-                se2 = std::make_shared<ob::SE2StateSpace>();
-            else if (spaceType == SpaceType::DUBINS)
-                se2 = std::make_shared<spaces::DubinsStateSpace>(turningRadius);
-            else if (spaceType == SpaceType::REEDS_SHEPP)
-                se2 = std::make_shared<spaces::ReedsSheppStateSpace>(turningRadius);
-            else
-                throw EnvironmentError(file, lineOf(*this, "space"), "space.type", "unknown space type");
-            se2->setBounds(bounds);
-            space = se2;
+            if (isCar(env.spaceType))
+                si->setMotionValidator(
+                    std::make_shared<spaces::CurveBoundsMotionValidator>(si, si->getMotionValidator()));
         }
 
+        /** Sets start and goal; throws an EnvironmentError naming the key if one is out of bounds or invalid. */
+        void setStartAndGoal(const Environment &env, og::SimpleSetup &setup)
+        {
+            const ob::SpaceInformationPtr &si = setup.getSpaceInformation();
+            ob::ScopedState<> s(si->getStateSpace()), g(si->getStateSpace());
+            setState(env, env.start, s);
+            setState(env, env.goal, g);
+            for (const auto &[key, state] :
+                 {std::pair<std::string, const ob::ScopedState<> *>{"start", &s}, {"goal", &g}})
+            {
+                if (!si->satisfiesBounds(state->get()))
+                    throw EnvironmentError(env.file, lineOf(env, key), key, "out of the space's bounds");
+                if (!si->isValid(state->get()))
+                    throw EnvironmentError(env.file, lineOf(env, key), key,
+                                           env.clearance > 0.0 ? "in collision or closer than the clearance margin " +
+                                                                     std::to_string(env.clearance) + " to an obstacle" :
+                                                                 std::string("in collision"));
+            }
+            setup.setStartAndGoalStates(s, g);
+        }
+    }  // namespace
+
+    og::SimpleSetupPtr Environment::makeSimpleSetup() const
+    {
+        const ob::StateSpacePtr space = makeStateSpace(*this);
         auto setup = std::make_shared<og::SimpleSetup>(space);
         const ob::SpaceInformationPtr &si = setup->getSpaceInformation();
-        if (!(std::isfinite(clearance) && clearance >= 0.0))
-            throw EnvironmentError(file, lineOf(*this, "clearance"), "clearance",
-                                   "must be finite and >= 0, got " + std::to_string(clearance));
-        if (spaceType == SpaceType::S2)
-            si->setStateValidityChecker(std::make_shared<collision::SphereCapValidityChecker>(
-                si, caps, bodyRadius, std::vector<std::shared_ptr<fcl::CollisionObjectd>>{}, clearance));
-        else
-            si->setStateValidityChecker(
-                std::make_shared<collision::PlanarValidityChecker>(si, makeWorld(*this), robot, clearance));
-
-        double fraction = resolution;
-        if (fraction <= 0.0)
-        {
-            fraction = std::min(0.01, 0.25 * thinnestFeature(*this) / space->getMaximumExtent());
-            if (clearance > 0.0 && !(obstacles.empty() && caps.empty()))
-                fraction = std::min(fraction, clearance / sweepPerUnitFraction(*this, *space));
-        }
-        space->setLongestValidSegmentFraction(fraction);
-
-        try
-        {
-            switch (motionCheck)
-            {
-                case MotionCheck::DISCRETE:
-                    if (spaceType == SpaceType::DUBINS)
-                        si->setMotionValidator(std::make_shared<ob::DubinsMotionValidator>(si));
-                    else if (spaceType == SpaceType::REEDS_SHEPP)
-                        si->setMotionValidator(std::make_shared<ob::ReedsSheppMotionValidator>(si));
-                    break;
-                case MotionCheck::EXACT:
-                    if (spaceType == SpaceType::TERRAIN)
-                        throw std::invalid_argument(
-                            "terrain motions are surface geodesics, not chart lines: use discrete");
-                    if (spaceType == SpaceType::S2)
-                        throw std::invalid_argument("no exact motion test on S²; use certified");
-                    si->setMotionValidator(std::make_shared<collision::ExactPlanarMotionValidator>(
-                        si, std::static_pointer_cast<collision::PlanarValidityChecker>(si->getStateValidityChecker())));
-                    break;
-                case MotionCheck::CERTIFIED:
-                    if (spaceType == SpaceType::TERRAIN)
-                        throw std::invalid_argument("no certified motion check on terrain: use discrete");
-                    si->setMotionValidator(std::make_shared<collision::CertifiedMotionValidator>(
-                        si, spaceType == SpaceType::S2 ?
-                                collision::CertifiedMotionValidator::sphereSweepBound(si) :
-                                collision::CertifiedMotionValidator::planarSweepBound(si, robot.boundingRadius())));
-                    break;
-            }
-        }
-        catch (const std::invalid_argument &e)
-        {
-            throw EnvironmentError(file, lineOf(*this, "motion_validation"), "motion_validation", e.what());
-        }
-        if (isCar(spaceType))
-            si->setMotionValidator(std::make_shared<spaces::CurveBoundsMotionValidator>(si, si->getMotionValidator()));
+        setValidityChecker(*this, si);
+        space->setLongestValidSegmentFraction(segmentFraction(*this, *space));
+        setMotionValidator(*this, si);
         si->setup();
-
-        ob::ScopedState<> s(space), g(space);
-        setState(*this, start, s);
-        setState(*this, goal, g);
-        for (const auto &[key, state] : {std::pair<std::string, const ob::ScopedState<> *>{"start", &s}, {"goal", &g}})
-        {
-            if (!si->satisfiesBounds(state->get()))
-                throw EnvironmentError(file, lineOf(*this, key), key, "out of the space's bounds");
-            if (!si->isValid(state->get()))
-                throw EnvironmentError(file, lineOf(*this, key), key,
-                                       clearance > 0.0 ? "in collision or closer than the clearance margin " +
-                                                             std::to_string(clearance) + " to an obstacle" :
-                                                         std::string("in collision"));
-        }
-        setup->setStartAndGoalStates(s, g);
+        setStartAndGoal(*this, *setup);
         return setup;
     }
 
