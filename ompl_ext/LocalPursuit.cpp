@@ -20,7 +20,10 @@ namespace ompl_ext
 
     namespace
     {
-        /** The pursuit's tuning constants, in one place as ompl::magic keeps OMPL's. */
+        /** The pursuit's tuning constants, in one place as ompl::magic keeps OMPL's. None is in Options: they set
+            how finely one step is resolved and when a stuck trip gives up, not what a run converges to or what it
+            may spend (Options::step, separation, relativeTolerance, maxIterations and the termination condition
+            do that), and no measured case has needed another value. */
         namespace magic
         {
             /** Searches for the farthest trail point in sight, and for the corner where the trail beyond the

@@ -207,11 +207,12 @@ TEST_P(LocalPursuitPaper, ShuttlingWithTheExperimentsSeparationReachesTheStraigh
 
 INSTANTIATE_TEST_SUITE_P(Steps, LocalPursuitPaper, ::testing::Values(0.05, 0.01));
 
-// ---- Bad input: the path is unchanged and the reason is reported. ----
+// ---- In R² with one wall (x in [4, 6], y < 8): bad input leaves the path unchanged and says why; valid input
+// goes around the wall. ----
 
 namespace
 {
-    class LocalPursuitBadInput : public ::testing::Test
+    class LocalPursuitWallWorld : public ::testing::Test
     {
     protected:
         void SetUp() override
@@ -262,17 +263,17 @@ namespace
     };
 }  // namespace
 
-TEST_F(LocalPursuitBadInput, EmptyPath)
+TEST_F(LocalPursuitWallWorld, EmptyPath)
 {
     expectRejected(og::PathGeometric(si_), "0 state");
 }
 
-TEST_F(LocalPursuitBadInput, OneStatePath)
+TEST_F(LocalPursuitWallWorld, OneStatePath)
 {
     expectRejected(path({{1, 1}}), "1 state");
 }
 
-TEST_F(LocalPursuitBadInput, StatesOfAnotherSpace)
+TEST_F(LocalPursuitWallWorld, StatesOfAnotherSpace)
 {
     auto other = makeSpaceInformation("r2");
     og::PathGeometric p(other);
@@ -285,28 +286,28 @@ TEST_F(LocalPursuitBadInput, StatesOfAnotherSpace)
     expectRejected(p, "belong to space");
 }
 
-TEST_F(LocalPursuitBadInput, NaNAndInfinity)
+TEST_F(LocalPursuitWallWorld, NaNAndInfinity)
 {
     expectRejected(path({{1, 1}, {std::numeric_limits<double>::quiet_NaN(), 2}, {3, 3}}), "state 1 has a NaN");
     expectRejected(path({{1, 1}, {2, std::numeric_limits<double>::infinity()}}), "state 1 has a NaN or infinite");
 }
 
-TEST_F(LocalPursuitBadInput, OutOfBounds)
+TEST_F(LocalPursuitWallWorld, OutOfBounds)
 {
     expectRejected(path({{1, 1}, {2, 12}, {3, 1}}), "state 1 is out of the space's bounds");
 }
 
-TEST_F(LocalPursuitBadInput, InvalidState)
+TEST_F(LocalPursuitWallWorld, InvalidState)
 {
     expectRejected(path({{1, 1}, {5, 5}, {9, 1}}), "state 1 is invalid");
 }
 
-TEST_F(LocalPursuitBadInput, InvalidSegment)
+TEST_F(LocalPursuitWallWorld, InvalidSegment)
 {
     expectRejected(path({{1, 1}, {9, 1}}), "motion from state 0 to state 1 is invalid");
 }
 
-TEST_F(LocalPursuitBadInput, InvalidOptions)
+TEST_F(LocalPursuitWallWorld, InvalidOptions)
 {
     LocalPursuit::Options options;
     options.separation = -1.0;
@@ -337,7 +338,7 @@ TEST(LocalPursuitOptions, ShuttlingNeedsASymmetricDistance)
     EXPECT_TRUE(sameStates(si, p, input));
 }
 
-TEST_F(LocalPursuitBadInput, ExpiredTerminationConditionKeepsTheInput)
+TEST_F(LocalPursuitWallWorld, ExpiredTerminationConditionKeepsTheInput)
 {
     const og::PathGeometric input = path({{1, 1}, {2, 9}, {8, 9}, {9, 1}});
     og::PathGeometric p = input;
@@ -348,7 +349,7 @@ TEST_F(LocalPursuitBadInput, ExpiredTerminationConditionKeepsTheInput)
 
 namespace
 {
-    /** Exact motion test for the wall of LocalPursuitBadInput (closed box [4, 6] x [0, 8]): Liang-Barsky
+    /** Exact motion test for the wall of LocalPursuitWallWorld (closed box [4, 6] x [0, 8]): Liang-Barsky
         clipping of the segment against the box. */
     class ExactWallMotionValidator : public ob::MotionValidator
     {
@@ -390,7 +391,7 @@ namespace
     };
 }  // namespace
 
-TEST_F(LocalPursuitBadInput, GoesAroundTheWallAndNeverThroughIt)
+TEST_F(LocalPursuitWallWorld, GoesAroundTheWallAndNeverThroughIt)
 {
     si_->setMotionValidator(std::make_shared<ExactWallMotionValidator>(si_.get()));
     // Not bad input: the pursuit around an obstacle keeps every motion valid and shortens the path.
@@ -404,7 +405,7 @@ TEST_F(LocalPursuitBadInput, GoesAroundTheWallAndNeverThroughIt)
     EXPECT_NEAR(p.length(), taut, 1e-3 * taut) << summary.fullReport();
 }
 
-TEST_F(LocalPursuitBadInput, WithADiscreteMotionCheckStaysValidAndShortens)
+TEST_F(LocalPursuitWallWorld, WithADiscreteMotionCheckStaysValidAndShortens)
 {
     // OMPL's default discrete check lets motions graze the wall's corners: the first trip's chord passes
     // through the wall's corner, and the follower turns in the corner's shadow, which later trips do not
