@@ -1,6 +1,7 @@
 #include "ompl_ext/spaces/DubinsStateSpace.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -18,6 +19,42 @@ namespace ompl_ext::spaces
         using Segment = ob::DubinsStateSpace::DubinsPathSegmentType;
 
         constexpr double kTwoPi = 2.0 * M_PI;
+
+        /** The curves last computed on this thread, by space, turning radius, symmetry and end poses (a space freed
+            and another made at its address cannot match with other parameters): a planner or optimiser asks for the
+            same curve many times in a row (distance, then interpolation at many fractions), and each solve costs
+            six words' worth of trigonometry. An entry is the exact result, so the cache changes no value. */
+        class CurveCache
+        {
+        public:
+            using Key = std::array<double, 8>;  ///< turning radius, symmetric, the two poses
+
+            const Path *find(const void *space, const Key &key) const
+            {
+                for (const Entry &entry : entries_)
+                    if (entry.space == space && entry.key == key)
+                        return &entry.path;
+                return nullptr;
+            }
+
+            const Path &insert(const void *space, const Key &key, const Path &path)
+            {
+                Entry &entry = entries_[next_];
+                next_ = (next_ + 1) % entries_.size();
+                entry = {space, key, path};
+                return entry.path;
+            }
+
+        private:
+            struct Entry
+            {
+                const void *space{nullptr};
+                Key key{};
+                Path path;
+            };
+            std::array<Entry, 8> entries_;
+            std::size_t next_{0};
+        };
 
         /** A piece of a car's curve: its turn (+1 left, -1 right, 0 straight, signed by the gear) and length. */
         struct Piece
@@ -234,9 +271,8 @@ namespace ompl_ext::spaces
 
     double DubinsStateSpace::distance(const ob::State *state1, const ob::State *state2) const
     {
-        if (isSymmetric_)
-            return rho_ * std::min(dubins(state1, state2).length(), dubins(state2, state1).length());
-        return rho_ * dubins(state1, state2).length();
+        // curve() is the shorter of the two directions when symmetric, as the distance is.
+        return rho_ * curve(state1, state2).length();
     }
 
     void DubinsStateSpace::interpolate(const ob::State *from, const ob::State *to, double t, ob::State *state) const
@@ -271,6 +307,13 @@ namespace ompl_ext::spaces
 
     DubinsStateSpace::DubinsPath DubinsStateSpace::curve(const ob::State *from, const ob::State *to) const
     {
+        thread_local CurveCache cache;
+        const auto *a = from->as<StateType>();
+        const auto *b = to->as<StateType>();
+        const CurveCache::Key key{
+            rho_, isSymmetric_ ? 1.0 : 0.0, a->getX(), a->getY(), a->getYaw(), b->getX(), b->getY(), b->getYaw()};
+        if (const DubinsPath *cached = cache.find(this, key))
+            return *cached;
         DubinsPath path = dubins(from, to);
         if (isSymmetric_)
         {
@@ -281,7 +324,7 @@ namespace ompl_ext::spaces
                 path = reverse;
             }
         }
-        return path;
+        return cache.insert(this, key, path);
     }
 
     bool DubinsStateSpace::curveSatisfiesBounds(const ob::State *from, const ob::State *to, double *lastInside) const

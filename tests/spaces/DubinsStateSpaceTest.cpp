@@ -164,6 +164,40 @@ TEST(DubinsStateSpace, OmplMotionValidatorIsSafeWithThisSpace)
     }
 }
 
+// The space remembers its last curves (per thread); a remembered curve must be the one a fresh solve gives, for
+// every space and direction asked, whatever was asked in between.
+TEST(DubinsStateSpace, RememberedCurvesEqualFreshSolves)
+{
+    for (const bool symmetric : {false, true})
+    {
+        auto narrow = std::make_shared<ompl_ext::spaces::DubinsStateSpace>(0.5, symmetric);
+        auto wide = std::make_shared<ompl_ext::spaces::DubinsStateSpace>(2.0, symmetric);
+        ompl::RNG rng(5);
+        ob::ScopedState<> a(narrow), b(narrow), mid(narrow), fresh(narrow);
+        for (int i = 0; i < 200; ++i)
+        {
+            setPose(a.get(), {rng.uniformReal(-5, 5), rng.uniformReal(-5, 5), rng.uniformReal(-M_PI, M_PI)});
+            setPose(b.get(), {rng.uniformReal(-5, 5), rng.uniformReal(-5, 5), rng.uniformReal(-M_PI, M_PI)});
+            for (int repeat = 0; repeat < 3; ++repeat)  // the second and third calls hit the cache
+                for (const auto &space : {narrow, wide})
+                {
+                    const double ab = space->dubins(a.get(), b.get()).length();
+                    const double ba = space->dubins(b.get(), a.get()).length();
+                    const double expected = space->getTurningRadius() * (symmetric ? std::min(ab, ba) : ab);
+                    EXPECT_DOUBLE_EQ(space->distance(a.get(), b.get()), expected);
+                    EXPECT_DOUBLE_EQ(space->distance(b.get(), a.get()),
+                                     space->getTurningRadius() * (symmetric ? std::min(ab, ba) : ba));
+                    const double t = 0.25 * (repeat + 1);
+                    space->interpolate(a.get(), b.get(), t, mid.get());
+                    bool firstTime = true;
+                    ob::DubinsStateSpace::DubinsPath path;
+                    space->ompl::base::DubinsStateSpace::interpolate(a.get(), b.get(), t, firstTime, path, fresh.get());
+                    EXPECT_LT(space->ompl::base::SE2StateSpace::distance(mid.get(), fresh.get()), 1e-9);
+                }
+        }
+    }
+}
+
 TEST(DubinsStateSpace, RejectsBadTurningRadius)
 {
     EXPECT_THROW(ompl_ext::spaces::DubinsStateSpace(0.0), std::invalid_argument);
