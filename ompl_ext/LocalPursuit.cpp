@@ -26,9 +26,12 @@ namespace ompl_ext
             do that), and no measured case has needed another value. */
         namespace magic
         {
-            /** Searches for the farthest trail point in sight, and for the corner where the trail beyond the
-                target comes into view, stop at this fraction of a step. */
-            constexpr double kSearchToleranceFraction = 1e-3;
+            /** The search for the farthest trail point in sight stops at this fraction of a step: it sets where the
+                follower heads, and a bisection to it costs about log2 of the inverse in probes. */
+            constexpr double kSightSearchFraction = 1.0 / 128;
+            /** The search for the corner, where the trail beyond the target comes into view, stops at this fraction
+                of a step: it places the path's bends, so it sets how close to taut the path gets. */
+            constexpr double kCornerSearchFraction = 1.0 / 1024;
             /** How far beyond the target (a fraction of a step) the corner search looks for the trail. */
             constexpr double kCornerLookAheadFraction = 0.01;
             /** A step cut short at a corner still moves at least this fraction of what it could. */
@@ -100,7 +103,8 @@ namespace ompl_ext
               , trail_(si, leaderPath)
               , length_(trail_.length())
               , step_(step)
-              , searchTolerance_(step * magic::kSearchToleranceFraction)
+              , searchTolerance_(step * magic::kSightSearchFraction)
+              , cornerTolerance_(step * magic::kCornerSearchFraction)
               , checkMotion_(checkMotion)
               , follower_(follower)
               , q_(si)
@@ -174,12 +178,46 @@ namespace ompl_ext
                 return true;
             }
 
-            /** Bisection for the farthest trail point in [target, leader] that checkMotion passes from the
-                follower, to within the search tolerance; the target's arc if none beyond it. */
+            /** True if checkMotion passes the motion from the follower to the trail point at \e arc. */
+            bool inSight(double arc)
+            {
+                trail_.pointAt(arc, probe_.get());
+                return checkMotion_(q_.get(), probe_.get());
+            }
+
+            /** The farthest trail point in [target, leader] that checkMotion passes from the follower (the leader is
+                not), to within the search tolerance; the target's arc if none beyond it. Gallops forward from the
+                target, then bisects: the next trail vertex, then every 2nd, 4th, ... one after it while in sight;
+                from the last point in sight, strides doubling from the tolerance while in sight; then bisection
+                between the last point in sight and the first one not. Behind a taut leader the farthest point in
+                sight lies just beyond the next vertex, which this finds in three probes. */
             double farthestVisibleArc()
             {
                 double reachable = targetArc_;
                 double blocked = leaderArc_;
+                for (std::size_t k = trail_.nextVertexIndex(reachable), stride = 1; k < trail_.vertexCount();
+                     k += stride, stride *= 2)
+                {
+                    const double arc = trail_.vertexArc(k);
+                    if (arc >= blocked)
+                        break;
+                    if (!inSight(arc))
+                    {
+                        blocked = arc;
+                        break;
+                    }
+                    reachable = arc;
+                }
+                for (double stride = searchTolerance_; blocked - reachable > searchTolerance_; stride *= 2)
+                {
+                    const double arc = std::min(reachable + stride, 0.5 * (reachable + blocked));
+                    if (!inSight(arc))
+                    {
+                        blocked = arc;
+                        break;
+                    }
+                    reachable = arc;
+                }
                 while (blocked - reachable > searchTolerance_)
                 {
                     const double mid = 0.5 * (reachable + blocked);
@@ -253,8 +291,20 @@ namespace ompl_ext
                 si_->getStateSpace()->interpolate(q_.get(), target_.get(), maxFraction, probe_.get());
                 if (!checkMotion_(probe_.get(), leader_.get()))
                     return maxFraction;  // nothing more in sight within this step
+                // Gallop back from the step's end (behind a taut leader the corner is near it), then bisect.
                 double hidden = 0.0, visible = maxFraction;
-                while ((visible - hidden) * d > searchTolerance_)
+                for (double stride = cornerTolerance_ / d; (visible - hidden) * d > cornerTolerance_; stride *= 2)
+                {
+                    const double fraction = std::max(visible - stride, 0.5 * (hidden + visible));
+                    si_->getStateSpace()->interpolate(q_.get(), target_.get(), fraction, probe_.get());
+                    if (!checkMotion_(probe_.get(), leader_.get()))
+                    {
+                        hidden = fraction;
+                        break;
+                    }
+                    visible = fraction;
+                }
+                while ((visible - hidden) * d > cornerTolerance_)
                 {
                     const double mid = 0.5 * (hidden + visible);
                     si_->getStateSpace()->interpolate(q_.get(), target_.get(), mid, probe_.get());
@@ -322,6 +372,7 @@ namespace ompl_ext
             const double length_;
             const double step_;
             const double searchTolerance_;
+            const double cornerTolerance_;
             MotionChecker &checkMotion_;
             og::PathGeometric &follower_;
             ob::ScopedState<> q_;       ///< the follower

@@ -33,10 +33,15 @@ namespace ompl_ext
         return at != arc_.end() && *at == s ? static_cast<std::size_t>(at - arc_.begin()) : kNoVertex;
     }
 
+    std::size_t Trail::nextVertexIndex(double s) const
+    {
+        return static_cast<std::size_t>(std::upper_bound(arc_.begin(), arc_.end(), s) - arc_.begin());
+    }
+
     double Trail::nextVertexArc(double s) const
     {
-        const auto upper = std::upper_bound(arc_.begin(), arc_.end(), s);
-        return upper == arc_.end() ? length() : *upper;
+        const std::size_t next = nextVertexIndex(s);
+        return next == arc_.size() ? length() : arc_[next];
     }
 
     double Trail::previousVertexArc(double s) const

@@ -405,6 +405,21 @@ TEST_F(LocalPursuitWallWorld, GoesAroundTheWallAndNeverThroughIt)
     EXPECT_NEAR(p.length(), taut, 1e-3 * taut) << summary.fullReport();
 }
 
+// Behind a taut leader the follower finds each next corner by galloping from its target (the next vertex, then
+// strides doubling from the search tolerance), not by bisecting the whole trail ahead: a trip costs a few checks
+// per corner. Here 18 in all, 3 of them validating the input; bisection took 46.
+TEST_F(LocalPursuitWallWorld, ATautPathCostsFewChecksPerCorner)
+{
+    si_->setMotionValidator(std::make_shared<ExactWallMotionValidator>(si_.get()));
+    const og::PathGeometric taut = path({{1, 1}, {3.99, 8.01}, {6.01, 8.01}, {9, 1}});  // 0.01 off the corners
+    og::PathGeometric p = taut;
+    const auto summary = LocalPursuit(si_).optimize(p);
+    expectGuarantees(si_, taut, p, summary);
+    EXPECT_GT(p.length(), taut.length() - 0.02);
+    ASSERT_EQ(summary.iterations.size(), 1u) << summary.fullReport();
+    EXPECT_LE(summary.motionChecks, 24u) << summary.fullReport();
+}
+
 TEST_F(LocalPursuitWallWorld, WithADiscreteMotionCheckStaysValidAndShortens)
 {
     // OMPL's default discrete check lets motions graze the wall's corners: the first trip's chord passes

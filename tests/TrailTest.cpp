@@ -29,6 +29,10 @@ TEST(Trail, FindsVerticesAndPointsByArcLength)
     EXPECT_DOUBLE_EQ(trail.nextVertexArc(1.0), 3.0);
     EXPECT_DOUBLE_EQ(trail.nextVertexArc(3.0), 7.0);
     EXPECT_DOUBLE_EQ(trail.nextVertexArc(7.0), 7.0);
+    EXPECT_EQ(trail.nextVertexIndex(-1.0), 0u);
+    EXPECT_EQ(trail.nextVertexIndex(0.0), 1u);
+    EXPECT_EQ(trail.nextVertexIndex(3.0), 2u);
+    EXPECT_EQ(trail.nextVertexIndex(7.0), trail.vertexCount());
     EXPECT_DOUBLE_EQ(trail.previousVertexArc(5.0), 3.0);
     EXPECT_DOUBLE_EQ(trail.previousVertexArc(3.0), 3.0);
     EXPECT_DOUBLE_EQ(trail.previousVertexArc(2.9), 0.0);

@@ -53,6 +53,9 @@ namespace ompl_ext
         /** \brief Index of the first vertex at arc length exactly \e s, or kNoVertex if none is there. */
         std::size_t vertexAt(double s) const;
 
+        /** \brief Index of the first vertex strictly beyond arc length \e s (vertexCount() if none). */
+        std::size_t nextVertexIndex(double s) const;
+
         /** \brief Arc length of the first vertex strictly beyond \e s (the length if none). */
         double nextVertexArc(double s) const;
 
