@@ -41,8 +41,8 @@ def obstacle_section(results, out):
     if load.exists(results, "clearance_cost.csv"):
         cost = (compute.clearance_cost(load.rows(results, "clearance_cost.csv")),
                 load.settings(results, "clearance_cost.csv"))
-    render.obstacle_comparison(out, results, compute.obstacle_comparison(rows), load.settings(results, files[0]),
-                               cost)
+    render.obstacle_comparison(out, results, compute.obstacle_comparison(rows),
+                               {f: load.settings(results, f) for f in files}, cost)
 
 
 def planner_section(results, out):

@@ -154,12 +154,15 @@ def open_space_comparison(out, figures, settings):
     out.append("")
 
 
-def obstacle_comparison(out, results, figures, settings, cost):
+def obstacle_comparison(out, results, figures, settings_by_file, cost):
+    """\settings_by_file: {CSV name: what the run that wrote it ran with}."""
+    distinct = lambda key: describe(sorted({s[key] for s in settings_by_file.values()}, key=str))
+    limits = ", ".join(f"{s['time']:g} s in {f}" for f, s in settings_by_file.items())
     out.append("## Optimiser comparison among obstacles\n")
-    out.append(f"Up to {figures['runs']} raw {settings['raw_planner']} paths per environment (environments/*.yaml; "
+    out.append(f"Up to {figures['runs']} raw {distinct('raw_planner')} paths per environment (environments/*.yaml; "
                "fewer where the row says so) and motion check; every optimiser gets copies of the same paths and "
-               f"runs under the environment's own motion check ('check'), at most {settings['time']:g} s per "
-               "optimisation. Every output is then re-checked under the strictest check the problem has ('strict': "
+               f"runs under the environment's own motion check ('check') or the one the run sets for all, at most "
+               f"{limits} per optimisation. Every output is then re-checked under the strictest check the problem has ('strict': "
                "exact segment tests for point and disc robots among primitives, else certified: the "
                "endpoint-clearance bisection rule at the margin δ), because discrete checks let paths clip corners. "
                "Reference = the exact optimum where known (boxes_r2: visibility graph), else the best known: the "
@@ -169,7 +172,7 @@ def obstacle_comparison(out, results, figures, settings, cost):
                "median number of motion checks per optimisation, which dominate the time, and 'checks / motion' "
                "that number over the output's motions (what validating the output once costs). 'valid (fine)' is "
                "an independent re-check: FCL collision of solid primitives (closed-form angles on S²) at "
-               f"{settings['fine_samples_per_step']:g} samples per resolution step, sharing no code with the "
+               f"{distinct('fine_samples_per_step')} samples per resolution step, sharing no code with the "
                "validators. 'to sMax length' is when LocalPursuit's anytime iterates first reached simplifyMax's "
                "length on the same path (median over the paths where it did). δ is the clearance margin.\n")
     out.append("| problem [check] | δ | strict | method | median length / ref | max | valid (check) | valid (strict) "

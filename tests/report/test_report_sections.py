@@ -114,7 +114,7 @@ class Obstacles(Section):
         self.assertEqual((lp["valid"], lp["valid_strict"], lp["valid_fine"]), (2, 1, 2))
         text = self.rendered(make_report.obstacle_section)
         self.assertIn("at 40 samples per resolution step", text)
-        self.assertIn("at most 3 s per optimisation", text)
+        self.assertIn("at most 3 s in obstacle_comparison.csv per optimisation", text)
         self.assertIn("with 12 tangent segments per corner arc", text)
         self.assertIn("| boxes | 0.1 | 10.500000 | 1.05000 |", text)
 
