@@ -221,8 +221,7 @@ namespace ompl_ext
                 while (blocked - reachable > searchTolerance_)
                 {
                     const double mid = 0.5 * (reachable + blocked);
-                    trail_.pointAt(mid, probe_.get());
-                    if (checkMotion_(q_.get(), probe_.get()))
+                    if (inSight(mid))
                         reachable = mid;
                     else
                         blocked = mid;
@@ -278,6 +277,14 @@ namespace ompl_ext
                 return false;
             }
 
+            /** True if checkMotion passes the motion from \e fraction of the way to the target to the trail point just
+                beyond the target (in leader_, set by cornerFraction). */
+            bool seesBeyondTarget(double fraction)
+            {
+                si_->getStateSpace()->interpolate(q_.get(), target_.get(), fraction, probe_.get());
+                return checkMotion_(probe_.get(), leader_.get());
+            }
+
             /** When the target is the farthest trail point in sight, the motion toward it grazes the obstacle that
                 hides the rest of the trail. Stop where the trail beyond the target comes into view (the corner),
                 so the next motion bends there: a shorter step keeps the length bound (each step lowers D by its own
@@ -288,16 +295,14 @@ namespace ompl_ext
                 if (!targetBehindCorner_ || targetArc_ >= length_)
                     return maxFraction;
                 trail_.pointAt(std::min(length_, targetArc_ + magic::kCornerLookAheadFraction * step_), leader_.get());
-                si_->getStateSpace()->interpolate(q_.get(), target_.get(), maxFraction, probe_.get());
-                if (!checkMotion_(probe_.get(), leader_.get()))
+                if (!seesBeyondTarget(maxFraction))
                     return maxFraction;  // nothing more in sight within this step
                 // Gallop back from the step's end (behind a taut leader the corner is near it), then bisect.
                 double hidden = 0.0, visible = maxFraction;
                 for (double stride = cornerTolerance_ / d; (visible - hidden) * d > cornerTolerance_; stride *= 2)
                 {
                     const double fraction = std::max(visible - stride, 0.5 * (hidden + visible));
-                    si_->getStateSpace()->interpolate(q_.get(), target_.get(), fraction, probe_.get());
-                    if (!checkMotion_(probe_.get(), leader_.get()))
+                    if (!seesBeyondTarget(fraction))
                     {
                         hidden = fraction;
                         break;
@@ -307,8 +312,7 @@ namespace ompl_ext
                 while ((visible - hidden) * d > cornerTolerance_)
                 {
                     const double mid = 0.5 * (hidden + visible);
-                    si_->getStateSpace()->interpolate(q_.get(), target_.get(), mid, probe_.get());
-                    if (checkMotion_(probe_.get(), leader_.get()))
+                    if (seesBeyondTarget(mid))
                         visible = mid;
                     else
                         hidden = mid;
