@@ -2,7 +2,7 @@
 each function can be tested on records made by hand (tests/report)."""
 import collections
 import math
-import statistics
+from statistics import median
 
 import numpy as np
 
@@ -11,10 +11,6 @@ COMPETITORS = ("RRTstar", "InformedRRTstar", "BITstar", "kBITstar", "ABITstar", 
 # Budgets of the planner tables and of the headline [s].
 PLANNER_BUDGETS = (0.1, 0.5, 1.0, 2.0, 5.0, 10.0)
 HEADLINE_BUDGETS = (0.1, 1.0, 10.0)
-
-
-def median(values):
-    return statistics.median(values)
 
 
 def trips_to_within(rows, tolerance):
