@@ -69,6 +69,7 @@ ompl_ext_component(core
   PUBLIC ompl::ompl Eigen3::Eigen)
 ompl_ext_component(collision
   SOURCES
+    ompl_ext/collision/BvhModel.cpp
     ompl_ext/collision/CertifiedMotionValidator.cpp
     ompl_ext/collision/ExactPlanarMotionValidator.cpp
     ompl_ext/collision/Geometry2D.cpp
@@ -77,6 +78,8 @@ ompl_ext_component(collision
     ompl_ext/collision/PlanarValidityChecker.cpp
     ompl_ext/collision/PlanarWorld.cpp
     ompl_ext/collision/Shapes.cpp
+    ompl_ext/collision/SpatialValidityChecker.cpp
+    ompl_ext/collision/SpatialWorld.cpp
     ompl_ext/collision/SphereCapValidityChecker.cpp
     ompl_ext/collision/VisibilityGraph.cpp
   PUBLIC ompl_ext_core fcl

@@ -8,6 +8,7 @@
 #include <fcl/narrowphase/collision.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/base/spaces/SE2StateSpace.h>
+#include <ompl/base/spaces/SE3StateSpace.h>
 
 #include "ompl_ext/spaces/SphereStateSpace.h"
 
@@ -63,6 +64,11 @@ namespace ompl_ext::benchmarks
     {
         if (env_.spaceType == environment::SpaceType::S2)
             return;
+        if (env_.spaceType == environment::SpaceType::SE3)
+        {
+            addSpatialGeometry();
+            return;
+        }
         for (const oc::PlanarObstacle &o : env_.obstacles)
         {
             if (const auto *box = std::get_if<oc::Box>(&o))
@@ -101,6 +107,66 @@ namespace ompl_ext::benchmarks
         }
     }
 
+    void FineCollisionCheck::addSpatialGeometry()
+    {
+        for (const oc::SpatialObstacle &o : env_.spatial.obstacles)
+        {
+            if (const auto *box = std::get_if<oc::Cuboid>(&o))
+            {
+                fcl::Transform3d tf = fcl::Transform3d::Identity();
+                tf.linear() = box->orientation.toRotationMatrix();
+                tf.translation() = box->center;
+                obstacles_.push_back(std::make_unique<fcl::CollisionObjectd>(std::make_shared<fcl::Boxd>(box->size), tf));
+            }
+            else if (const auto *sphere = std::get_if<oc::Sphere>(&o))
+            {
+                fcl::Transform3d tf = fcl::Transform3d::Identity();
+                tf.translation() = sphere->center;
+                obstacles_.push_back(
+                    std::make_unique<fcl::CollisionObjectd>(std::make_shared<fcl::Sphered>(sphere->radius), tf));
+            }
+            else
+                obstacles_.push_back(std::make_unique<fcl::CollisionObjectd>(bvh(std::get<oc::TriangleMesh>(o)),
+                                                                             fcl::Transform3d::Identity()));
+        }
+        const oc::SpatialRobot &robot = env_.spatial.robot;
+        switch (robot.type)
+        {
+            case oc::SpatialRobot::Type::POINT:
+                robot_ = std::make_shared<fcl::Sphered>(1e-12);
+                break;
+            case oc::SpatialRobot::Type::SPHERE:
+                robot_ = std::make_shared<fcl::Sphered>(robot.radius);
+                break;
+            case oc::SpatialRobot::Type::BOX:
+                robot_ = std::make_shared<fcl::Boxd>(robot.size);
+                break;
+            case oc::SpatialRobot::Type::MESH:
+                robot_ = bvh(robot.mesh);
+                break;
+        }
+    }
+
+    fcl::Transform3d FineCollisionCheck::transform(const ob::State *state) const
+    {
+        if (env_.spaceType == environment::SpaceType::SE3)
+        {
+            const auto *s = state->as<ob::SE3StateSpace::StateType>();
+            const auto &q = s->rotation();
+            fcl::Transform3d tf = fcl::Transform3d::Identity();
+            tf.linear() = Eigen::Quaterniond(q.w, q.x, q.y, q.z).normalized().toRotationMatrix();
+            tf.translation() = fcl::Vector3d(s->getX(), s->getY(), s->getZ());
+            return tf;
+        }
+        if (dynamic_cast<const ob::SE2StateSpace *>(si_->getStateSpace().get()) != nullptr)
+        {
+            const auto *s = state->as<ob::SE2StateSpace::StateType>();
+            return planar(s->getX(), s->getY(), s->getYaw());
+        }
+        const auto *s = state->as<ob::RealVectorStateSpace::StateType>();
+        return planar(s->values[0], s->values[1], 0.0);
+    }
+
     bool FineCollisionCheck::stateIsFree(const ob::State *state) const
     {
         if (!si_->satisfiesBounds(state))
@@ -115,19 +181,7 @@ namespace ompl_ext::benchmarks
                     return false;
             return true;
         }
-        double x, y, yaw = 0.0;
-        if (const auto *se2 = dynamic_cast<const ob::SE2StateSpace *>(si_->getStateSpace().get()))
-        {
-            (void)se2;
-            const auto *s = state->as<ob::SE2StateSpace::StateType>();
-            x = s->getX(), y = s->getY(), yaw = s->getYaw();
-        }
-        else
-        {
-            const auto *s = state->as<ob::RealVectorStateSpace::StateType>();
-            x = s->values[0], y = s->values[1];
-        }
-        const fcl::CollisionObjectd robot(robot_, planar(x, y, yaw));
+        const fcl::CollisionObjectd robot(robot_, transform(state));
         for (const auto &obstacle : obstacles_)
         {
             fcl::CollisionRequestd request;

@@ -2,8 +2,8 @@
 #define OMPL_EXT_BENCHMARKS_FINE_COLLISION_CHECK_
 
 // An independent re-check of optimiser and planner outputs: FCL's boolean collision of solid primitives (boxes,
-// cylinders, convex prisms of the polygons' triangles, meshes as BVHs) against the robot as an FCL box,
-// cylinder, sphere or mesh, at dense samples along every motion; closed-form angles for caps on S². It shares no
+// cylinders, convex prisms of the polygons' triangles, SE(3) cuboids and spheres, meshes as BVHs) against the robot
+// as an FCL box, cylinder, sphere or mesh, at dense samples along every motion; closed-form angles for caps on S². It shares no
 // code with PlanarWorld's 2D distances or the certified and exact validators.
 
 #include "ompl_ext/environment/Environment.h"
@@ -32,6 +32,12 @@ namespace ompl_ext::benchmarks
         bool stateIsFree(const ompl::base::State *state) const;
 
     private:
+        /** Obstacles and robot of an SE(3) environment as FCL solids (cuboids as boxes, spheres) or BVHs. */
+        void addSpatialGeometry();
+
+        /** Where \e state places the robot. */
+        fcl::Transform3d transform(const ompl::base::State *state) const;
+
         const environment::Environment &env_;
         ompl::base::SpaceInformationPtr si_;
         unsigned int samplesPerSegment_;

@@ -13,7 +13,8 @@ endfunction()
 
 ompl_ext_test_binary(ompl_ext_pursuit_tests ompl_ext::ompl_ext
   LocalPursuitObstacleTest.cpp LocalPursuitPlannerTest.cpp LocalPursuitTest.cpp PlannerRegistryTest.cpp TrailTest.cpp)
-ompl_ext_test_binary(ompl_ext_collision_tests ompl_ext::collision collision/ClearanceTest.cpp collision/PlanarCheckerTest.cpp)
+ompl_ext_test_binary(ompl_ext_collision_tests ompl_ext::collision collision/ClearanceTest.cpp collision/PlanarCheckerTest.cpp
+  collision/SpatialWorldTest.cpp)
 ompl_ext_test_binary(ompl_ext_environment_tests ompl_ext::environment environment/EnvironmentLoaderTest.cpp)
 ompl_ext_test_binary(ompl_ext_formation_tests ompl_ext::ompl_ext formation/FormationSimulatorTest.cpp)
 ompl_ext_test_binary(ompl_ext_spaces_tests ompl_ext::core spaces/DubinsStateSpaceTest.cpp spaces/SphereStateSpaceTest.cpp)

@@ -10,6 +10,7 @@
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/base/spaces/ReedsSheppStateSpace.h>
 #include <ompl/base/spaces/SE2StateSpace.h>
+#include <ompl/base/spaces/SE3StateSpace.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/util/RandomNumbers.h>
 
@@ -23,11 +24,12 @@ namespace ompl_ext::test
     /** The obstacle-free spaces every optimiser test runs on. */
     inline const std::vector<std::string> &spaceNames()
     {
-        static const std::vector<std::string> names{"r2", "s2", "se2", "dubins", "reedsshepp"};
+        static const std::vector<std::string> names{"r2", "s2", "se2", "dubins", "reedsshepp", "se3"};
         return names;
     }
 
-    /** A state space by name; planar ones have bounds [-5, 15]² (random states are drawn from [0, 10]²). */
+    /** A state space by name; planar ones have bounds [-5, 15]² (random states are drawn from [0, 10]²), SE(3)
+        [-5, 15]³. */
     inline ob::StateSpacePtr makeSpace(const std::string &name)
     {
         ob::RealVectorBounds bounds(2);
@@ -41,6 +43,15 @@ namespace ompl_ext::test
         }
         if (name == "s2")
             return std::make_shared<spaces::SphereStateSpace>();
+        if (name == "se3")
+        {
+            ob::RealVectorBounds box(3);
+            box.setLow(-5.0);
+            box.setHigh(15.0);
+            auto space = std::make_shared<ob::SE3StateSpace>();
+            space->setBounds(box);
+            return space;
+        }
         std::shared_ptr<ob::SE2StateSpace> space;
         if (name == "se2")
             space = std::make_shared<ob::SE2StateSpace>();
@@ -70,7 +81,7 @@ namespace ompl_ext::test
         return si;
     }
 
-    /** A random state; planar spaces draw positions from [0, 10]². */
+    /** A random state; planar spaces draw positions from [0, 10]², SE(3) from [0, 10]³ with a uniform rotation. */
     inline void randomState(const ob::SpaceInformationPtr &si, ompl::RNG &rng, ob::State *state)
     {
         const ob::StateSpacePtr &space = si->getStateSpace();
@@ -78,6 +89,18 @@ namespace ompl_ext::test
         {
             state->as<spaces::SphereStateSpace::StateType>()->setXYZ(rng.gaussian01(), rng.gaussian01(),
                                                                      rng.gaussian01());
+            return;
+        }
+        if (space->getType() == ob::STATE_SPACE_SE3)
+        {
+            auto *se3 = state->as<ob::SE3StateSpace::StateType>();
+            se3->setXYZ(rng.uniformReal(0.0, 10.0), rng.uniformReal(0.0, 10.0), rng.uniformReal(0.0, 10.0));
+            double q[4];
+            rng.quaternion(q);
+            se3->rotation().x = q[0];
+            se3->rotation().y = q[1];
+            se3->rotation().z = q[2];
+            se3->rotation().w = q[3];
             return;
         }
         if (space->getType() == ob::STATE_SPACE_REAL_VECTOR)

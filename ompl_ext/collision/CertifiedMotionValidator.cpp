@@ -7,6 +7,9 @@
 #include <ompl/base/spaces/DubinsStateSpace.h>
 #include <ompl/base/spaces/ReedsSheppStateSpace.h>
 #include <ompl/base/spaces/SE2StateSpace.h>
+#include <ompl/base/spaces/SE3StateSpace.h>
+
+#include <Eigen/Core>
 
 #include <cmath>
 #include <deque>
@@ -217,6 +220,26 @@ namespace ompl_ext::collision
             return [space](const ob::State *a, const ob::State *b) { return space->distance(a, b); };
         throw std::invalid_argument("CertifiedMotionValidator: no planar sweep bound for space '" + space->getName() +
                                     "'");
+    }
+
+    CertifiedMotionValidator::SweepBound CertifiedMotionValidator::spatialSweepBound(const ob::SpaceInformationPtr &si,
+                                                                                     double boundingRadius)
+    {
+        if (dynamic_cast<const ob::SE3StateSpace *>(si->getStateSpace().get()) == nullptr)
+            throw std::invalid_argument("CertifiedMotionValidator: spatialSweepBound needs an SE(3) space, got '" +
+                                        si->getStateSpace()->getName() + "'");
+        const double r = boundingRadius;
+        return [r](const ob::State *a, const ob::State *b) {
+            const auto *p = a->as<ob::SE3StateSpace::StateType>();
+            const auto *q = b->as<ob::SE3StateSpace::StateType>();
+            const ob::SO3StateSpace::StateType &u = p->rotation(), &v = q->rotation();
+            const double dot = std::abs(u.x * v.x + u.y * v.y + u.z * v.z + u.w * v.w) /
+                               std::sqrt((u.x * u.x + u.y * u.y + u.z * u.z + u.w * u.w) *
+                                         (v.x * v.x + v.y * v.y + v.z * v.z + v.w * v.w));
+            const double angle = 2.0 * std::acos(std::min(1.0, dot));
+            return Eigen::Vector3d(q->getX() - p->getX(), q->getY() - p->getY(), q->getZ() - p->getZ()).norm() +
+                   r * angle;
+        };
     }
 
     CertifiedMotionValidator::SweepBound CertifiedMotionValidator::sphereSweepBound(const ob::SpaceInformationPtr &si)

@@ -1,5 +1,7 @@
 #include "ompl_ext/collision/PlanarWorld.h"
 
+#include "ompl_ext/collision/BvhModel.h"
+
 #include <fcl/broadphase/default_broadphase_callbacks.h>
 #include <fcl/geometry/bvh/BVH_model.h>
 #include <fcl/geometry/shape/sphere.h>
@@ -23,24 +25,10 @@ namespace ompl_ext::collision
             return tf;
         }
 
-        std::shared_ptr<fcl::BVHModel<fcl::OBBRSSd>> meshModel(const TriangleMesh &mesh)
-        {
-            if (mesh.triangles.empty())
-                throw std::invalid_argument("mesh '" + mesh.source + "' has no triangles");
-            auto model = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
-            std::vector<fcl::Triangle> triangles;
-            for (const auto &t : mesh.triangles)
-                triangles.emplace_back(t[0], t[1], t[2]);
-            model->beginModel();
-            model->addSubModel(mesh.vertices, triangles);
-            model->endModel();
-            return model;
-        }
-
         /** \e outline (counter-clockwise) extruded to z in [-h/2, h/2] as a closed triangle mesh. */
         std::shared_ptr<fcl::BVHModel<fcl::OBBRSSd>> prismModel(const std::vector<Eigen::Vector2d> &outline, double h)
         {
-            return meshModel(extrude(Polygon{outline}, -0.5 * h, 0.5 * h));
+            return bvhModel(extrude(Polygon{outline}, -0.5 * h, 0.5 * h));
         }
     }  // namespace
 
@@ -73,7 +61,7 @@ namespace ompl_ext::collision
         }
         else
         {
-            auto object = std::make_unique<fcl::CollisionObjectd>(meshModel(std::get<TriangleMesh>(obstacle)),
+            auto object = std::make_unique<fcl::CollisionObjectd>(bvhModel(std::get<TriangleMesh>(obstacle)),
                                                                   fcl::Transform3d::Identity());
             object->computeAABB();
             manager_->registerObject(object.get());
@@ -121,7 +109,7 @@ namespace ompl_ext::collision
                 std::vector<Eigen::Vector2d> points;
                 for (const Eigen::Vector3d &v : robot.mesh.vertices)
                     points.push_back(v.head<2>());
-                return {{convexHull(points), 0.0}, meshModel(robot.mesh)};
+                return {{convexHull(points), 0.0}, bvhModel(robot.mesh)};
             }
         }
         throw std::invalid_argument("unknown robot type");

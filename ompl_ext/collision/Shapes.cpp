@@ -87,6 +87,77 @@ namespace ompl_ext::collision
         return 0.0;
     }
 
+    SpatialRobot SpatialRobot::point()
+    {
+        return {};
+    }
+
+    SpatialRobot SpatialRobot::sphere(double radius)
+    {
+        if (!(radius > 0.0) || !std::isfinite(radius))
+            throw std::invalid_argument("sphere robot radius must be positive and finite");
+        SpatialRobot robot;
+        robot.type = Type::SPHERE;
+        robot.radius = radius;
+        return robot;
+    }
+
+    SpatialRobot SpatialRobot::box(const Eigen::Vector3d &size)
+    {
+        if (!(size.array() > 0.0).all() || !size.allFinite())
+            throw std::invalid_argument("box robot size must be positive and finite");
+        SpatialRobot robot;
+        robot.type = Type::BOX;
+        robot.size = size;
+        return robot;
+    }
+
+    SpatialRobot SpatialRobot::fromMesh(TriangleMesh mesh)
+    {
+        if (mesh.triangles.empty())
+            throw std::invalid_argument("robot mesh '" + mesh.source + "' has no triangles");
+        SpatialRobot robot;
+        robot.type = Type::MESH;
+        robot.mesh = std::move(mesh);
+        return robot;
+    }
+
+    double SpatialRobot::boundingRadius() const
+    {
+        switch (type)
+        {
+            case Type::POINT:
+                return 0.0;
+            case Type::SPHERE:
+                return radius;
+            case Type::BOX:
+                return 0.5 * size.norm();
+            case Type::MESH:
+            {
+                double r = 0.0;
+                for (const Eigen::Vector3d &v : mesh.vertices)
+                    r = std::max(r, v.norm());
+                return r;
+            }
+        }
+        return 0.0;
+    }
+
+    TriangleMesh surfaceMesh(const Cuboid &cuboid)
+    {
+        TriangleMesh mesh;
+        mesh.source = "cuboid";
+        const Eigen::Vector3d h = 0.5 * cuboid.size;
+        for (int i = 0; i < 8; ++i)  // vertex i has corner signs (bit 0: x, bit 1: y, bit 2: z)
+        {
+            const Eigen::Vector3d corner((i & 1) ? h.x() : -h.x(), (i & 2) ? h.y() : -h.y(), (i & 4) ? h.z() : -h.z());
+            mesh.vertices.push_back(cuboid.center + cuboid.orientation * corner);
+        }
+        mesh.triangles = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
+                          {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
+        return mesh;
+    }
+
     std::vector<Eigen::Vector2d> corners(const Box &box)
     {
         const Eigen::Rotation2Dd rotation(box.yaw);

@@ -2,12 +2,10 @@
 
 #include "ompl_ext/PlannerRegistry.h"
 
-#include "ompl_ext/spaces/TerrainStateSpace.h"
-#include "ompl_ext/terrain/GridHeightMap.h"
-
 #include "ompl_ext/collision/CertifiedMotionValidator.h"
 #include "ompl_ext/collision/ExactPlanarMotionValidator.h"
 #include "ompl_ext/collision/PlanarValidityChecker.h"
+#include "ompl_ext/collision/SpatialValidityChecker.h"
 #include "ompl_ext/spaces/CurveBoundsMotionValidator.h"
 #include "ompl_ext/spaces/DubinsStateSpace.h"
 #include "ompl_ext/spaces/SphereStateSpace.h"
@@ -17,6 +15,7 @@
 #include <ompl/base/ScopedState.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/base/spaces/SE2StateSpace.h>
+#include <ompl/base/spaces/SE3StateSpace.h>
 
 #include <algorithm>
 #include <cmath>
@@ -57,15 +56,29 @@ namespace ompl_ext::environment
             }
             for (const collision::SphericalCap &cap : env.caps)
                 thinnest = std::min(thinnest, 2.0 * cap.angularRadius);
+            for (const collision::SpatialObstacle &o : env.spatial.obstacles)
+            {
+                if (const auto *cuboid = std::get_if<collision::Cuboid>(&o))
+                    thinnest = std::min(thinnest, cuboid->size.minCoeff());
+                else if (const auto *sphere = std::get_if<collision::Sphere>(&o))
+                    thinnest = std::min(thinnest, 2.0 * sphere->radius);
+            }
             return thinnest;
         }
 
         /** The most any point of the robot moves between two consecutive samples of a discrete check, per unit of
             the longest-valid-segment fraction. OMPL samples compound spaces (SE(2)) per component: positions every
             fraction·extent(R²), angles every fraction·π. The Dubins and Reeds-Shepp spaces here sample their curves
-            every fraction·maximumExtent of length, along which a point moves at most (1 + r/ρ) per unit. */
+            every fraction·maximumExtent of length, along which a point moves at most (1 + r/ρ) per unit. SE(3) is
+            sampled per component too: positions every fraction·extent(R³), rotations every fraction·π/2 of SO(3)'s
+            distance, which is half the rotation angle. */
         double sweepPerUnitFraction(const Environment &env, const ob::StateSpace &space)
         {
+            if (env.spaceType == SpaceType::SE3)
+            {
+                const auto &se3 = static_cast<const ob::SE3StateSpace &>(space);
+                return se3.getSubspace(0)->getMaximumExtent() + env.spatial.robot.boundingRadius() * M_PI;
+            }
             const double r = env.robot.boundingRadius();
             if (env.spaceType == SpaceType::SE2)
             {
@@ -88,6 +101,17 @@ namespace ompl_ext::environment
             const ob::StateSpacePtr &space = state.getSpace();
             if (env.spaceType == SpaceType::S2)
                 state->as<spaces::SphereStateSpace::StateType>()->setLongitudeColatitude(values.at(0), values.at(1));
+            else if (env.spaceType == SpaceType::SE3)
+            {
+                auto *se3 = state->as<ob::SE3StateSpace::StateType>();
+                se3->setXYZ(values.at(0), values.at(1), values.at(2));
+                const Eigen::Vector4d q = Eigen::Vector4d(values.at(3), values.at(4), values.at(5), values.at(6))
+                                              .normalized();  // the readers check the norm is about 1
+                se3->rotation().x = q[0];
+                se3->rotation().y = q[1];
+                se3->rotation().z = q[2];
+                se3->rotation().w = q[3];
+            }
             else if (env.spaceType == SpaceType::R2 || env.spaceType == SpaceType::TERRAIN)
             {
                 state[0] = values.at(0);
@@ -124,7 +148,8 @@ namespace ompl_ext::environment
                                                                            {SpaceType::SE2, "se2"},
                                                                            {SpaceType::DUBINS, "dubins"},
                                                                            {SpaceType::REEDS_SHEPP, "reedsshepp"},
-                                                                           {SpaceType::TERRAIN, "terrain"}};
+                                                                           {SpaceType::TERRAIN, "terrain"},
+                                                                           {SpaceType::SE3, "se3"}};
         };
         template <>
         struct Names<SurfaceType>
@@ -212,6 +237,8 @@ namespace ompl_ext::environment
 
     std::size_t poseDimension(SpaceType type)
     {
+        if (type == SpaceType::SE3)
+            return 7;
         return type == SpaceType::R2 || type == SpaceType::S2 || type == SpaceType::TERRAIN ? 2 : 3;
     }
 
@@ -233,6 +260,8 @@ namespace ompl_ext::environment
     {
         if (env.spaceType == SpaceType::REEDS_SHEPP || env.spaceType == SpaceType::TERRAIN)
             return MotionCheck::DISCRETE;
+        if (env.spaceType == SpaceType::SE3)
+            return MotionCheck::CERTIFIED;
         const bool round = env.robot.type == collision::PlanarRobot::Type::POINT ||
                            env.robot.type == collision::PlanarRobot::Type::DISC;
         const bool primitives = std::none_of(env.obstacles.begin(), env.obstacles.end(), [](const auto &o) {
@@ -252,6 +281,14 @@ namespace ompl_ext::environment
     {
         auto world = std::make_shared<collision::PlanarWorld>();
         for (const collision::PlanarObstacle &o : environment.obstacles)
+            world->add(o);
+        return world;
+    }
+
+    collision::SpatialWorldPtr makeSpatialWorld(const Environment &environment)
+    {
+        auto world = std::make_shared<collision::SpatialWorld>();
+        for (const collision::SpatialObstacle &o : environment.spatial.obstacles)
             world->add(o);
         return world;
     }
@@ -293,6 +330,18 @@ namespace ompl_ext::environment
             {
                 case SpaceType::S2:
                     return std::make_shared<spaces::SphereStateSpace>();
+                case SpaceType::SE3:
+                {
+                    ob::RealVectorBounds box(3);
+                    for (int i = 0; i < 3; ++i)
+                    {
+                        box.setLow(i, env.spatial.low[i]);
+                        box.setHigh(i, env.spatial.high[i]);
+                    }
+                    auto se3 = std::make_shared<ob::SE3StateSpace>();
+                    se3->setBounds(box);
+                    return se3;
+                }
                 case SpaceType::R2:
                 {
                     auto r2 = std::make_shared<ob::RealVectorStateSpace>(2);
@@ -335,6 +384,9 @@ namespace ompl_ext::environment
                 si->setStateValidityChecker(std::make_shared<collision::SphereCapValidityChecker>(
                     si, env.caps, env.bodyRadius, std::vector<std::shared_ptr<fcl::CollisionObjectd>>{},
                     env.clearance));
+            else if (env.spaceType == SpaceType::SE3)
+                si->setStateValidityChecker(std::make_shared<collision::SpatialValidityChecker>(
+                    si, makeSpatialWorld(env), env.spatial.robot, env.clearance));
             else
                 si->setStateValidityChecker(
                     std::make_shared<collision::PlanarValidityChecker>(si, makeWorld(env), env.robot, env.clearance));
@@ -348,9 +400,20 @@ namespace ompl_ext::environment
                 return env.resolution;
             double fraction = std::min(kMaxResolutionFraction,
                                        kThinnestFeatureFraction * thinnestFeature(env) / space.getMaximumExtent());
-            if (env.clearance > 0.0 && !(env.obstacles.empty() && env.caps.empty()))
+            if (env.clearance > 0.0 && !(env.obstacles.empty() && env.caps.empty() && env.spatial.obstacles.empty()))
                 fraction = std::min(fraction, env.clearance / sweepPerUnitFraction(env, space));
             return fraction;
+        }
+
+        collision::CertifiedMotionValidator::SweepBound certifiedSweepBound(const Environment &env,
+                                                                            const ob::SpaceInformationPtr &si)
+        {
+            using collision::CertifiedMotionValidator;
+            if (env.spaceType == SpaceType::S2)
+                return CertifiedMotionValidator::sphereSweepBound(si);
+            if (env.spaceType == SpaceType::SE3)
+                return CertifiedMotionValidator::spatialSweepBound(si, env.spatial.robot.boundingRadius());
+            return CertifiedMotionValidator::planarSweepBound(si, env.robot.boundingRadius());
         }
 
         void setMotionValidator(const Environment &env, const ob::SpaceInformationPtr &si)
@@ -369,8 +432,9 @@ namespace ompl_ext::environment
                         if (env.spaceType == SpaceType::TERRAIN)
                             throw std::invalid_argument(
                                 "terrain motions are surface geodesics, not chart lines: use discrete");
-                        if (env.spaceType == SpaceType::S2)
-                            throw std::invalid_argument("no exact motion test on S²; use certified");
+                        if (env.spaceType == SpaceType::S2 || env.spaceType == SpaceType::SE3)
+                            throw std::invalid_argument(std::string("no exact motion test on ") +
+                                                        toString(env.spaceType) + "; use certified");
                         si->setMotionValidator(std::make_shared<collision::ExactPlanarMotionValidator>(
                             si,
                             std::static_pointer_cast<collision::PlanarValidityChecker>(si->getStateValidityChecker())));
@@ -378,11 +442,8 @@ namespace ompl_ext::environment
                     case MotionCheck::CERTIFIED:
                         if (env.spaceType == SpaceType::TERRAIN)
                             throw std::invalid_argument("no certified motion check on terrain: use discrete");
-                        si->setMotionValidator(std::make_shared<collision::CertifiedMotionValidator>(
-                            si,
-                            env.spaceType == SpaceType::S2 ?
-                                collision::CertifiedMotionValidator::sphereSweepBound(si) :
-                                collision::CertifiedMotionValidator::planarSweepBound(si, env.robot.boundingRadius())));
+                        si->setMotionValidator(
+                            std::make_shared<collision::CertifiedMotionValidator>(si, certifiedSweepBound(env, si)));
                         break;
                 }
             }

@@ -20,6 +20,9 @@ namespace ompl_ext::environment
     {
         namespace fs = std::filesystem;
 
+        /** How far from 1 the norm of a start or goal quaternion may be (files print a few digits). */
+        constexpr double kQuaternionNormTolerance = 1e-3;
+
         /** Reads one YAML file, turning every problem into an EnvironmentError with its line. */
         class YamlReader
         {
@@ -106,6 +109,12 @@ namespace ompl_ext::environment
             {
                 const std::vector<double> v = numbers(node, key, 2);
                 return {v[0], v[1]};
+            }
+
+            Eigen::Vector3d point3(const YAML::Node &node, const std::string &key) const
+            {
+                const std::vector<double> v = numbers(node, key, 3);
+                return {v[0], v[1], v[2]};
             }
 
             std::string text(const YAML::Node &node, const std::string &key) const
@@ -207,7 +216,16 @@ namespace ompl_ext::environment
             const std::string typeName = in.text(type, "space.type");
             if (!fromString(typeName, &env.spaceType))
                 in.fail(type, "space.type", "unknown space '" + typeName + "' (" + allNames<SpaceType>() + ")");
-            if (env.spaceType != SpaceType::S2)
+            if (env.spaceType == SpaceType::SE3)
+            {
+                const YAML::Node bounds = in.require(node, "space", "bounds");
+                in.checkKeys(bounds, "space.bounds", {"low", "high"});
+                env.spatial.low = in.point3(in.require(bounds, "space.bounds", "low"), "space.bounds.low");
+                env.spatial.high = in.point3(in.require(bounds, "space.bounds", "high"), "space.bounds.high");
+                if (!(env.spatial.low.array() < env.spatial.high.array()).all())
+                    in.fail(bounds, "space.bounds", "low must be below high in every coordinate");
+            }
+            else if (env.spaceType != SpaceType::S2)
             {
                 const YAML::Node bounds = in.require(node, "space", "bounds");
                 in.checkKeys(bounds, "space.bounds", {"low", "high"});
@@ -228,11 +246,54 @@ namespace ompl_ext::environment
                 in.fail(node["surface"], "space.surface", "only terrain has one");
         }
 
+        /** An SE(3) robot: point, sphere (radius), box (size [x, y, z]) or mesh (file). */
+        void readSpatialRobot(const YamlReader &in, const YAML::Node &node, const std::string &type,
+                              Environment &env)
+        {
+            const auto only = [&](const std::string &key) {
+                for (const auto &entry : node)
+                {
+                    const std::string name = in.keyName(entry.first, "robot");
+                    if (name != "type" && name != key)
+                        in.fail(entry.first, "robot." + name, "not a parameter of a " + type + " robot");
+                }
+            };
+            if (type == "point")
+            {
+                only("");
+                env.spatial.robot = collision::SpatialRobot::point();
+            }
+            else if (type == "sphere")
+            {
+                only("radius");
+                env.spatial.robot =
+                    collision::SpatialRobot::sphere(in.positive(in.require(node, "robot", "radius"), "robot.radius"));
+            }
+            else if (type == "box")
+            {
+                only("size");
+                const Eigen::Vector3d size = in.point3(in.require(node, "robot", "size"), "robot.size");
+                if (!(size.array() > 0.0).all())
+                    in.fail(node["size"], "robot.size", "must be positive");
+                env.spatial.robot = collision::SpatialRobot::box(size);
+            }
+            else if (type == "mesh")
+            {
+                only("file");
+                env.spatial.robot =
+                    collision::SpatialRobot::fromMesh(in.mesh(in.require(node, "robot", "file"), "robot.file"));
+            }
+            else
+                in.fail(node["type"], "robot.type", "unknown robot '" + type + "' on se3 (point, sphere, box, mesh)");
+        }
+
         void readRobot(const YamlReader &in, const YAML::Node &node, Environment &env)
         {
             in.checkKeys(node, "robot", {"type", "radius", "size", "file"});
             const YAML::Node typeNode = in.require(node, "robot", "type");
             const std::string type = in.text(typeNode, "robot.type");
+            if (env.spaceType == SpaceType::SE3)
+                return readSpatialRobot(in, node, type, env);
             const auto only = [&](const std::set<std::string> &keys) {
                 for (const auto &entry : node)
                 {
@@ -278,12 +339,46 @@ namespace ompl_ext::environment
                 in.fail(typeNode, "robot.type", "unknown robot '" + type + "' (point, disc, box, mesh)");
         }
 
+        /** An SE(3) obstacle: box (center, size, optional yaw about z), sphere (center, radius) or mesh (file). */
+        void readSpatialObstacle(const YamlReader &in, const YAML::Node &node, const std::string &key,
+                                 const std::string &type, Environment &env)
+        {
+            if (type == "box")
+            {
+                in.checkKeys(node, key, {"type", "center", "size", "yaw"});
+                collision::Cuboid box;
+                box.center = in.point3(in.require(node, key, "center"), key + ".center");
+                box.size = in.point3(in.require(node, key, "size"), key + ".size");
+                if (!(box.size.array() > 0.0).all())
+                    in.fail(node["size"], key + ".size", "must be positive");
+                if (node["yaw"])
+                    box.orientation = Eigen::AngleAxisd(in.number(node["yaw"], key + ".yaw"), Eigen::Vector3d::UnitZ());
+                env.spatial.obstacles.emplace_back(box);
+            }
+            else if (type == "sphere")
+            {
+                in.checkKeys(node, key, {"type", "center", "radius"});
+                env.spatial.obstacles.emplace_back(
+                    collision::Sphere{in.point3(in.require(node, key, "center"), key + ".center"),
+                                      in.positive(in.require(node, key, "radius"), key + ".radius")});
+            }
+            else if (type == "mesh")
+            {
+                in.checkKeys(node, key, {"type", "file"});
+                env.spatial.obstacles.emplace_back(in.mesh(in.require(node, key, "file"), key + ".file"));
+            }
+            else
+                in.fail(node["type"], key + ".type", "unknown obstacle '" + type + "' on se3 (box, sphere, mesh)");
+        }
+
         void readObstacle(const YamlReader &in, const YAML::Node &node, const std::string &key, Environment &env)
         {
             if (!node.IsMap())
                 in.fail(node, key, "expected a mapping");
             const YAML::Node typeNode = in.require(node, key, "type");
             const std::string type = in.text(typeNode, key + ".type");
+            if (env.spaceType == SpaceType::SE3)
+                return readSpatialObstacle(in, node, key, type, env);
             const bool sphere = env.spaceType == SpaceType::S2;
             if (sphere != (type == "cap"))
                 in.fail(typeNode, key + ".type", sphere ? "obstacles on s2 are caps" : "caps exist only on s2");
@@ -386,6 +481,16 @@ namespace ompl_ext::environment
             const std::size_t dimension = poseDimension(env.spaceType);
             env.start = in.numbers(in.require(root, "", "start"), "start", dimension);
             env.goal = in.numbers(in.require(root, "", "goal"), "goal", dimension);
+            if (env.spaceType == SpaceType::SE3)
+                for (const std::string key : {"start", "goal"})
+                {
+                    const std::vector<double> &pose = key == "start" ? env.start : env.goal;
+                    const double norm = Eigen::Vector4d(pose[3], pose[4], pose[5], pose[6]).norm();
+                    if (!(std::abs(norm - 1.0) <= kQuaternionNormTolerance))
+                        in.fail(root[key], key,
+                                "[x, y, z, qx, qy, qz, qw]: the quaternion's norm is " + std::to_string(norm) +
+                                    ", not 1");
+                }
             if (root["optimum"])
                 env.optimum = in.positive(root["optimum"], "optimum");
             if (root["best_known"])

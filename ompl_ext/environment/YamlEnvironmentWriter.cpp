@@ -26,12 +26,25 @@ namespace ompl_ext::environment
             out << YAML::Flow << YAML::BeginSeq << a << b << YAML::EndSeq;
         }
 
+        void triple(YAML::Emitter &out, const Eigen::Vector3d &v)
+        {
+            out << YAML::Flow << YAML::BeginSeq << v.x() << v.y() << v.z() << YAML::EndSeq;
+        }
+
         /** `space`: type, bounds, turning radius, surface. */
         void writeSpace(YAML::Emitter &out, const Environment &env, const std::string &file)
         {
             out << YAML::Key << "space" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "type"
                 << YAML::Value << toString(env.spaceType);
-            if (env.spaceType != SpaceType::S2)
+            if (env.spaceType == SpaceType::SE3)
+            {
+                out << YAML::Key << "bounds" << YAML::Value << YAML::BeginMap << YAML::Key << "low" << YAML::Value;
+                triple(out, env.spatial.low);
+                out << YAML::Key << "high" << YAML::Value;
+                triple(out, env.spatial.high);
+                out << YAML::EndMap;
+            }
+            else if (env.spaceType != SpaceType::S2)
             {
                 out << YAML::Key << "bounds" << YAML::Value << YAML::BeginMap << YAML::Key << "low" << YAML::Value;
                 pair(out, env.low.x(), env.low.y());
@@ -74,7 +87,26 @@ namespace ompl_ext::environment
         void writeRobot(YAML::Emitter &out, const Environment &env, const std::string &file)
         {
             out << YAML::Key << "robot" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "type";
-            if (env.spaceType == SpaceType::S2)
+            if (env.spaceType == SpaceType::SE3)
+                switch (env.spatial.robot.type)
+                {
+                    case collision::SpatialRobot::Type::POINT:
+                        out << YAML::Value << "point";
+                        break;
+                    case collision::SpatialRobot::Type::SPHERE:
+                        out << YAML::Value << "sphere" << YAML::Key << "radius" << YAML::Value
+                            << env.spatial.robot.radius;
+                        break;
+                    case collision::SpatialRobot::Type::BOX:
+                        out << YAML::Value << "box" << YAML::Key << "size" << YAML::Value;
+                        triple(out, env.spatial.robot.size);
+                        break;
+                    case collision::SpatialRobot::Type::MESH:
+                        out << YAML::Value << "mesh" << YAML::Key << "file" << YAML::Value
+                            << relative(file, env.spatial.robot.mesh.source);
+                        break;
+                }
+            else if (env.spaceType == SpaceType::S2)
             {
                 if (env.bodyRadius > 0.0)
                     out << YAML::Value << "disc" << YAML::Key << "radius" << YAML::Value << env.bodyRadius;
@@ -102,7 +134,35 @@ namespace ompl_ext::environment
             out << YAML::EndMap;
         }
 
-        /** `obstacles`: planar shapes (meshes by their source files), then S² caps. */
+        /** One SE(3) obstacle; a box's orientation must be a rotation about z (the format's `yaw`). */
+        void writeSpatialObstacle(YAML::Emitter &out, const collision::SpatialObstacle &o, const std::string &file)
+        {
+            out << YAML::Flow << YAML::BeginMap;
+            if (const auto *box = std::get_if<collision::Cuboid>(&o))
+            {
+                const Eigen::Vector3d axis = box->orientation.vec();
+                if (std::hypot(axis.x(), axis.y()) > 1e-12)
+                    throw EnvironmentError(file, 0, "obstacles",
+                                           "a box rotated about an axis other than z cannot be written (yaw only)");
+                out << YAML::Key << "type" << YAML::Value << "box" << YAML::Key << "center" << YAML::Value;
+                triple(out, box->center);
+                out << YAML::Key << "size" << YAML::Value;
+                triple(out, box->size);
+                out << YAML::Key << "yaw" << YAML::Value << 2.0 * std::atan2(axis.z(), box->orientation.w());
+            }
+            else if (const auto *sphere = std::get_if<collision::Sphere>(&o))
+            {
+                out << YAML::Key << "type" << YAML::Value << "sphere" << YAML::Key << "center" << YAML::Value;
+                triple(out, sphere->center);
+                out << YAML::Key << "radius" << YAML::Value << sphere->radius;
+            }
+            else
+                out << YAML::Key << "type" << YAML::Value << "mesh" << YAML::Key << "file" << YAML::Value
+                    << relative(file, std::get<collision::TriangleMesh>(o).source);
+            out << YAML::EndMap;
+        }
+
+        /** `obstacles`: planar shapes (meshes by their source files), SE(3) shapes, then S² caps. */
         void writeObstacles(YAML::Emitter &out, const Environment &env, const std::string &file)
         {
             out << YAML::Key << "obstacles" << YAML::Value << YAML::BeginSeq;
@@ -136,6 +196,8 @@ namespace ompl_ext::environment
                         << relative(file, std::get<collision::TriangleMesh>(o).source);
                 out << YAML::EndMap;
             }
+            for (const collision::SpatialObstacle &o : env.spatial.obstacles)
+                writeSpatialObstacle(out, o, file);
             for (const collision::SphericalCap &cap : env.caps)
             {
                 out << YAML::Flow << YAML::BeginMap << YAML::Key << "type" << YAML::Value << "cap" << YAML::Key

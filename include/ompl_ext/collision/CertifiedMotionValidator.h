@@ -84,6 +84,12 @@ namespace ompl_ext::collision
             of its own curves, so no bound is known). */
         static SweepBound planarSweepBound(const ompl::base::SpaceInformationPtr &si, double boundingRadius);
 
+        /** \brief The sweep bound for a rigid body on ompl::base::SE3StateSpace whose points lie within
+            \e boundingRadius of its origin: |Δp| + r·θ, with θ = 2·acos|q₁·q₂| the rotation angle of the space's own
+            interpolation (linear in position, slerp in rotation, at constant rates). Throws std::invalid_argument
+            for other spaces. */
+        static SweepBound spatialSweepBound(const ompl::base::SpaceInformationPtr &si, double boundingRadius);
+
         /** \brief The sweep bound on ompl_ext::spaces::SphereStateSpace: the great-circle angle (clearance in radians).
          */
         static SweepBound sphereSweepBound(const ompl::base::SpaceInformationPtr &si);

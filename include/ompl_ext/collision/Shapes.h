@@ -2,6 +2,7 @@
 #define OMPL_EXT_COLLISION_SHAPES_
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include <array>
 #include <string>
@@ -67,6 +68,54 @@ namespace ompl_ext::collision
             when the body rotates). */
         double boundingRadius() const;
     };
+
+    /** \brief A cuboid of side lengths \e size (along its own axes), centred at \e center, rotated by
+        \e orientation: a solid obstacle of an SE(3) world. */
+    struct Cuboid
+    {
+        Eigen::Vector3d center{0.0, 0.0, 0.0};
+        Eigen::Vector3d size{1.0, 1.0, 1.0};
+        Eigen::Quaterniond orientation{Eigen::Quaterniond::Identity()};
+    };
+
+    /** \brief A solid ball: an obstacle of an SE(3) world. */
+    struct Sphere
+    {
+        Eigen::Vector3d center{0.0, 0.0, 0.0};
+        double radius{1.0};
+    };
+
+    /** \brief An obstacle of an SE(3) world. Cuboids and spheres are solid; meshes are tested by their surface, as
+        in OMPL.app. */
+    using SpatialObstacle = std::variant<Cuboid, Sphere, TriangleMesh>;
+
+    /** \brief A rigid body in its own frame, at the origin of SE(3) states. */
+    struct SpatialRobot
+    {
+        enum class Type
+        {
+            POINT,
+            SPHERE,
+            BOX,
+            MESH
+        };
+        Type type{Type::POINT};
+        double radius{0.0};                   ///< SPHERE
+        Eigen::Vector3d size{0.0, 0.0, 0.0};  ///< BOX: side lengths along x, y, z, centred at the origin
+        TriangleMesh mesh;                    ///< MESH
+
+        static SpatialRobot point();
+        static SpatialRobot sphere(double radius);
+        static SpatialRobot box(const Eigen::Vector3d &size);
+        static SpatialRobot fromMesh(TriangleMesh mesh);
+
+        /** \brief Largest distance of a point of the body from its origin (bounds how far any point moves when the
+            body rotates). */
+        double boundingRadius() const;
+    };
+
+    /** \brief The closed triangle mesh of \e cuboid's surface (8 vertices, 12 outward-facing triangles). */
+    TriangleMesh surfaceMesh(const Cuboid &cuboid);
 
     /** \brief The four corners of \e box, counter-clockwise. */
     std::vector<Eigen::Vector2d> corners(const Box &box);

@@ -2,6 +2,7 @@
 #define OMPL_EXT_ENVIRONMENT_ENVIRONMENT_
 
 #include "ompl_ext/collision/PlanarWorld.h"
+#include "ompl_ext/collision/SpatialWorld.h"
 #include "ompl_ext/collision/SphereCapValidityChecker.h"
 #include "ompl_ext/terrain/HeightField.h"
 
@@ -50,7 +51,8 @@ namespace ompl_ext::environment
         SE2,          ///< "se2": a planar rigid body
         DUBINS,       ///< "dubins": a forward-only car (spaces::DubinsStateSpace)
         REEDS_SHEPP,  ///< "reedsshepp": a car that also reverses (spaces::ReedsSheppStateSpace)
-        TERRAIN       ///< "terrain": a height-field surface (spaces::TerrainStateSpace)
+        TERRAIN,      ///< "terrain": a height-field surface (spaces::TerrainStateSpace)
+        SE3           ///< "se3": a rigid body in 3D (ompl::base::SE3StateSpace)
     };
 
     /** \brief The kind of a terrain surface (`space.surface.type`). */
@@ -90,7 +92,8 @@ namespace ompl_ext::environment
     /** \brief Dubins and Reeds-Shepp: the spaces with a turning radius. */
     bool isCar(SpaceType type);
 
-    /** \brief Numbers in a start or goal: 2 on R², S² and terrain, 3 (x, y, yaw) on the SE(2)-like spaces. */
+    /** \brief Numbers in a start or goal: 2 on R², S² and terrain, 3 (x, y, yaw) on the SE(2)-like spaces, 7 on SE(3)
+        (x, y, z and the quaternion qx, qy, qz, qw, as OMPL prints SE(3) states). */
     std::size_t poseDimension(SpaceType type);
 
     /** \brief The surface of a terrain environment, as written in the file. */
@@ -104,6 +107,15 @@ namespace ompl_ext::environment
 
         /** \brief The height field over [low, high]. Throws std::runtime_error for an unreadable height map. */
         terrain::HeightFieldPtr make(const Eigen::Vector2d &low, const Eigen::Vector2d &high) const;
+    };
+
+    /** \brief The 3D part of an SE(3) environment: position bounds, robot and obstacles. */
+    struct SpatialScene
+    {
+        Eigen::Vector3d low{0.0, 0.0, 0.0};
+        Eigen::Vector3d high{1.0, 1.0, 1.0};
+        collision::SpatialRobot robot;
+        std::vector<collision::SpatialObstacle> obstacles;
     };
 
     /** \brief Benchmark settings a problem file may carry (OMPL.app's `[benchmark]` section). */
@@ -130,7 +142,8 @@ namespace ompl_ext::environment
         double bodyRadius{0.0};        ///< s2: geodesic radius of the body
         std::vector<collision::PlanarObstacle> obstacles;
         std::vector<collision::SphericalCap> caps;
-        std::vector<double> start;  ///< r2 [x, y]; se2-like [x, y, yaw]; s2 [longitude, colatitude]
+        SpatialScene spatial;       ///< se3: bounds, robot and obstacles
+        std::vector<double> start;  ///< r2 [x, y]; se2-like [x, y, yaw]; s2 [longitude, colatitude]; se3 (poseDimension)
         std::vector<double> goal;
         std::optional<double> optimum;    ///< exact shortest length, if known
         std::optional<double> bestKnown;  ///< best length found so far, if recorded
@@ -177,6 +190,9 @@ namespace ompl_ext::environment
 
     /** \brief The world of a planar environment (its obstacles in FCL). */
     collision::PlanarWorldPtr makeWorld(const Environment &environment);
+
+    /** \brief The world of an SE(3) environment. */
+    collision::SpatialWorldPtr makeSpatialWorld(const Environment &environment);
 
 }  // namespace ompl_ext::environment
 
