@@ -22,6 +22,7 @@ namespace
     namespace oc = ompl_ext::collision;
     namespace oe = ompl_ext::environment;
     using Eigen::Vector2d;
+    using Eigen::Vector3d;
 
     oe::Environment planar(const std::string &name, oe::SpaceType space, Vector2d high)
     {
@@ -107,11 +108,35 @@ namespace
                 std::cos(colatitude)};
     }
 
+    /** defaultClearance() for SE(3) robots: 5% of the narrowest extent (box side, sphere diameter, mesh bounding box). */
+    double defaultSpatialClearance(const oc::SpatialRobot &robot)
+    {
+        switch (robot.type)
+        {
+            case oc::SpatialRobot::Type::POINT:
+                return 0.0;
+            case oc::SpatialRobot::Type::SPHERE:
+                return 0.05 * 2.0 * robot.radius;
+            case oc::SpatialRobot::Type::BOX:
+                return 0.05 * robot.size.minCoeff();
+            case oc::SpatialRobot::Type::MESH:
+            {
+                Eigen::Vector3d low = robot.mesh.vertices.front(), high = low;
+                for (const Eigen::Vector3d &v : robot.mesh.vertices)
+                    low = low.cwiseMin(v), high = high.cwiseMax(v);
+                return 0.05 * (high - low).minCoeff();
+            }
+        }
+        return 0.0;
+    }
+
     /** The bundled worlds' clearance margin δ: 5% of the robot's narrowest extent (box or mesh width, disc
         diameter), as practitioners pad obstacles by a few percent of the robot; for a point robot 0.1% of the
         larger side of the workspace (of π on S²). */
     double defaultClearance(const oe::Environment &env)
     {
+        if (env.spaceType == oe::SpaceType::SE3)
+            return defaultSpatialClearance(env.spatial.robot);
         const double side = env.spaceType == oe::SpaceType::S2 ? M_PI : (env.high - env.low).maxCoeff();
         if (env.spaceType == oe::SpaceType::S2)
             return env.bodyRadius > 0.0 ? 0.05 * 2.0 * env.bodyRadius : 1e-3 * side;
@@ -373,6 +398,115 @@ namespace
         terrainEnv("terrain_heightmap", heightmap, {1.0, 1.0}, {9.0, 9.0});
     }
 
+    oe::Environment spatial(const std::string &name, const Vector3d &high)
+    {
+        oe::Environment env;
+        env.name = name;
+        env.spaceType = oe::SpaceType::SE3;
+        env.spatial.low = Vector3d::Zero();
+        env.spatial.high = high;
+        env.motionCheck = oe::MotionCheck::CERTIFIED;
+        return env;
+    }
+
+    /** An axis-aligned cuboid from corner \e a to corner \e b. */
+    oc::Cuboid cuboid(const Vector3d &a, const Vector3d &b)
+    {
+        return oc::Cuboid{0.5 * (a + b), (b - a).cwiseAbs()};
+    }
+
+    /** A full-height wall along x (at y = \e y) or along y (at x = \e x) from \e from to \e to, thickness
+        \e thickness, with a door (\e doorFrom to \e doorTo along the wall, \e doorHeight high): two wall pieces
+        and a lintel. */
+    void addWallWithDoor(std::vector<oc::SpatialObstacle> &out, bool alongX, double at, double from, double to,
+                         double doorFrom, double doorTo, double doorHeight, double height, double thickness)
+    {
+        const auto box = [&](double s0, double s1, double z0, double z1) {
+            if (alongX)
+                out.emplace_back(cuboid({s0, at - 0.5 * thickness, z0}, {s1, at + 0.5 * thickness, z1}));
+            else
+                out.emplace_back(cuboid({at - 0.5 * thickness, s0, z0}, {at + 0.5 * thickness, s1, z1}));
+        };
+        box(from, doorFrom, 0.0, height);
+        box(doorTo, to, 0.0, height);
+        box(doorFrom, doorTo, doorHeight, height);
+    }
+
+    /** SE(3) worlds (README "Environment files"): a box robot flying through an office floor, a flat plate
+        rolling through the slots of a twisting passage, and a piano moved through an apartment. */
+    void writeSpatialWorlds(const fs::path &dir)
+    {
+        {
+            // office_se3: three full-height walls with doorways at alternating ends, and cubicle partitions
+            // (1.5 m tall, so the robot can fly over them) in every room.
+            oe::Environment env = spatial("office_se3", {20.0, 12.0, 3.0});
+            const double doorY[3] = {1.0, 9.8, 1.0};
+            for (int i = 0; i < 3; ++i)
+                addWallWithDoor(env.spatial.obstacles, false, 5.0 * (i + 1), 0.0, 12.0, doorY[i], doorY[i] + 1.2,
+                                2.2, 3.0, 0.15);
+            ompl::RNG rng(20261218);
+            for (int room = 0; room < 4; ++room)
+                for (int k = 0; k < 3; ++k)
+                {
+                    const double x = 5.0 * room + rng.uniformReal(1.2, 3.8), y = rng.uniformReal(3.0, 9.0);
+                    env.spatial.obstacles.emplace_back(k % 2 == 0 ? cuboid({x - 1.0, y - 0.05, 0.0}, {x + 1.0, y + 0.05, 1.5}) :
+                                                                    cuboid({x - 0.05, y - 1.0, 0.0}, {x + 0.05, y + 1.0, 1.5}));
+                }
+            env.spatial.robot = oc::SpatialRobot::box({0.8, 0.5, 0.4});
+            env.start = {1.0, 6.0, 1.0, 0.0, 0.0, 0.0, 1.0};
+            env.goal = {19.0, 6.0, 1.0, 0.0, 0.0, 0.0, 1.0};
+            save(env, dir);
+        }
+        {
+            // twisting_passage_se3: four walls across the passage, each with a slot 1.6 × 0.8 at a seeded place,
+            // turned horizontal and vertical in turn: the plate (1.0 wide, 0.15 thick) must roll a quarter turn
+            // between walls.
+            oe::Environment env = spatial("twisting_passage_se3", {10.0, 6.0, 6.0});
+            ompl::RNG rng(20261219);
+            for (int i = 0; i < 4; ++i)
+            {
+                const double x = 2.0 * (i + 1), y = rng.uniformReal(2.3, 3.7), z = rng.uniformReal(2.3, 3.7);
+                const double halfY = i % 2 == 0 ? 0.8 : 0.4, halfZ = i % 2 == 0 ? 0.4 : 0.8;
+                const auto slab = [&](double y0, double y1, double z0, double z1) {
+                    env.spatial.obstacles.emplace_back(cuboid({x - 0.1, y0, z0}, {x + 0.1, y1, z1}));
+                };
+                slab(0.0, y - halfY, 0.0, 6.0);
+                slab(y + halfY, 6.0, 0.0, 6.0);
+                slab(y - halfY, y + halfY, 0.0, z - halfZ);
+                slab(y - halfY, y + halfY, z + halfZ, 6.0);
+            }
+            env.spatial.robot = oc::SpatialRobot::box({0.4, 1.0, 0.15});
+            env.start = {0.8, 3.0, 3.0, 0.0, 0.0, 0.0, 1.0};
+            env.goal = {9.2, 3.0, 3.0, 0.0, 0.0, 0.0, 1.0};
+            save(env, dir);
+        }
+        {
+            // apartment_se3: the piano movers' problem. Three rooms off a hall, doors 1.4 wide and 2.1 high,
+            // furniture (a table with a lamp above it, a sofa, a wardrobe, a sculpture mesh), a 2.6 m ceiling.
+            oe::Environment env = spatial("apartment_se3", {12.0, 8.0, 2.6});
+            addWallWithDoor(env.spatial.obstacles, false, 4.0, 0.0, 8.0, 1.0, 2.4, 2.1, 2.6, 0.12);
+            addWallWithDoor(env.spatial.obstacles, true, 4.0, 4.0, 12.0, 9.0, 10.4, 2.1, 2.6, 0.12);
+            addWallWithDoor(env.spatial.obstacles, false, 8.0, 4.0, 8.0, 6.0, 7.4, 2.1, 2.6, 0.12);
+            env.spatial.obstacles.emplace_back(cuboid({5.2, 1.4, 0.0}, {6.8, 2.3, 0.75}));    // table
+            env.spatial.obstacles.emplace_back(oc::Sphere{{6.0, 1.85, 2.1}, 0.3});           // lamp
+            env.spatial.obstacles.emplace_back(cuboid({9.5, 0.1, 0.0}, {11.8, 1.0, 0.9}));    // sofa
+            env.spatial.obstacles.emplace_back(cuboid({0.1, 3.0, 0.0}, {0.7, 5.0, 2.2}));     // wardrobe
+            oc::TriangleMesh sculpture;  // an octahedron on a plinth in the hall
+            const Vector3d c(7.0, 3.0, 1.0);
+            for (const Vector3d &d : {Vector3d(0.5, 0, 0), Vector3d(-0.5, 0, 0), Vector3d(0, 0.5, 0),
+                                      Vector3d(0, -0.5, 0), Vector3d(0, 0, 0.7), Vector3d(0, 0, -1.0)})
+                sculpture.vertices.push_back(c + d);
+            sculpture.triangles = {{0, 2, 4}, {2, 1, 4}, {1, 3, 4}, {3, 0, 4}, {2, 0, 5}, {1, 2, 5}, {3, 1, 5}, {0, 3, 5}};
+            const std::string sculptureFile = (dir / "apartment_sculpture.dae").string();
+            oc::saveMesh(sculpture, sculptureFile);
+            env.spatial.obstacles.emplace_back(oc::loadMesh(sculptureFile));
+            env.spatial.robot = oc::SpatialRobot::box({1.2, 0.5, 0.9});
+            env.start = {2.0, 6.0, 0.6, 0.0, 0.0, 0.0, 1.0};
+            env.goal = {10.2, 6.4, 0.6, 0.0, 0.0, std::sin(M_PI / 4), std::cos(M_PI / 4)};
+            save(env, dir);
+        }
+    }
+
     /** Loader test fixtures in OMPL.app's format: a two-box world and a small robot, as Collada. */
     void writeLoaderFixtures(const std::string &testData)
     {
@@ -420,6 +554,7 @@ int main(int argc, char **argv)
     writeRandomPolygonsSe2(dir, carBox);
     writeBarriers(dir, carBox);
     writeTerrainWorlds(dir);
+    writeSpatialWorlds(dir);
     writeLoaderFixtures(testData);
     return 0;
 }

@@ -522,6 +522,17 @@ namespace ompl_ext::environment
                     throw EnvironmentError(file, line, "initial_path",
                                            where + " has " + std::to_string(reals.size()) + " numbers, expected " +
                                                std::to_string(dimension));
+                if (spaceType == SpaceType::SE3)
+                {
+                    // Files that print few digits leave a quaternion just off unit norm, which OMPL's SO(3) bounds
+                    // (1e-9) reject: normalise it, unless it is far from a rotation.
+                    const double norm = Eigen::Vector4d(reals[3], reals[4], reals[5], reals[6]).norm();
+                    if (!(std::abs(norm - 1.0) <= 1e-3))
+                        throw EnvironmentError(file, line, "initial_path",
+                                               where + ": the quaternion's norm is " + std::to_string(norm));
+                    for (std::size_t i = 3; i < 7; ++i)
+                        reals[i] /= norm;
+                }
                 space->copyFromReals(state, reals);
                 if (!si->isValid(state))
                     throw EnvironmentError(file, line, "initial_path", where + " is out of bounds or in collision");

@@ -112,22 +112,38 @@ namespace ompl_ext::environment
             return cfg;
         }
 
-        /** Every key must be one OMPL.app writes for geometric planar problems; 3D and control problems are named
-            as such. */
+        /** The keys only 3D (SE(3)) problems have; OMPL.app's benchmark reads a file as 3D when it has all of
+            the start and goal ones. */
+        const std::vector<std::string> &threeDimensionalPoseKeys()
+        {
+            static const std::vector<std::string> keys{"start.z",      "start.axis.x", "start.axis.y", "start.axis.z",
+                                                       "goal.z",       "goal.axis.x",  "goal.axis.y",  "goal.axis.z"};
+            return keys;
+        }
+
+        /** True for a 3D problem; throws if only some of the 3D pose keys are there. */
+        bool isThreeDimensional(const ConfigFile &cfg)
+        {
+            std::vector<std::string> present, absent;
+            for (const std::string &key : threeDimensionalPoseKeys())
+                (cfg.has(key) ? present : absent).push_back(key);
+            if (!present.empty() && !absent.empty())
+                throw EnvironmentError(cfg.file, cfg.get(present.front()).line, "problem." + absent.front(),
+                                       "missing: a 3D problem needs start.z, goal.z and start.axis.*, goal.axis.*");
+            return absent.empty();
+        }
+
+        /** Every key must be one OMPL.app writes for geometric problems; control problems are named as such. */
         void checkKeys(const ConfigFile &cfg)
         {
-            const std::set<std::string> known{
-                "name",         "world",        "robot",        "start.x",    "start.y",
-                "start.theta",  "goal.x",       "goal.y",       "goal.theta", "volume.min.x",
-                "volume.min.y", "volume.max.x", "volume.max.y", "objective",  "objective.threshold"};
+            std::set<std::string> known{
+                "name",         "world",        "robot",        "start.x",      "start.y",      "start.theta",
+                "goal.x",       "goal.y",       "goal.theta",   "volume.min.x", "volume.min.y", "volume.max.x",
+                "volume.max.y", "volume.min.z", "volume.max.z", "objective",    "objective.threshold",
+                "statespace",   "turningradius", "threshold",   "solution_length", "sampler"};
+            known.insert(threeDimensionalPoseKeys().begin(), threeDimensionalPoseKeys().end());
             for (const auto &[key, entry] : cfg.problem)
             {
-                const bool threeD = key == "start.z" || key == "goal.z" || key == "volume.min.z" ||
-                                    key == "volume.max.z" || key.rfind("start.axis", 0) == 0 ||
-                                    key.rfind("goal.axis", 0) == 0;
-                if (threeD)
-                    throw EnvironmentError(cfg.file, entry.line, "problem." + key,
-                                           "3D problems are not supported (planar SE(2) only)");
                 if (key == "control")
                     throw EnvironmentError(cfg.file, entry.line, "problem.control",
                                            "control problems ('" + entry.value +
@@ -136,9 +152,52 @@ namespace ompl_ext::environment
                     throw EnvironmentError(cfg.file, entry.line, "problem." + key, "unknown key");
             }
             for (const auto &[key, entry] : cfg.benchmark)
-                if (key != "time_limit" && key != "mem_limit" && key != "run_count")
+                if (key != "time_limit" && key != "mem_limit" && key != "run_count" && key != "output" &&
+                    key != "save_paths" && key != "simplify")
                     throw EnvironmentError(cfg.file, entry.line, "benchmark." + key,
-                                           "unknown key (time_limit, mem_limit, run_count)");
+                                           "unknown key (time_limit, mem_limit, run_count, output, save_paths, simplify)");
+        }
+
+        /** `sampler` must name one of OMPL.app's valid-state samplers; `threshold` (goal tolerance) and
+            `solution_length` must be numbers. They are read and not used: goals here are reached exactly and planners
+            sample uniformly. */
+        void checkPlanningKeys(const ConfigFile &cfg)
+        {
+            const std::set<std::string> samplers{"uniform", "gaussian", "obstacle_based", "max_clearance",
+                                                 "bridge_test"};
+            if (cfg.has("sampler") && samplers.count(cfg.get("sampler").value) == 0)
+                throw EnvironmentError(cfg.file, cfg.get("sampler").line, "problem.sampler",
+                                       "unknown sampler '" + cfg.get("sampler").value +
+                                           "' (uniform, gaussian, obstacle_based, max_clearance, bridge_test)");
+            for (const std::string key : {"threshold", "solution_length"})
+                if (cfg.has(key))
+                    cfg.number(key);
+        }
+
+        /** The planar space: SE(2), or `statespace = dubins | reedsshepp` with `turningradius` (1 by default), as
+            OMPL.app's benchmark makes it. */
+        SpaceType planarSpace(const ConfigFile &cfg, Environment &env)
+        {
+            const std::string name = cfg.has("statespace") ? cfg.get("statespace").value : "";
+            SpaceType type = SpaceType::SE2;
+            if (name == "dubins")
+                type = SpaceType::DUBINS;
+            else if (name == "reedsshepp")
+                type = SpaceType::REEDS_SHEPP;
+            else if (!name.empty())
+                throw EnvironmentError(cfg.file, cfg.get("statespace").line, "problem.statespace",
+                                       "'" + name + "' is not supported (dubins, reedsshepp; none for SE(2))");
+            if (cfg.has("turningradius"))
+            {
+                if (!isCar(type))
+                    throw EnvironmentError(cfg.file, cfg.get("turningradius").line, "problem.turningradius",
+                                           "only statespace = dubins or reedsshepp has one");
+                env.turningRadius = cfg.number("turningradius");
+                if (!(env.turningRadius > 0.0))
+                    throw EnvironmentError(cfg.file, cfg.get("turningradius").line, "problem.turningradius",
+                                           "must be positive");
+            }
+            return type;
         }
 
         /** `objective` may only be `length`; `objective.threshold` must be a number (and is not used). */
@@ -151,12 +210,15 @@ namespace ompl_ext::environment
                 cfg.number("objective.threshold");
         }
 
-        /** `[benchmark]`: positive time and memory limits, a whole run count. */
+        /** `[benchmark]`: positive time and memory limits, a whole run count; `output`, `save_paths` and `simplify`
+            are OMPL.app benchmark's own output settings, read and not used (the harness writes its own files). */
         BenchmarkDefaults readBenchmarkDefaults(const ConfigFile &cfg)
         {
             BenchmarkDefaults defaults;
             for (const auto &[key, entry] : cfg.benchmark)
             {
+                if (key == "output" || key == "save_paths" || key == "simplify")
+                    continue;
                 const double value = cfg.parse(entry, "benchmark." + key);
                 if (!(value > 0.0))
                     throw EnvironmentError(cfg.file, entry.line, "benchmark." + key, "must be positive");
@@ -205,6 +267,53 @@ namespace ompl_ext::environment
                 throw EnvironmentError(cfg.file, cfg.get(cfg.has("volume.min.x") ? "volume.min.x" : "world").line,
                                        "problem.volume", "min must be below max");
         }
+
+        /** The 3D counterpart of readGeometry: the robot shifted by the mean of its vertices in x, y and z, and the
+            bounds from `volume.*` or the world's bounding box. */
+        void readSpatialGeometry(const ConfigFile &cfg, Environment &env)
+        {
+            collision::TriangleMesh robot = cfg.mesh("robot");
+            Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+            for (const Eigen::Vector3d &v : robot.vertices)
+                mean += v;
+            mean /= static_cast<double>(robot.vertices.size());
+            for (Eigen::Vector3d &v : robot.vertices)
+                v -= mean;
+            env.spatial.robot = collision::SpatialRobot::fromMesh(std::move(robot));
+            const collision::TriangleMesh world = cfg.mesh("world");
+            env.spatial.obstacles.emplace_back(world);
+            if (cfg.has("volume.min.x"))
+            {
+                env.spatial.low = {cfg.number("volume.min.x"), cfg.number("volume.min.y"), cfg.number("volume.min.z")};
+                env.spatial.high = {cfg.number("volume.max.x"), cfg.number("volume.max.y"), cfg.number("volume.max.z")};
+            }
+            else
+            {
+                env.spatial.low = env.spatial.high = world.vertices.front();
+                for (const Eigen::Vector3d &v : world.vertices)
+                {
+                    env.spatial.low = env.spatial.low.cwiseMin(v);
+                    env.spatial.high = env.spatial.high.cwiseMax(v);
+                }
+            }
+            if (!(env.spatial.low.array() < env.spatial.high.array()).all())
+                throw EnvironmentError(cfg.file, cfg.get(cfg.has("volume.min.x") ? "volume.min.x" : "world").line,
+                                       "problem.volume", "min must be below max");
+        }
+
+        /** A 3D pose [x, y, z, qx, qy, qz, qw] from `prefix.x/y/z`, `prefix.theta` and `prefix.axis.*`, as OMPL's
+            SO3StateSpace::StateType::setAxisAngle makes it (the axis normalised; identity for a zero axis). */
+        std::vector<double> spatialPose(const ConfigFile &cfg, const std::string &prefix)
+        {
+            const Eigen::Vector3d axis(cfg.number(prefix + ".axis.x"), cfg.number(prefix + ".axis.y"),
+                                       cfg.number(prefix + ".axis.z"));
+            const double angle = cfg.number(prefix + ".theta");
+            Eigen::Quaterniond q = Eigen::Quaterniond::Identity();
+            if (axis.norm() > 1e-9)
+                q = Eigen::AngleAxisd(angle, axis.normalized());
+            return {cfg.number(prefix + ".x"), cfg.number(prefix + ".y"), cfg.number(prefix + ".z"), q.x(), q.y(),
+                    q.z(), q.w()};
+        }
     }  // namespace
 
     Environment loadOmplAppConfig(const std::string &file)
@@ -215,11 +324,30 @@ namespace ompl_ext::environment
         env.file = file;
         env.name = cfg.has("name") ? cfg.get("name").value : fs::path(file).stem().string();
         checkObjective(cfg);
+        checkPlanningKeys(cfg);
         env.benchmark = readBenchmarkDefaults(cfg);
-        env.spaceType = SpaceType::SE2;
-        readGeometry(cfg, env);
-        env.start = {cfg.number("start.x"), cfg.number("start.y"), cfg.number("start.theta")};
-        env.goal = {cfg.number("goal.x"), cfg.number("goal.y"), cfg.number("goal.theta")};
+        if (isThreeDimensional(cfg))
+        {
+            for (const std::string key : {"statespace", "turningradius"})
+                if (cfg.has(key))
+                    throw EnvironmentError(cfg.file, cfg.get(key).line, "problem." + key,
+                                           "only planar problems have one");
+            env.spaceType = SpaceType::SE3;
+            readSpatialGeometry(cfg, env);
+            env.start = spatialPose(cfg, "start");
+            env.goal = spatialPose(cfg, "goal");
+        }
+        else
+        {
+            for (const std::string key : {"volume.min.z", "volume.max.z"})
+                if (cfg.has(key))
+                    throw EnvironmentError(cfg.file, cfg.get(key).line, "problem." + key,
+                                           "a planar problem (no start.z) has no z bounds");
+            env.spaceType = planarSpace(cfg, env);
+            readGeometry(cfg, env);
+            env.start = {cfg.number("start.x"), cfg.number("start.y"), cfg.number("start.theta")};
+            env.goal = {cfg.number("goal.x"), cfg.number("goal.y"), cfg.number("goal.theta")};
+        }
         env.lines["start"] = cfg.get("start.x").line;
         env.lines["goal"] = cfg.get("goal.x").line;
         env.motionCheck = MotionCheck::DISCRETE;

@@ -128,14 +128,30 @@ namespace
     {
         og::PathGeometric path(si);
         std::ifstream in(file);
-        ob::ScopedState<ob::SE2StateSpace> s(si->getStateSpace());
+        ob::ScopedState<> s(si->getStateSpace());
+        if (si->getStateSpace()->getType() == ob::STATE_SPACE_SE3)
+        {
+            // OMPL prints SE(3) states as x y z qx qy qz qw; some shipped files print 6 digits, so the quaternion
+            // is normalised (OMPL's SO(3) bounds allow a norm error of 1e-9 only).
+            std::vector<double> v(7);
+            while (in >> v[0] >> v[1] >> v[2] >> v[3] >> v[4] >> v[5] >> v[6])
+            {
+                const double norm = std::sqrt(v[3] * v[3] + v[4] * v[4] + v[5] * v[5] + v[6] * v[6]);
+                for (int i = 3; i < 7; ++i)
+                    v[i] /= norm;
+                s = v;
+                path.append(s.get());
+            }
+            return path;
+        }
         double x, y, theta;
         while (in >> x >> y >> theta)
         {
-            s->setXY(x, y);
-            s->setYaw(theta);  // OMPL's SO(2) is [-π, π): a file's +π becomes -π, as OMPL.app's states do
+            auto *se2 = s->as<ob::SE2StateSpace::StateType>();
+            se2->setXY(x, y);
+            se2->setYaw(theta);  // OMPL's SO(2) is [-π, π): a file's +π becomes -π, as OMPL.app's states do
             si->getStateSpace()->as<ob::SE2StateSpace>()->getSubspace(1)->enforceBounds(
-                s->as<ob::SO2StateSpace::StateType>(1));
+                se2->as<ob::SO2StateSpace::StateType>(1));
             path.append(s.get());
         }
         return path;
@@ -188,43 +204,94 @@ TEST(EnvironmentLoader, SketchUpStyleColladaIsReadAsOmplAppReadsIt)
     EXPECT_FALSE(si->isValid(s.get()));
 }
 
-// With OMPL_APP_RESOURCES pointing at an OMPL.app resources folder, every geometric 2D problem there loads, its
-// shipped .path solution is valid under the project's checker, and the straight start-goal motion is not.
+// The same fixtures as a 3D problem: the robot is centred in x, y and z (OMPL.app shifts 3D robots by their vertex
+// mean in all three), the start's axis-angle pose is normalised as SO3StateSpace::setAxisAngle does, and the walls
+// block the straight motion but not the way around them.
+TEST(EnvironmentLoader, ThreeDimensionalConfigIsReadAsOmplAppReadsIt)
+{
+    const oe::Environment env = oe::loadEnvironment((kSource / "tests/data/sketchup_3d.cfg").string());
+    EXPECT_EQ(env.spaceType, oe::SpaceType::SE3);
+    EXPECT_EQ(env.name, "SketchUpFixture3D");
+    const auto [robotLow, robotHigh] = boundingBox(env.spatial.robot.mesh);
+    EXPECT_TRUE(robotLow.isApprox(Eigen::Vector3d(-1.0, -0.5, -0.5), 1e-6)) << robotLow.transpose();
+    EXPECT_TRUE(robotHigh.isApprox(Eigen::Vector3d(1.0, 0.5, 0.5), 1e-6)) << robotHigh.transpose();
+    EXPECT_TRUE(env.spatial.low.isApprox(Eigen::Vector3d(-10.0, -10.0, 0.0)));
+    EXPECT_TRUE(env.spatial.high.isApprox(Eigen::Vector3d(10.0, 10.0, 10.0)));
+    ASSERT_EQ(env.start.size(), 7u);
+    const double half = std::sqrt(0.5);
+    EXPECT_NEAR(env.start[5], half, 1e-12);
+    EXPECT_NEAR(env.start[6], half, 1e-12);
+    EXPECT_NEAR(env.start[3], 0.0, 1e-12);
+    EXPECT_NEAR(env.goal[6], 1.0, 1e-12);
+
+    auto setup = env.makeSimpleSetup();
+    const ob::SpaceInformationPtr &si = setup->getSpaceInformation();
+    og::PathGeometric straight(si, setup->getProblemDefinition()->getStartState(0),
+                               setup->getProblemDefinition()->getGoal()->as<ob::GoalState>()->getState());
+    EXPECT_EQ(firstInvalid(si, straight), 1) << "the straight motion crosses both walls";
+    og::PathGeometric around(si);
+    ob::ScopedState<> s(si->getStateSpace());
+    for (const auto &[x, y] :
+         std::vector<std::pair<double, double>>{{-8, 0}, {-8, 7}, {-2.5, 7}, {-2.5, -7}, {4, -7}, {4, 0}})
+    {
+        s = std::vector<double>{x, y, 5.0, 0.0, 0.0, 0.0, 1.0};
+        around.append(s.get());
+    }
+    EXPECT_EQ(firstInvalid(si, around), -1) << "the way around the walls is free";
+    s = std::vector<double>{-5.0, -5.0, 5.0, 0.0, 0.0, 0.0, 1.0};  // in the first wall
+    EXPECT_FALSE(si->isValid(s.get()));
+}
+
+// With OMPL_APP_RESOURCES pointing at an OMPL.app resources folder, every geometric problem there (2D and 3D) loads,
+// its shipped .path solution is valid under the project's checker, and the straight start-goal motion is not.
 TEST(EnvironmentLoader, OmplAppsOwnProblems)
 {
     const char *resources = std::getenv("OMPL_APP_RESOURCES");
     if (resources == nullptr)
         GTEST_SKIP() << "set OMPL_APP_RESOURCES to an OMPL.app resources folder to run this test";
-    unsigned int problems = 0;
-    for (const auto &entry : fs::directory_iterator(fs::path(resources) / "2D"))
-    {
-        if (entry.path().extension() != ".cfg")
-            continue;
-        std::ifstream cfg(entry.path());
-        const std::string text((std::istreambuf_iterator<char>(cfg)), std::istreambuf_iterator<char>());
-        if (text.find("control") != std::string::npos)
+    unsigned int problems = 0, threeD = 0;
+    for (const char *folder : {"2D", "3D"})
+        for (const auto &entry : fs::directory_iterator(fs::path(resources) / folder))
         {
-            EXPECT_NE(loadError(entry.path().string()).find("problem.control: control problems"), std::string::npos);
-            continue;
+            if (entry.path().extension() != ".cfg")
+                continue;
+            std::ifstream cfg(entry.path());
+            const std::string text((std::istreambuf_iterator<char>(cfg)), std::istreambuf_iterator<char>());
+            if (text.find("control") != std::string::npos)
+            {
+                EXPECT_NE(loadError(entry.path().string()).find("problem.control: control problems"),
+                          std::string::npos);
+                continue;
+            }
+            SCOPED_TRACE(entry.path().string());
+            if (entry.path().filename() == "escape.cfg")
+            {
+                // As written, its goal (x = -53.04, turned π about x) is in collision: the robot overlaps the world
+                // mesh. The shipped escape.path ends elsewhere (x = -53.058, turned about a slightly different axis),
+                // where the robot is free.
+                EXPECT_NE(loadError(entry.path().string()).find("goal: in collision"), std::string::npos);
+                continue;
+            }
+            const oe::Environment env = oe::loadEnvironment(entry.path().string());
+            EXPECT_EQ(env.spaceType, std::string(folder) == "3D" ? oe::SpaceType::SE3 : oe::SpaceType::SE2);
+            auto setup = env.makeSimpleSetup();
+            const ob::SpaceInformationPtr &si = setup->getSpaceInformation();
+            og::PathGeometric straight(si, setup->getProblemDefinition()->getStartState(0),
+                                       setup->getProblemDefinition()->getGoal()->as<ob::GoalState>()->getState());
+            EXPECT_EQ(firstInvalid(si, straight), 1);
+            fs::path solution = entry.path();
+            solution.replace_extension(".path");
+            if (fs::exists(solution))
+            {
+                const og::PathGeometric shipped = readPath(si, solution.string());
+                EXPECT_GT(shipped.getStateCount(), 2u);
+                EXPECT_EQ(firstInvalid(si, shipped), -1) << solution;
+            }
+            ++problems;
+            threeD += env.spaceType == oe::SpaceType::SE3;
         }
-        SCOPED_TRACE(entry.path().string());
-        const oe::Environment env = oe::loadEnvironment(entry.path().string());
-        auto setup = env.makeSimpleSetup();
-        const ob::SpaceInformationPtr &si = setup->getSpaceInformation();
-        og::PathGeometric straight(si, setup->getProblemDefinition()->getStartState(0),
-                                   setup->getProblemDefinition()->getGoal()->as<ob::GoalState>()->getState());
-        EXPECT_EQ(firstInvalid(si, straight), 1);
-        fs::path solution = entry.path();
-        solution.replace_extension(".path");
-        if (fs::exists(solution))
-        {
-            const og::PathGeometric shipped = readPath(si, solution.string());
-            EXPECT_GT(shipped.getStateCount(), 2u);
-            EXPECT_EQ(firstInvalid(si, shipped), -1) << solution;
-        }
-        ++problems;
-    }
     EXPECT_GT(problems, 0u);
+    EXPECT_GT(threeD, 0u);
 }
 
 struct BadFile
@@ -316,7 +383,36 @@ INSTANTIATE_TEST_SUITE_P(
                 "4: benchmark.time: unknown key"},
         BadFile{"cfg_unknown_key", "[problem]\nworld = w.dae\nrobot = r.dae\ncolour = red\n",
                 "4: problem.colour: unknown key"},
-        BadFile{"cfg_3d", "[problem]\nworld = w.dae\nrobot = r.dae\nstart.z = 1\n", "4: problem.start.z: 3D problems"},
+        BadFile{"cfg_3d_incomplete", "[problem]\nworld = w.dae\nrobot = r.dae\nstart.z = 1\n",
+                "4: problem.start.axis.x: missing: a 3D problem needs"},
+        BadFile{"cfg_statespace", "[problem]\nworld = w.dae\nrobot = r.dae\nstatespace = dubinssymmetric\n",
+                "4: problem.statespace: 'dubinssymmetric' is not supported"},
+        BadFile{"cfg_sampler", "[problem]\nworld = w.dae\nrobot = r.dae\nsampler = magic\n",
+                "4: problem.sampler: unknown sampler 'magic'"},
+        BadFile{"cfg_threshold", "[problem]\nworld = w.dae\nrobot = r.dae\nthreshold = small\n",
+                "4: problem.threshold: expected a finite number"},
+        BadFile{"se3_quaternion",
+                "space: {type: se3, bounds: {low: [0, 0, 0], high: [10, 10, 10]}}\nrobot: {type: sphere, radius: 1}\n"
+                "start: [1, 1, 1, 0, 0, 0, 2]\ngoal: [5, 5, 5, 0, 0, 0, 1]\n",
+                "3: start: [x, y, z, qx, qy, qz, qw]: the quaternion's norm is 2"},
+        BadFile{"se3_disc_robot",
+                "space: {type: se3, bounds: {low: [0, 0, 0], high: [10, 10, 10]}}\nrobot: {type: disc, radius: 1}\n"
+                "start: [1, 1, 1, 0, 0, 0, 1]\ngoal: [5, 5, 5, 0, 0, 0, 1]\n",
+                "2: robot.type: unknown robot 'disc' on se3 (point, sphere, box, mesh)"},
+        BadFile{"se3_planar_bounds",
+                "space: {type: se3, bounds: {low: [0, 0], high: [10, 10, 10]}}\n"
+                "start: [1, 1, 1, 0, 0, 0, 1]\ngoal: [5, 5, 5, 0, 0, 0, 1]\n",
+                "1: space.bounds.low: expected 3 numbers"},
+        BadFile{"se3_circle",
+                "space: {type: se3, bounds: {low: [0, 0, 0], high: [10, 10, 10]}}\n"
+                "obstacles:\n  - {type: circle, center: [1, 1], radius: 1}\n"
+                "start: [1, 1, 1, 0, 0, 0, 1]\ngoal: [5, 5, 5, 0, 0, 0, 1]\n",
+                "3: obstacles[0].type: unknown obstacle 'circle' on se3 (box, sphere, mesh)"},
+        BadFile{"se3_start_in_box",
+                "space: {type: se3, bounds: {low: [0, 0, 0], high: [10, 10, 10]}}\nrobot: {type: box, size: [1, 1, 1]}\n"
+                "obstacles:\n  - {type: box, center: [1, 1, 1], size: [3, 3, 3]}\n"
+                "start: [1, 1, 1, 0, 0, 0, 1]\ngoal: [8, 8, 8, 0, 0, 0, 1]\n",
+                "5: start: in collision"},
         BadFile{"cfg_missing_mesh", "[problem]\nworld = nowhere.dae\nrobot = nowhere.dae\n", "3: problem.robot: file"},
         BadFile{"cfg_bad_section", "[problem]\nworld = w.dae\n[extras]\nx = 1\n", "3: [extras]: unknown section"},
         // Found by fuzzing (tests/fuzz): an empty section name, an empty or scalar document named no key.
