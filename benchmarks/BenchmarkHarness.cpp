@@ -147,6 +147,56 @@ namespace
         return log;
     }
 
+    /** The values of an OMPL run line ("v1; v2; ...; "); an empty value is a property the run lacks. */
+    std::vector<std::string> runValues(const std::string &line)
+    {
+        std::vector<std::string> values;
+        std::size_t start = 0;
+        for (std::size_t end; (end = line.find(';', start)) != std::string::npos; start = end + 1)
+        {
+            const std::size_t first = line.find_first_not_of(' ', start);
+            values.push_back(first < end ? line.substr(first, end - first) : "");
+        }
+        return values;
+    }
+
+    /** Adds \e from's runs to \e block. Each run's log lists only the properties that run has (an unsolved run has
+        no solution length, for one), so the block's property names grow to the union and every run's values are put
+        under their own names, empty where a run lacks one. */
+    void appendRuns(PlannerBlock &block, const PlannerBlock &from)
+    {
+        std::vector<std::vector<std::string>> rows;
+        for (const std::string &line : block.runs)
+            rows.push_back(runValues(line));
+        for (const std::string &name : from.propertyNames)
+            if (std::find(block.propertyNames.begin(), block.propertyNames.end(), name) == block.propertyNames.end())
+                block.propertyNames.push_back(name);
+        for (const std::string &line : from.runs)
+        {
+            const std::vector<std::string> values = runValues(line);
+            std::vector<std::string> row(block.propertyNames.size());
+            for (std::size_t k = 0; k < from.propertyNames.size() && k < values.size(); ++k)
+                row[static_cast<std::size_t>(std::find(block.propertyNames.begin(), block.propertyNames.end(),
+                                                       from.propertyNames[k]) -
+                                             block.propertyNames.begin())] = values[k];
+            rows.push_back(row);
+        }
+        block.runs.clear();
+        for (std::vector<std::string> &row : rows)
+        {
+            row.resize(block.propertyNames.size());
+            std::ostringstream line;
+            for (const std::string &value : row)
+                line << value << "; ";
+            block.runs.push_back(line.str());
+        }
+        const std::size_t common = static_cast<std::size_t>(leadingNumber(block.header.at(0))) + 1;
+        block.header.resize(common);
+        block.header.push_back(std::to_string(block.propertyNames.size()) + " properties for each run");
+        block.header.insert(block.header.end(), block.propertyNames.begin(), block.propertyNames.end());
+        block.progressRuns.insert(block.progressRuns.end(), from.progressRuns.begin(), from.progressRuns.end());
+    }
+
     /** A run line for a run whose process crashed: status Crash, not solved, the whole time used. */
     std::string crashedRun(const std::vector<std::string> &propertyNames, double timeLimit)
     {
@@ -402,11 +452,7 @@ namespace
                     if (block.name.empty())
                         block = log.planner;
                     else
-                    {
-                        block.runs.insert(block.runs.end(), log.planner.runs.begin(), log.planner.runs.end());
-                        block.progressRuns.insert(block.progressRuns.end(), log.planner.progressRuns.begin(),
-                                                  log.planner.progressRuns.end());
-                    }
+                        appendRuns(block, log.planner);
                 }
             const auto crashes = results.crashes.find(planner);
             const std::size_t crashed = crashes == results.crashes.end() ? 0 : crashes->second.size();
