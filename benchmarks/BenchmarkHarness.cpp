@@ -176,9 +176,9 @@ namespace
             const std::vector<std::string> values = runValues(line);
             std::vector<std::string> row(block.propertyNames.size());
             for (std::size_t k = 0; k < from.propertyNames.size() && k < values.size(); ++k)
-                row[static_cast<std::size_t>(std::find(block.propertyNames.begin(), block.propertyNames.end(),
-                                                       from.propertyNames[k]) -
-                                             block.propertyNames.begin())] = values[k];
+                row[static_cast<std::size_t>(
+                    std::find(block.propertyNames.begin(), block.propertyNames.end(), from.propertyNames[k]) -
+                    block.propertyNames.begin())] = values[k];
             rows.push_back(row);
         }
         block.runs.clear();

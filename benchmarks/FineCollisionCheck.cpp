@@ -116,7 +116,8 @@ namespace ompl_ext::benchmarks
                 fcl::Transform3d tf = fcl::Transform3d::Identity();
                 tf.linear() = box->orientation.toRotationMatrix();
                 tf.translation() = box->center;
-                obstacles_.push_back(std::make_unique<fcl::CollisionObjectd>(std::make_shared<fcl::Boxd>(box->size), tf));
+                obstacles_.push_back(
+                    std::make_unique<fcl::CollisionObjectd>(std::make_shared<fcl::Boxd>(box->size), tf));
             }
             else if (const auto *sphere = std::get_if<oc::Sphere>(&o))
             {

@@ -3,8 +3,8 @@
 
 // An independent re-check of optimiser and planner outputs: FCL's boolean collision of solid primitives (boxes,
 // cylinders, convex prisms of the polygons' triangles, SE(3) cuboids and spheres, meshes as BVHs) against the robot
-// as an FCL box, cylinder, sphere or mesh, at dense samples along every motion; closed-form angles for caps on S². It shares no
-// code with PlanarWorld's 2D distances or the certified and exact validators.
+// as an FCL box, cylinder, sphere or mesh, at dense samples along every motion; closed-form angles for caps on S². It
+// shares no code with PlanarWorld's 2D distances or the certified and exact validators.
 
 #include "ompl_ext/environment/Environment.h"
 

@@ -108,7 +108,8 @@ namespace
                 std::cos(colatitude)};
     }
 
-    /** defaultClearance() for SE(3) robots: 5% of the narrowest extent (box side, sphere diameter, mesh bounding box). */
+    /** defaultClearance() for SE(3) robots: 5% of the narrowest extent (box side, sphere diameter, mesh bounding box).
+     */
     double defaultSpatialClearance(const oc::SpatialRobot &robot)
     {
         switch (robot.type)
@@ -442,15 +443,16 @@ namespace
             oe::Environment env = spatial("office_se3", {20.0, 12.0, 3.0});
             const double doorY[3] = {1.0, 9.8, 1.0};
             for (int i = 0; i < 3; ++i)
-                addWallWithDoor(env.spatial.obstacles, false, 5.0 * (i + 1), 0.0, 12.0, doorY[i], doorY[i] + 1.2,
-                                2.2, 3.0, 0.15);
+                addWallWithDoor(env.spatial.obstacles, false, 5.0 * (i + 1), 0.0, 12.0, doorY[i], doorY[i] + 1.2, 2.2,
+                                3.0, 0.15);
             ompl::RNG rng(20261218);
             for (int room = 0; room < 4; ++room)
                 for (int k = 0; k < 3; ++k)
                 {
                     const double x = 5.0 * room + rng.uniformReal(1.2, 3.8), y = rng.uniformReal(3.0, 9.0);
-                    env.spatial.obstacles.emplace_back(k % 2 == 0 ? cuboid({x - 1.0, y - 0.05, 0.0}, {x + 1.0, y + 0.05, 1.5}) :
-                                                                    cuboid({x - 0.05, y - 1.0, 0.0}, {x + 0.05, y + 1.0, 1.5}));
+                    env.spatial.obstacles.emplace_back(k % 2 == 0 ?
+                                                           cuboid({x - 1.0, y - 0.05, 0.0}, {x + 1.0, y + 0.05, 1.5}) :
+                                                           cuboid({x - 0.05, y - 1.0, 0.0}, {x + 0.05, y + 1.0, 1.5}));
                 }
             env.spatial.robot = oc::SpatialRobot::box({0.8, 0.5, 0.4});
             env.start = {1.0, 6.0, 1.0, 0.0, 0.0, 0.0, 1.0};
@@ -487,16 +489,17 @@ namespace
             addWallWithDoor(env.spatial.obstacles, false, 4.0, 0.0, 8.0, 1.0, 2.4, 2.1, 2.6, 0.12);
             addWallWithDoor(env.spatial.obstacles, true, 4.0, 4.0, 12.0, 9.0, 10.4, 2.1, 2.6, 0.12);
             addWallWithDoor(env.spatial.obstacles, false, 8.0, 4.0, 8.0, 6.0, 7.4, 2.1, 2.6, 0.12);
-            env.spatial.obstacles.emplace_back(cuboid({5.2, 1.4, 0.0}, {6.8, 2.3, 0.75}));    // table
-            env.spatial.obstacles.emplace_back(oc::Sphere{{6.0, 1.85, 2.1}, 0.3});           // lamp
-            env.spatial.obstacles.emplace_back(cuboid({9.5, 0.1, 0.0}, {11.8, 1.0, 0.9}));    // sofa
-            env.spatial.obstacles.emplace_back(cuboid({0.1, 3.0, 0.0}, {0.7, 5.0, 2.2}));     // wardrobe
+            env.spatial.obstacles.emplace_back(cuboid({5.2, 1.4, 0.0}, {6.8, 2.3, 0.75}));  // table
+            env.spatial.obstacles.emplace_back(oc::Sphere{{6.0, 1.85, 2.1}, 0.3});          // lamp
+            env.spatial.obstacles.emplace_back(cuboid({9.5, 0.1, 0.0}, {11.8, 1.0, 0.9}));  // sofa
+            env.spatial.obstacles.emplace_back(cuboid({0.1, 3.0, 0.0}, {0.7, 5.0, 2.2}));   // wardrobe
             oc::TriangleMesh sculpture;  // an octahedron on a plinth in the hall
             const Vector3d c(7.0, 3.0, 1.0);
             for (const Vector3d &d : {Vector3d(0.5, 0, 0), Vector3d(-0.5, 0, 0), Vector3d(0, 0.5, 0),
                                       Vector3d(0, -0.5, 0), Vector3d(0, 0, 0.7), Vector3d(0, 0, -1.0)})
                 sculpture.vertices.push_back(c + d);
-            sculpture.triangles = {{0, 2, 4}, {2, 1, 4}, {1, 3, 4}, {3, 0, 4}, {2, 0, 5}, {1, 2, 5}, {3, 1, 5}, {0, 3, 5}};
+            sculpture.triangles = {{0, 2, 4}, {2, 1, 4}, {1, 3, 4}, {3, 0, 4},
+                                   {2, 0, 5}, {1, 2, 5}, {3, 1, 5}, {0, 3, 5}};
             const std::string sculptureFile = (dir / "apartment_sculpture.dae").string();
             oc::saveMesh(sculpture, sculptureFile);
             env.spatial.obstacles.emplace_back(oc::loadMesh(sculptureFile));

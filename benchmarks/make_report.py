@@ -45,20 +45,34 @@ def obstacle_section(results, out):
                                {f: load.settings(results, f) for f in files}, cost)
 
 
-def planner_section(results, out):
-    db = os.path.join(results, "benchmark.db")
+def planners_from(results, out, db_name, logs, title, prefix):
+    """One planner benchmark: its database, the paths in LOGS/paths, tables, headline, plots named PREFIX_*.png."""
+    db = os.path.join(results, db_name)
     if not os.path.exists(db):
         return
     curves, limits = load.cost_curves(db)
     optima = {p: load.environment_value(p) for p in curves}
     pictures = []
-    shortest = compute.shortest_paths(load.planner_paths(os.path.join(results, "logs", "paths")))
-    for problem in sorted(shortest):
+    paths = load.planner_paths(os.path.join(results, logs, "paths"))
+    for problem in sorted(paths):
         env = load.environment(problem)
-        if env is not None and env["space"]["type"] != "s2":
-            pictures.append(render.path_picture(results, problem, env, shortest[problem]))
+        if env is None or env["space"]["type"] == "s2":
+            continue
+        spatial = env["space"]["type"] == "se3"
+        shortest = compute.shortest_paths({problem: paths[problem]}, dimensions=3 if spatial else 2)[problem]
+        pictures.append((render.spatial_path_picture if spatial else render.path_picture)(results, problem, env,
+                                                                                           shortest))
     render.planners(out, results, compute.planner_tables(curves, limits, optima),
-                    compute.headline(curves, limits, optima), load.experiment_settings(db), db, pictures)
+                    compute.headline(curves, limits, optima), load.experiment_settings(db), db, pictures, title,
+                    prefix)
+
+
+def planner_section(results, out):
+    planners_from(results, out, "benchmark.db", "logs", "Planners at equal time budgets", "planners")
+
+
+def spatial_planner_section(results, out):
+    planners_from(results, out, "se3_benchmark.db", "logs_se3", "Planners on SE(3) rigid bodies", "se3_planners")
 
 
 def scaling_section(results, out):
@@ -124,8 +138,8 @@ def fuzz_section(results, out):
     render.fuzz(out, load.rows(results, "fuzz.csv"), settings)
 
 
-SECTIONS = (paper_section, open_space_section, obstacle_section, planner_section, scaling_section, terrain_section,
-            formation_section, stress_section, fuzz_section)
+SECTIONS = (paper_section, open_space_section, obstacle_section, planner_section, spatial_planner_section,
+            scaling_section, terrain_section, formation_section, stress_section, fuzz_section)
 
 
 def main():

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs missing dependencies, builds, runs the paper reproductions, the optimiser comparisons (open space,
-# among obstacles, on terrain), the planner benchmarks, the terrain scenario and the formation simulation, and
-# writes a report (CSV, OMPL logs, Planner Arena databases, REPORT.md, PNG plots, formation.html).
+# among obstacles, on SE(3), on terrain), the planner benchmarks (planar, SE(3), terrain), the terrain scenario
+# and the formation simulation, and writes a report (CSV, OMPL logs, Planner Arena databases, REPORT.md, PNG
+# plots, formation.html).
 #
 #   bash scripts/main.sh          quick: fewer runs and shorter budgets, into build/results-quick/
 #   bash scripts/main.sh --full   the full campaign, into results/ (what the repository holds)
@@ -53,6 +54,14 @@ rm -rf "$out/logs" "$out/benchmark.db"
   environments/boxes_r2.yaml environments/maze_se2.yaml environments/bugtrap_se2.yaml \
   environments/random_polygons_se2.yaml environments/barriers_se2.yaml environments/dubins_barriers.yaml
 ompl_benchmark_statistics "$out"/logs/*.log -d "$out/benchmark.db"
+# SE(3) rigid bodies: the optimisers on the same raw paths and the planners at equal time, all certified.
+se3_worlds=(environments/office_se3.yaml environments/twisting_passage_se3.yaml environments/apartment_se3.yaml)
+./build/release/benchmarks/ompl_ext_compare_obstacles --out "$out/obstacle_comparison_se3.csv" --runs "$obstacle_runs" \
+  --seed 1 "${se3_worlds[@]}"
+rm -rf "$out/logs_se3" "$out/se3_benchmark.db"
+./build/release/benchmarks/ompl_ext_benchmark --out "$out/logs_se3" --runs "$bench_runs" --time "$bench_time" \
+  --jobs "$jobs" --seed 1 --motion-check strict "${se3_worlds[@]}"
+ompl_benchmark_statistics "$out"/logs_se3/*.log -d "$out/se3_benchmark.db"
 # Uneven terrain: the paper's scenario (trips from long trails), optimisers on the same raw paths, planners at
 # equal time, and the cost of one geodesic solve.
 ./build/release/benchmarks/ompl_ext_terrain --out "$out" environments/terrain_*.yaml

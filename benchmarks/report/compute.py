@@ -206,13 +206,15 @@ def headline(curves, limits, optima):
     return {"budgets": budgets, "last": last, "rivals": [p for p in COMPETITORS if p in names], "rows": rows}
 
 
-def shortest_paths(paths):
-    """{problem: {planner: (planar length, states)}}: each planner's shortest final path, by its (x, y) length."""
+def shortest_paths(paths, dimensions=2):
+    """{problem: {planner: (position length, states)}}: each planner's shortest final path, by the length of its
+    first \dimensions coordinates ((x, y) on the planar spaces, (x, y, z) on SE(3))."""
     shortest = {}
     for problem, planners in paths.items():
         shortest[problem] = {}
         for planner, runs in planners.items():
-            lengths = [(sum(math.dist(a[:2], b[:2]) for a, b in zip(states, states[1:])), states) for states in runs]
+            lengths = [(sum(math.dist(a[:dimensions], b[:dimensions]) for a, b in zip(states, states[1:])), states)
+                       for states in runs]
             shortest[problem][planner] = min(lengths, key=lambda x: x[0])
     return shortest
 

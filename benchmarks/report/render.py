@@ -219,13 +219,15 @@ def short_name(planner):
             .replace("RRTstar", "RRT*").replace("RRTConnect", "RRTC"))
 
 
-def planners(out, results, tables, head, db_settings, db_name, pictures):
-    out.append("## Planners at equal time budgets\n")
+def planners(out, results, tables, head, db_settings, db_name, pictures, title, prefix):
+    """\title: the section's heading; \prefix: of its plots' file names."""
+    out.append(f"## {title}\n")
     out.append("`ompl_ext_benchmark` runs every planner in its own process per run under `ompl::tools::Benchmark` "
                f"(`--jobs {describe(db_settings.get('jobs'))}` runs at a time), "
                "all under the same motion check and clearance per problem (checks: "
                f"{describe(db_settings.get('motion_check'))}; δ: {describe(db_settings.get('clearance'))}; the "
-               "strictest check each problem has: exact on boxes_r2, certified on the SE(2) and Dubins worlds), so no "
+               "strictest check each problem has: exact on boxes_r2, certified on the SE(2), Dubins and SE(3) worlds), "
+               "so no "
                "planner gains by clipping corners; `ompl_benchmark_statistics` turns the logs into "
                f"`{db_name}` (opens in Planner Arena). Cost at budget t = the best cost the planner had "
                "reported by t (its 'best cost' progress property, sampled every "
@@ -256,12 +258,12 @@ def planners(out, results, tables, head, db_settings, db_name, pictures):
         ax.tick_params(labelsize=7)
     axes[0][0].set_ylabel("best cost / reference (median, quartiles)", fontsize=8)
     axes[0][-1].legend(fontsize=6)
-    save(fig, results, "planners_cost_vs_time.png")
-    out.append("![cost vs time](planners_cost_vs_time.png)\n")
-    success_and_final(out, results, tables)
+    save(fig, results, f"{prefix}_cost_vs_time.png")
+    out.append(f"![cost vs time]({prefix}_cost_vs_time.png)\n")
+    success_and_final(out, results, tables, prefix)
     if pictures:
         out.append("Each planner's shortest final path, drawn over the obstacles (position only; lengths in the "
-                   "legend are planar, not the space's cost):\n")
+                   "legend are of the position, not the space's cost):\n")
         out.append(" ".join(f"![{n}]({n})" for n in pictures) + "\n")
     out.append("Time to reach within 1% of the reference (median over runs; runs that never get there count as "
                "infinite):\n")
@@ -293,7 +295,7 @@ def headline(out, head):
     out.append("")
 
 
-def success_and_final(out, results, tables):
+def success_and_final(out, results, tables, prefix):
     fig, axes = plt.subplots(2, len(tables), figsize=(3.0 * len(tables), 6.4), squeeze=False)
     for column, (problem, t) in enumerate(tables.items()):
         grid = np.linspace(0.0, t["limit"], 101)
@@ -309,8 +311,8 @@ def success_and_final(out, results, tables):
     axes[0][0].set_ylabel("share of runs solved", fontsize=8)
     axes[1][0].set_ylabel("final cost / reference", fontsize=8)
     axes[0][-1].legend(fontsize=6)
-    save(fig, results, "planners_success_and_final.png")
-    out.append("![success rate vs time (top), final cost / reference (bottom)](planners_success_and_final.png)\n")
+    save(fig, results, f"{prefix}_success_and_final.png")
+    out.append(f"![success rate vs time (top), final cost / reference (bottom)]({prefix}_success_and_final.png)\n")
 
 
 def path_picture(results, problem, env, shortest):
@@ -336,6 +338,58 @@ def path_picture(results, problem, env, shortest):
     ax.set_aspect("equal")
     ax.set_title(f"{problem}: shortest final path of each planner (x, y)", fontsize=8)
     ax.legend(fontsize=6, loc="best")
+    name = f"planners_paths_{problem}.png"
+    save(fig, results, name, dpi=100)
+    return name
+
+
+def cuboid_faces(center, size, yaw):
+    """The six faces of a box (centre, side lengths, rotation about z) as lists of 3D corners."""
+    c, s = math.cos(yaw), math.sin(yaw)
+    corner = lambda i: [center[0] + c * size[0] * (i[0] - 0.5) - s * size[1] * (i[1] - 0.5),
+                        center[1] + s * size[0] * (i[0] - 0.5) + c * size[1] * (i[1] - 0.5),
+                        center[2] + size[2] * (i[2] - 0.5)]
+    faces = []
+    for axis in range(3):
+        for side in (0, 1):
+            square = [(0, 0), (1, 0), (1, 1), (0, 1)]
+            face = []
+            for a, b in square:
+                index = [a, b]
+                index.insert(axis, side)
+                face.append(corner(index))
+            faces.append(face)
+    return faces
+
+
+def spatial_path_picture(results, problem, env, shortest):
+    """planners_paths_PROBLEM.png for an SE(3) world: an oblique 3D view of its boxes and spheres (meshes are not
+    drawn) with each planner's shortest final path (the robot's origin); returns its name."""
+    from mpl_toolkits.mplot3d.art3d import Poly3DCollection
+    fig = plt.figure(figsize=(6.0, 5.0))
+    ax = fig.add_subplot(projection="3d")
+    faces = []
+    for o in env.get("obstacles") or []:
+        if o["type"] == "box":
+            faces.extend(cuboid_faces(o["center"], o["size"], o.get("yaw", 0.0)))
+        elif o["type"] == "sphere":
+            u, v = np.meshgrid(np.linspace(0, 2 * np.pi, 16), np.linspace(0, np.pi, 9))
+            (cx, cy, cz), r = o["center"], o["radius"]
+            ax.plot_surface(cx + r * np.cos(u) * np.sin(v), cy + r * np.sin(u) * np.sin(v), cz + r * np.cos(v),
+                            color="0.6", alpha=0.5, linewidth=0)
+    ax.add_collection3d(Poly3DCollection(faces, facecolor="0.7", edgecolor="0.4", linewidths=0.2, alpha=0.25))
+    for planner, (length, states) in sorted(shortest.items()):
+        ax.plot([s[0] for s in states], [s[1] for s in states], [s[2] for s in states], lw=1.2,
+                label=f"{planner} ({length:.2f})")
+    low, high = env["space"]["bounds"]["low"], env["space"]["bounds"]["high"]
+    ax.set_xlim(low[0], high[0])
+    ax.set_ylim(low[1], high[1])
+    ax.set_zlim(low[2], high[2])
+    ax.set_box_aspect([h - l for l, h in zip(low, high)])
+    ax.view_init(elev=35, azim=-60)
+    ax.tick_params(labelsize=6)
+    ax.set_title(f"{problem}: shortest final path of each planner (x, y, z of the robot)", fontsize=8)
+    ax.legend(fontsize=6, loc="upper left")
     name = f"planners_paths_{problem}.png"
     save(fig, results, name, dpi=100)
     return name

@@ -12,7 +12,10 @@ namespace ompl_ext::collision
 
     SpatialValidityChecker::SpatialValidityChecker(const ob::SpaceInformationPtr &si, SpatialWorldPtr world,
                                                    SpatialRobot robot, double margin)
-      : MarginValidityChecker(si, margin), world_(std::move(world)), robot_(std::move(robot)), body_(SpatialWorld::body(robot_))
+      : MarginValidityChecker(si, margin)
+      , world_(std::move(world))
+      , robot_(std::move(robot))
+      , body_(SpatialWorld::body(robot_))
     {
         const auto *se3 = dynamic_cast<const ob::SE3StateSpace *>(si->getStateSpace().get());
         if (se3 == nullptr)

@@ -116,8 +116,8 @@ namespace ompl_ext::environment
             the start and goal ones. */
         const std::vector<std::string> &threeDimensionalPoseKeys()
         {
-            static const std::vector<std::string> keys{"start.z",      "start.axis.x", "start.axis.y", "start.axis.z",
-                                                       "goal.z",       "goal.axis.x",  "goal.axis.y",  "goal.axis.z"};
+            static const std::vector<std::string> keys{"start.z", "start.axis.x", "start.axis.y", "start.axis.z",
+                                                       "goal.z",  "goal.axis.x",  "goal.axis.y",  "goal.axis.z"};
             return keys;
         }
 
@@ -136,11 +136,28 @@ namespace ompl_ext::environment
         /** Every key must be one OMPL.app writes for geometric problems; control problems are named as such. */
         void checkKeys(const ConfigFile &cfg)
         {
-            std::set<std::string> known{
-                "name",         "world",        "robot",        "start.x",      "start.y",      "start.theta",
-                "goal.x",       "goal.y",       "goal.theta",   "volume.min.x", "volume.min.y", "volume.max.x",
-                "volume.max.y", "volume.min.z", "volume.max.z", "objective",    "objective.threshold",
-                "statespace",   "turningradius", "threshold",   "solution_length", "sampler"};
+            std::set<std::string> known{"name",
+                                        "world",
+                                        "robot",
+                                        "start.x",
+                                        "start.y",
+                                        "start.theta",
+                                        "goal.x",
+                                        "goal.y",
+                                        "goal.theta",
+                                        "volume.min.x",
+                                        "volume.min.y",
+                                        "volume.max.x",
+                                        "volume.max.y",
+                                        "volume.min.z",
+                                        "volume.max.z",
+                                        "objective",
+                                        "objective.threshold",
+                                        "statespace",
+                                        "turningradius",
+                                        "threshold",
+                                        "solution_length",
+                                        "sampler"};
             known.insert(threeDimensionalPoseKeys().begin(), threeDimensionalPoseKeys().end());
             for (const auto &[key, entry] : cfg.problem)
             {
@@ -154,8 +171,9 @@ namespace ompl_ext::environment
             for (const auto &[key, entry] : cfg.benchmark)
                 if (key != "time_limit" && key != "mem_limit" && key != "run_count" && key != "output" &&
                     key != "save_paths" && key != "simplify")
-                    throw EnvironmentError(cfg.file, entry.line, "benchmark." + key,
-                                           "unknown key (time_limit, mem_limit, run_count, output, save_paths, simplify)");
+                    throw EnvironmentError(
+                        cfg.file, entry.line, "benchmark." + key,
+                        "unknown key (time_limit, mem_limit, run_count, output, save_paths, simplify)");
         }
 
         /** `sampler` must name one of OMPL.app's valid-state samplers; `threshold` (goal tolerance) and
@@ -311,8 +329,13 @@ namespace ompl_ext::environment
             Eigen::Quaterniond q = Eigen::Quaterniond::Identity();
             if (axis.norm() > 1e-9)
                 q = Eigen::AngleAxisd(angle, axis.normalized());
-            return {cfg.number(prefix + ".x"), cfg.number(prefix + ".y"), cfg.number(prefix + ".z"), q.x(), q.y(),
-                    q.z(), q.w()};
+            return {cfg.number(prefix + ".x"),
+                    cfg.number(prefix + ".y"),
+                    cfg.number(prefix + ".z"),
+                    q.x(),
+                    q.y(),
+                    q.z(),
+                    q.w()};
         }
     }  // namespace
 

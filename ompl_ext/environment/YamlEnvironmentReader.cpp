@@ -247,8 +247,7 @@ namespace ompl_ext::environment
         }
 
         /** An SE(3) robot: point, sphere (radius), box (size [x, y, z]) or mesh (file). */
-        void readSpatialRobot(const YamlReader &in, const YAML::Node &node, const std::string &type,
-                              Environment &env)
+        void readSpatialRobot(const YamlReader &in, const YAML::Node &node, const std::string &type, Environment &env)
         {
             const auto only = [&](const std::string &key) {
                 for (const auto &entry : node)

@@ -22,8 +22,8 @@ namespace ompl_ext::test
             std::array<Eigen::Vector3d, 8> c;
             const Eigen::Vector3d h = 0.5 * size;
             for (int i = 0; i < 8; ++i)
-                c[i] = pose * Eigen::Vector3d((i & 1) ? h.x() : -h.x(), (i & 2) ? h.y() : -h.y(),
-                                              (i & 4) ? h.z() : -h.z());
+                c[i] = pose *
+                       Eigen::Vector3d((i & 1) ? h.x() : -h.x(), (i & 2) ? h.y() : -h.y(), (i & 4) ? h.z() : -h.z());
             return c;
         }
 

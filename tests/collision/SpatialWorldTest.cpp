@@ -15,10 +15,10 @@
 
 namespace ob = ompl::base;
 namespace oc = ompl_ext::collision;
+using Eigen::Vector3d;
 using ompl_ext::test::boxBoxDistance;
 using ompl_ext::test::pointBoxDistance;
 using ompl_ext::test::ReferenceBox;
-using Eigen::Vector3d;
 
 namespace
 {
@@ -45,7 +45,9 @@ namespace
     };
 
     const Vector3d kCenter(1.0, 2.0, 3.0);
-    const oc::Cuboid kCuboid{kCenter, {2.0, 1.0, 1.5}, Eigen::Quaterniond(Eigen::AngleAxisd(0.7, Vector3d(1, 1, 0.3).normalized()))};
+    const oc::Cuboid kCuboid{kCenter,
+                             {2.0, 1.0, 1.5},
+                             Eigen::Quaterniond(Eigen::AngleAxisd(0.7, Vector3d(1, 1, 0.3).normalized()))};
     const oc::Sphere kSphere{kCenter, 1.0};
     const Vector3d kRobotBox(0.8, 0.4, 0.6);
 
@@ -209,7 +211,9 @@ namespace
         const std::vector<oc::Cuboid> cuboids{
             {{5.0, 5.0, 3.0}, {2.0, 1.0, 3.0}, Eigen::Quaterniond(Eigen::AngleAxisd(0.6, Vector3d::UnitZ()))},
             {{8.0, 5.0, 5.0}, {0.3, 6.0, 4.0}, Eigen::Quaterniond::Identity()},
-            {{3.0, 8.0, 6.0}, {1.5, 1.5, 1.5}, Eigen::Quaterniond(Eigen::AngleAxisd(0.9, Vector3d(1, 2, 3).normalized()))}};
+            {{3.0, 8.0, 6.0},
+             {1.5, 1.5, 1.5},
+             Eigen::Quaterniond(Eigen::AngleAxisd(0.9, Vector3d(1, 2, 3).normalized()))}};
         for (const oc::Cuboid &c : cuboids)
         {
             world->add(c);
@@ -225,7 +229,8 @@ namespace
     }
 
     /** Exact distance of a box robot (or a sphere robot if \e size is zero and \e radius positive) to the world. */
-    double referenceDistance(const SpatialCertifiedWorld &w, const Eigen::Isometry3d &pose, const oc::SpatialRobot &robot)
+    double referenceDistance(const SpatialCertifiedWorld &w, const Eigen::Isometry3d &pose,
+                             const oc::SpatialRobot &robot)
     {
         double d = std::numeric_limits<double>::infinity();
         const double reach = robot.boundingRadius();

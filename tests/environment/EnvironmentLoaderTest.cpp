@@ -408,11 +408,12 @@ INSTANTIATE_TEST_SUITE_P(
                 "obstacles:\n  - {type: circle, center: [1, 1], radius: 1}\n"
                 "start: [1, 1, 1, 0, 0, 0, 1]\ngoal: [5, 5, 5, 0, 0, 0, 1]\n",
                 "3: obstacles[0].type: unknown obstacle 'circle' on se3 (box, sphere, mesh)"},
-        BadFile{"se3_start_in_box",
-                "space: {type: se3, bounds: {low: [0, 0, 0], high: [10, 10, 10]}}\nrobot: {type: box, size: [1, 1, 1]}\n"
-                "obstacles:\n  - {type: box, center: [1, 1, 1], size: [3, 3, 3]}\n"
-                "start: [1, 1, 1, 0, 0, 0, 1]\ngoal: [8, 8, 8, 0, 0, 0, 1]\n",
-                "5: start: in collision"},
+        BadFile{
+            "se3_start_in_box",
+            "space: {type: se3, bounds: {low: [0, 0, 0], high: [10, 10, 10]}}\nrobot: {type: box, size: [1, 1, 1]}\n"
+            "obstacles:\n  - {type: box, center: [1, 1, 1], size: [3, 3, 3]}\n"
+            "start: [1, 1, 1, 0, 0, 0, 1]\ngoal: [8, 8, 8, 0, 0, 0, 1]\n",
+            "5: start: in collision"},
         BadFile{"cfg_missing_mesh", "[problem]\nworld = nowhere.dae\nrobot = nowhere.dae\n", "3: problem.robot: file"},
         BadFile{"cfg_bad_section", "[problem]\nworld = w.dae\n[extras]\nx = 1\n", "3: [extras]: unknown section"},
         // Found by fuzzing (tests/fuzz): an empty section name, an empty or scalar document named no key.

@@ -17,7 +17,8 @@ namespace ompl_ext::collision
     class SpatialValidityChecker : public MarginValidityChecker
     {
     public:
-        /** \brief Throws std::invalid_argument if the space is not SE(3), no world is given or the margin is negative. */
+        /** \brief Throws std::invalid_argument if the space is not SE(3), no world is given or the margin is negative.
+         */
         SpatialValidityChecker(const ompl::base::SpaceInformationPtr &si, SpatialWorldPtr world, SpatialRobot robot,
                                double margin = 0.0);
 

@@ -143,7 +143,8 @@ namespace ompl_ext::environment
         std::vector<collision::PlanarObstacle> obstacles;
         std::vector<collision::SphericalCap> caps;
         SpatialScene spatial;       ///< se3: bounds, robot and obstacles
-        std::vector<double> start;  ///< r2 [x, y]; se2-like [x, y, yaw]; s2 [longitude, colatitude]; se3 (poseDimension)
+        std::vector<double> start;  ///< r2 [x, y]; se2-like [x, y, yaw]; s2 [longitude, colatitude]; se3
+                                    ///< (poseDimension)
         std::vector<double> goal;
         std::optional<double> optimum;    ///< exact shortest length, if known
         std::optional<double> bestKnown;  ///< best length found so far, if recorded
