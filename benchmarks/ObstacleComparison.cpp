@@ -125,9 +125,10 @@ namespace
         return env;
     }
 
-    /** settings.runs raw RRTConnect paths of \e env, each optimised by every method, one CSV row per method and
-        path; false if RRTConnect found no path. */
-    bool compareOnProblem(const Settings &settings, const oe::Environment &env, std::ostream &csv)
+    /** settings.runs raw RRTConnect attempts on \e env, each path optimised by every method, one CSV row per method
+        and path; returns how many attempts found a path (a run in which RRTConnect finds none within
+        kRawPlanningSeconds is reported and left out, so a row may count fewer paths). */
+    unsigned int compareOnProblem(const Settings &settings, const oe::Environment &env, std::ostream &csv)
     {
         const og::SimpleSetupPtr setup = env.makeSimpleSetup();
         const ob::SpaceInformationPtr &si = setup->getSpaceInformation();
@@ -162,6 +163,7 @@ namespace
                  pursuit.optimize(p, ptc());
              }},
         };
+        unsigned int compared = 0;
         for (unsigned int run = 0; run < settings.runs; ++run)
         {
             auto planner = std::make_shared<og::RRTConnect>(si);
@@ -171,9 +173,10 @@ namespace
             if (planner->solve(ob::timedPlannerTerminationCondition(kRawPlanningSeconds)) !=
                 ob::PlannerStatus::EXACT_SOLUTION)
             {
-                std::cerr << env.name << ": RRTConnect found no path in run " << run << std::endl;
-                return false;
+                std::cerr << env.name << ": RRTConnect found no path in run " << run << ", left out" << std::endl;
+                continue;
             }
+            ++compared;
             const og::PathGeometric raw = *setup->getProblemDefinition()->getSolutionPath()->as<og::PathGeometric>();
             for (const auto &[name, optimize] : methods)
             {
@@ -198,7 +201,7 @@ namespace
                     simplifyMaxLength = path.length();
             }
         }
-        return true;
+        return compared;
     }
 }  // namespace
 
@@ -246,9 +249,10 @@ int main(int argc, char **argv)
     for (const std::string &file : settings.files)
     {
         const oe::Environment env = loadProblem(settings, file, cost);
-        if (!compareOnProblem(settings, env, csv))
+        const unsigned int compared = compareOnProblem(settings, env, csv);
+        std::cout << env.name << ": " << compared << " of " << settings.runs << " raw paths compared" << std::endl;
+        if (compared == 0)
             return 1;
-        std::cout << env.name << ": " << settings.runs << " raw paths compared" << std::endl;
     }
     if (!cost.str().empty())
     {
