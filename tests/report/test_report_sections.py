@@ -150,6 +150,27 @@ class Planners(Section):
         self.assertEqual(compute.cost_at([(0.5, 2.0)], 0.4), math.inf)
 
 
+class SpatialPlanners(Section):
+    def test_section_pictures_and_lengths_in_three_dimensions(self):
+        """tests/data/report/logs_se3 (office_se3, RRTConnect and LocalPursuitPlanner, 2 runs of 0.5 s each, from
+        ompl_ext_benchmark): the SE(3) section has its own heading, tables and plot names, and its path picture;
+        shortest paths there are measured in x, y and z."""
+        log = os.path.join(self.results, "logs_se3", "office_se3.log")
+        subprocess.run(["ompl_benchmark_statistics", log, "-d", os.path.join(self.results, "se3_benchmark.db")],
+                       check=True, capture_output=True)
+        text = self.rendered(make_report.spatial_planner_section)
+        self.assertIn("## Planners on SE(3) rigid bodies", text)
+        self.assertIn("### office_se3 (reference", text)
+        for png in ("se3_planners_cost_vs_time.png", "se3_planners_success_and_final.png",
+                    "planners_paths_office_se3.png"):
+            self.assertIn(f"({png})", text)
+            self.assertTrue(os.path.exists(os.path.join(self.results, png)), png)
+        # A 3-4-12 step is 13 long in space, 5 in the plane.
+        step = {"w": {"p": [[[0, 0, 0, 0, 0, 0, 1], [3, 4, 12, 0, 0, 0, 1]]]}}
+        self.assertAlmostEqual(compute.shortest_paths(step, dimensions=3)["w"]["p"][0], 13.0)
+        self.assertAlmostEqual(compute.shortest_paths(step)["w"]["p"][0], 5.0)
+
+
 class Scaling(Section):
     def test_table_and_settings(self):
         figures = compute.scaling(load.rows(self.results, "scaling.csv"))
