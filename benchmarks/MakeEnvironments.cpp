@@ -416,9 +416,9 @@ namespace
         return oc::Cuboid{0.5 * (a + b), (b - a).cwiseAbs()};
     }
 
-    /** A full-height wall along x (at y = \e y) or along y (at x = \e x) from \e from to \e to, thickness
-        \e thickness, with a door (\e doorFrom to \e doorTo along the wall, \e doorHeight high): two wall pieces
-        and a lintel. */
+    /** A wall \e height high and \e thickness thick, along x at y = \e at (\e alongX) or along y at x = \e at,
+        from \e from to \e to, with a door from \e doorFrom to \e doorTo along it, \e doorHeight high: two wall
+        pieces and a lintel. */
     void addWallWithDoor(std::vector<oc::SpatialObstacle> &out, bool alongX, double at, double from, double to,
                          double doorFrom, double doorTo, double doorHeight, double height, double thickness)
     {

@@ -527,7 +527,7 @@ namespace ompl_ext::environment
                     // Files that print few digits leave a quaternion just off unit norm, which OMPL's SO(3) bounds
                     // (1e-9) reject: normalise it, unless it is far from a rotation.
                     const double norm = Eigen::Vector4d(reals[3], reals[4], reals[5], reals[6]).norm();
-                    if (!(std::abs(norm - 1.0) <= 1e-3))
+                    if (!(std::abs(norm - 1.0) <= kQuaternionNormTolerance))
                         throw EnvironmentError(file, line, "initial_path",
                                                where + ": the quaternion's norm is " + std::to_string(norm));
                     for (std::size_t i = 3; i < 7; ++i)

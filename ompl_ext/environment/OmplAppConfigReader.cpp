@@ -252,71 +252,70 @@ namespace ompl_ext::environment
             return defaults;
         }
 
+        /** A problem's meshes and bounds, in 3D whatever the problem's dimension. */
+        struct MeshProblem
+        {
+            collision::TriangleMesh robot, world;
+            Eigen::Vector3d low, high;  ///< of the robot's position; only x and y are used by planar problems
+        };
+
         /** The robot and world meshes, and the bounds (`volume.*`, else the world's bounding box as in OMPL.app).
             OMPL.app shifts the robot by the mean of its vertices (in x and y only for 2D problems), so that the
             poses in the file place that point. */
-        void readGeometry(const ConfigFile &cfg, Environment &env)
+        MeshProblem readMeshes(const ConfigFile &cfg, bool threeD)
         {
-            collision::TriangleMesh robot = cfg.mesh("robot");
-            Eigen::Vector2d mean = Eigen::Vector2d::Zero();
-            for (const Eigen::Vector3d &v : robot.vertices)
-                mean += v.head<2>();
-            mean /= static_cast<double>(robot.vertices.size());
-            for (Eigen::Vector3d &v : robot.vertices)
-                v.head<2>() -= mean;
-            env.robot = collision::PlanarRobot::fromMesh(std::move(robot));
-            const collision::TriangleMesh world = cfg.mesh("world");
-            env.obstacles.emplace_back(world);
+            MeshProblem problem{cfg.mesh("robot"), cfg.mesh("world"), {}, {}};
+            Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+            for (const Eigen::Vector3d &v : problem.robot.vertices)
+                mean += v;
+            mean /= static_cast<double>(problem.robot.vertices.size());
+            if (!threeD)
+                mean.z() = 0.0;
+            for (Eigen::Vector3d &v : problem.robot.vertices)
+                v -= mean;
+            const std::size_t dimensions = threeD ? 3 : 2;
             if (cfg.has("volume.min.x"))
             {
-                env.low = {cfg.number("volume.min.x"), cfg.number("volume.min.y")};
-                env.high = {cfg.number("volume.max.x"), cfg.number("volume.max.y")};
+                const auto corner = [&](const std::string &prefix) {
+                    return Eigen::Vector3d(cfg.number(prefix + "x"), cfg.number(prefix + "y"),
+                                           threeD ? cfg.number(prefix + "z") : 0.0);
+                };
+                problem.low = corner("volume.min.");
+                problem.high = corner("volume.max.");
             }
             else
             {
-                env.low = env.high = world.vertices.front().head<2>();
-                for (const Eigen::Vector3d &v : world.vertices)
+                problem.low = problem.high = problem.world.vertices.front();
+                for (const Eigen::Vector3d &v : problem.world.vertices)
                 {
-                    env.low = env.low.cwiseMin(v.head<2>());
-                    env.high = env.high.cwiseMax(v.head<2>());
+                    problem.low = problem.low.cwiseMin(v);
+                    problem.high = problem.high.cwiseMax(v);
                 }
             }
-            if (!(env.low.array() < env.high.array()).all())
+            if (!(problem.low.head(dimensions).array() < problem.high.head(dimensions).array()).all())
                 throw EnvironmentError(cfg.file, cfg.get(cfg.has("volume.min.x") ? "volume.min.x" : "world").line,
                                        "problem.volume", "min must be below max");
+            return problem;
         }
 
-        /** The 3D counterpart of readGeometry: the robot shifted by the mean of its vertices in x, y and z, and the
-            bounds from `volume.*` or the world's bounding box. */
+        /** A planar problem's robot, world and bounds. */
+        void readGeometry(const ConfigFile &cfg, Environment &env)
+        {
+            MeshProblem problem = readMeshes(cfg, false);
+            env.robot = collision::PlanarRobot::fromMesh(std::move(problem.robot));
+            env.obstacles.emplace_back(std::move(problem.world));
+            env.low = problem.low.head<2>();
+            env.high = problem.high.head<2>();
+        }
+
+        /** A 3D problem's robot, world and bounds. */
         void readSpatialGeometry(const ConfigFile &cfg, Environment &env)
         {
-            collision::TriangleMesh robot = cfg.mesh("robot");
-            Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-            for (const Eigen::Vector3d &v : robot.vertices)
-                mean += v;
-            mean /= static_cast<double>(robot.vertices.size());
-            for (Eigen::Vector3d &v : robot.vertices)
-                v -= mean;
-            env.spatial.robot = collision::SpatialRobot::fromMesh(std::move(robot));
-            const collision::TriangleMesh world = cfg.mesh("world");
-            env.spatial.obstacles.emplace_back(world);
-            if (cfg.has("volume.min.x"))
-            {
-                env.spatial.low = {cfg.number("volume.min.x"), cfg.number("volume.min.y"), cfg.number("volume.min.z")};
-                env.spatial.high = {cfg.number("volume.max.x"), cfg.number("volume.max.y"), cfg.number("volume.max.z")};
-            }
-            else
-            {
-                env.spatial.low = env.spatial.high = world.vertices.front();
-                for (const Eigen::Vector3d &v : world.vertices)
-                {
-                    env.spatial.low = env.spatial.low.cwiseMin(v);
-                    env.spatial.high = env.spatial.high.cwiseMax(v);
-                }
-            }
-            if (!(env.spatial.low.array() < env.spatial.high.array()).all())
-                throw EnvironmentError(cfg.file, cfg.get(cfg.has("volume.min.x") ? "volume.min.x" : "world").line,
-                                       "problem.volume", "min must be below max");
+            MeshProblem problem = readMeshes(cfg, true);
+            env.spatial.robot = collision::SpatialRobot::fromMesh(std::move(problem.robot));
+            env.spatial.obstacles.emplace_back(std::move(problem.world));
+            env.spatial.low = problem.low;
+            env.spatial.high = problem.high;
         }
 
         /** A 3D pose [x, y, z, qx, qy, qz, qw] from `prefix.x/y/z`, `prefix.theta` and `prefix.axis.*`, as OMPL's

@@ -20,9 +20,6 @@ namespace ompl_ext::environment
     {
         namespace fs = std::filesystem;
 
-        /** How far from 1 the norm of a start or goal quaternion may be (files print a few digits). */
-        constexpr double kQuaternionNormTolerance = 1e-3;
-
         /** Reads one YAML file, turning every problem into an EnvironmentError with its line. */
         class YamlReader
         {

@@ -92,6 +92,10 @@ namespace ompl_ext::environment
     /** \brief Dubins and Reeds-Shepp: the spaces with a turning radius. */
     bool isCar(SpaceType type);
 
+    /** \brief How far from 1 the norm of an SE(3) quaternion in a file (start, goal, initial path) may be; within it
+        the quaternion is normalised (files print a few digits), beyond it the file is rejected. */
+    inline constexpr double kQuaternionNormTolerance = 1e-3;
+
     /** \brief Numbers in a start or goal: 2 on R², S² and terrain, 3 (x, y, yaw) on the SE(2)-like spaces, 7 on SE(3)
         (x, y, z and the quaternion qx, qy, qz, qw, as OMPL prints SE(3) states). */
     std::size_t poseDimension(SpaceType type);
