@@ -32,6 +32,10 @@ namespace ompl_ext
             /** The search for the corner, where the trail beyond the target comes into view, stops at this fraction
                 of a step: it places the path's bends, so it sets how close to taut the path gets. */
             constexpr double kCornerSearchFraction = 1.0 / 1024;
+            /** The corner search stops sooner once the length at stake, the most a bend anywhere in its bracket can
+                add over the bend at the corner itself, is at most this fraction of the trail's length. A gentle bend
+                is placed in a few probes; a sharp one needs the full precision above. */
+            constexpr double kCornerLengthFraction = 1e-4;
             /** How far beyond the target (a fraction of a step) the corner search looks for the trail. */
             constexpr double kCornerLookAheadFraction = 0.01;
             /** A step cut short at a corner still moves at least this fraction of what it could. */
@@ -105,6 +109,7 @@ namespace ompl_ext
               , step_(step)
               , searchTolerance_(step * magic::kSightSearchFraction)
               , cornerTolerance_(step * magic::kCornerSearchFraction)
+              , cornerLengthTolerance_(length_ * magic::kCornerLengthFraction)
               , checkMotion_(checkMotion)
               , follower_(follower)
               , q_(si)
@@ -285,6 +290,24 @@ namespace ompl_ext
                 return checkMotion_(probe_.get(), leader_.get());
             }
 
+            /** The length of the bend from the follower through \e fraction of the way to the target (\e d long) on to
+                the trail point just beyond the target (in leader_, set by cornerFraction). */
+            double bendLength(double fraction, double d)
+            {
+                si_->getStateSpace()->interpolate(q_.get(), target_.get(), fraction, probe_.get());
+                return fraction * d + si_->distance(probe_.get(), leader_.get());
+            }
+
+            /** True once the corner, known to lie between the fractions \e hidden and \e visible of q→target, is
+                placed finely enough: the bracket is below the step tolerance, or the length at stake is below the
+                length tolerance. By the triangle inequality the bend's length grows with the fraction, so no bend in
+                the bracket is more than bendLength(visible) − bendLength(hidden) longer than the one at the corner. */
+            bool cornerPlaced(double hidden, double visible, double d)
+            {
+                return (visible - hidden) * d <= cornerTolerance_ ||
+                       bendLength(visible, d) - bendLength(hidden, d) <= cornerLengthTolerance_;
+            }
+
             /** When the target is the farthest trail point in sight, the motion toward it grazes the obstacle that
                 hides the rest of the trail. Stop where the trail beyond the target comes into view (the corner),
                 so the next motion bends there: a shorter step keeps the length bound (each step lowers D by its own
@@ -299,7 +322,7 @@ namespace ompl_ext
                     return maxFraction;  // nothing more in sight within this step
                 // Gallop back from the step's end (behind a taut leader the corner is near it), then bisect.
                 double hidden = 0.0, visible = maxFraction;
-                for (double stride = cornerTolerance_ / d; (visible - hidden) * d > cornerTolerance_; stride *= 2)
+                for (double stride = cornerTolerance_ / d; !cornerPlaced(hidden, visible, d); stride *= 2)
                 {
                     const double fraction = std::max(visible - stride, 0.5 * (hidden + visible));
                     if (!seesBeyondTarget(fraction))
@@ -309,7 +332,7 @@ namespace ompl_ext
                     }
                     visible = fraction;
                 }
-                while ((visible - hidden) * d > cornerTolerance_)
+                while (!cornerPlaced(hidden, visible, d))
                 {
                     const double mid = 0.5 * (hidden + visible);
                     if (seesBeyondTarget(mid))
@@ -377,6 +400,7 @@ namespace ompl_ext
             const double step_;
             const double searchTolerance_;
             const double cornerTolerance_;
+            const double cornerLengthTolerance_;
             MotionChecker &checkMotion_;
             og::PathGeometric &follower_;
             ob::ScopedState<> q_;       ///< the follower
@@ -453,9 +477,22 @@ namespace ompl_ext
             /** After a trip that shortened the path by the fraction \e improvement (0 if not \e accepted) and was
                 \e clean (reached the goal, not blocked): true to go on, perhaps at a halved separation; false to
                 stop, with the reason in \e why. A trip keeps its separation while it pays 0.1% (or the tolerance, if
-                larger) above the floor, the tolerance at it. */
+                larger) above the floor, the tolerance at it. The run also stops after a clean trip whose gain, with
+                the one before it (not the first trip's), extrapolates as a geometric series to less than the
+                tolerance still to come. */
             bool next(bool accepted, bool clean, double improvement, std::string &why)
             {
+                // The first trip's gain comes from reshaping the raw path, not from converging: it predicts nothing.
+                const double previous = ++trips_ > 2 ? lastImprovement_ : 0.0;
+                lastImprovement_ = accepted ? improvement : 0.0;
+                if (clean && previous > improvement &&
+                    improvement * improvement / (previous - improvement) < options_.relativeTolerance)
+                {
+                    // The gains of the last two trips, continued as a geometric series, sum to less than the
+                    // tolerance: the trip that would confirm it is not worth its cost.
+                    why = "the remaining improvement, extrapolated from the last two trips, is below tolerance";
+                    return false;
+                }
                 const bool aboveFloor = automatic_ && separation_ > floor_;
                 const double keepAbove = aboveFloor ?
                                              std::max(options_.relativeTolerance, magic::kKeepSeparationImprovement) :
@@ -483,6 +520,8 @@ namespace ompl_ext
             const bool automatic_;
             const double floor_;
             double separation_;
+            double lastImprovement_{0.0};  ///< of the last trip, 0 if it was rejected
+            unsigned int trips_{0};
         };
 
         /** One iteration: a follower's trip behind \e path (behind it reversed when \e reversed, the follower's
