@@ -39,31 +39,56 @@ namespace
     namespace og = ompl::geometric;
     namespace oe = ompl_ext::environment;
 
-    /** A harness configuration beyond the registry's planners: LocalPursuitPlanner seeded by simplified paths. */
+    /** Harness configurations beyond the registry's planners: LocalPursuitPlanner seeded by simplified RRTConnect
+        paths (kSimplifiedSeed), and seeded by planner X (kSeedPrefix + X: localpursuit_rrtconnect, the fresh
+        RRTConnect seeds, or an asymptotically optimal planner resumed in slices, e.g. localpursuit_bitstar). */
     const std::string kSimplifiedSeed = "localpursuit_simplify";
+    const std::string kSeedPrefix = "localpursuit_";
 
-    /** The default comparison: RRTConnect, the asymptotically optimal planners and our planner's two seedings. */
-    const std::vector<std::string> kDefaultPlanners{"rrtconnect", "rrtstar", "informedrrtstar", "bitstar",
-                                                    "abitstar",   "aitstar", "localpursuit",    kSimplifiedSeed};
+    /** The default comparison: RRTConnect, the asymptotically optimal planners and our planner's seedings (its
+        default, fresh RRTConnect seeds, and those simplified). */
+    const std::vector<std::string> kDefaultPlanners{
+        "rrtconnect", "rrtstar",      "informedrrtstar",          "bitstar",      "abitstar",
+        "aitstar",    "localpursuit", kSeedPrefix + "rrtconnect", kSimplifiedSeed};
 
-    /** Every name --planners accepts: the registry's and kSimplifiedSeed. */
+    /** The seed planner a configuration names (localpursuit_X), or empty. */
+    std::string seedPlannerOf(const std::string &name)
+    {
+        if (name == kSimplifiedSeed)
+            return "rrtconnect";
+        return name.rfind(kSeedPrefix, 0) == 0 ? name.substr(kSeedPrefix.size()) : std::string();
+    }
+
+    /** Every name --planners accepts: the registry's, kSimplifiedSeed, localpursuit_rrtconnect and one
+        localpursuit_X per asymptotically optimal planner X. */
     std::vector<std::string> harnessPlannerNames()
     {
         std::vector<std::string> names = ompl_ext::plannerNames();
         names.push_back(kSimplifiedSeed);
+        names.push_back(kSeedPrefix + "rrtconnect");
+        for (const std::string &optimal :
+             ompl_ext::plannerNames([](const ompl_ext::RegisteredPlanner &p) { return p.asymptoticallyOptimal; }))
+            names.push_back(kSeedPrefix + optimal);
         return names;
     }
 
     /** The planner's name in the logs. */
     std::string logName(const std::string &name)
     {
-        return name == kSimplifiedSeed ? "LocalPursuitPlanner_simplify" : ompl_ext::registeredPlanner(name).displayName;
+        if (name == kSimplifiedSeed)
+            return "LocalPursuitPlanner_simplify";
+        if (const std::string seed = seedPlannerOf(name); !seed.empty())
+            return "LocalPursuitPlanner_" + ompl_ext::registeredPlanner(seed).displayName;
+        return ompl_ext::registeredPlanner(name).displayName;
     }
 
     /** A planner by its command-line name, named as in the logs. */
     ob::PlannerPtr makePlanner(const std::string &name, const ob::SpaceInformationPtr &si)
     {
-        ob::PlannerPtr planner = ompl_ext::makePlanner(name == kSimplifiedSeed ? "localpursuit" : name, si);
+        const std::string seedPlanner = seedPlannerOf(name);
+        ob::PlannerPtr planner = ompl_ext::makePlanner(seedPlanner.empty() ? name : "localpursuit", si);
+        if (!seedPlanner.empty())
+            planner->as<ompl_ext::LocalPursuitPlanner>()->setSeedPlanner(seedPlanner);
         if (name == kSimplifiedSeed)
             planner->as<ompl_ext::LocalPursuitPlanner>()->setSimplifySeed(true);
         if (name == "bitstar" || name == "abitstar" || name == "aitstar")

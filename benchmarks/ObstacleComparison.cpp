@@ -139,6 +139,10 @@ namespace
         oe::Environment strictEnv = env;
         strictEnv.motionCheck = oe::strictestMotionCheck(env);
         const ob::SpaceInformationPtr strict = strictEnv.makeSimpleSetup()->getSpaceInformation();
+        // The same at half the margin: what a discrete check at δ must at least keep.
+        oe::Environment strictHalfEnv = strictEnv;
+        strictHalfEnv.setClearance(0.5 * env.clearance);
+        const ob::SpaceInformationPtr strictHalf = strictHalfEnv.makeSimpleSetup()->getSpaceInformation();
 
         const benchmarks::FineCollisionCheck fine(env, si, kFineSamplesPerStep);
 
@@ -192,7 +196,7 @@ namespace
                     << oe::toString(strictEnv.motionCheck) << ',' << raw.length() << ',' << path.length() << ','
                     << path.getStateCount() << ',' << (env.optimum ? *env.optimum : std::nan("")) << ',' << seconds
                     << ',' << checks << ',' << path.check() << ',' << onSpace(strict, path).check() << ','
-                    << fine.pathIsFree(path) << ',' << env.clearance << ','
+                    << fine.pathIsFree(path) << ',' << env.clearance << ',' << onSpace(strictHalf, path).check() << ','
                     << (name == "LocalPursuit" && path.length() <= simplifyMaxLength ?
                             (std::isnan(secondsToSimplifyMax) ? seconds : secondsToSimplifyMax) :
                             std::nan(""))
@@ -241,7 +245,7 @@ int main(int argc, char **argv)
     std::ofstream csv(out);
     csv << std::setprecision(10)
         << "problem,run,method,motion_check,strict_check,initial_length,final_length,final_states,optimum,seconds,"
-           "motion_checks,valid,valid_strict,valid_fine,clearance,seconds_to_simplifymax\n";
+           "motion_checks,valid,valid_strict,valid_fine,clearance,valid_strict_half,seconds_to_simplifymax\n";
     // What the margin costs in length, where the visibility graph gives the optimum (point robots in R² among
     // boxes and polygons): clearance_cost.csv beside the output, if any problem has such an optimum.
     std::ostringstream cost;

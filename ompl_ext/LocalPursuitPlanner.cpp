@@ -3,10 +3,15 @@
 #include "ompl_ext/PlannerRegistry.h"
 
 #include <ompl/base/PlannerData.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/base/spaces/SE2StateSpace.h>
+#include <ompl/base/spaces/SE3StateSpace.h>
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/geometric/PathSimplifier.h>
+#include <ompl/util/Exception.h>
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <stdexcept>
 
@@ -17,15 +22,34 @@ namespace ompl_ext
 
     namespace
     {
-        /** The seed planners: the registry's that stop at a first solution (not asymptotically optimal). */
+        /** True if OMPL's informed sampler (PathLengthDirectInfSampler, which Informed RRT*, BIT*, ABIT* and AIT*
+            use) handles \e space: R^n, SE(2) (Dubins and Reeds-Shepp included) and SE(3). On other spaces it can
+            fail an assertion and abort the process. */
+        bool informedSamplingSupported(const ob::StateSpacePtr &space)
+        {
+            if (dynamic_cast<const ob::SE2StateSpace *>(space.get()) != nullptr ||
+                dynamic_cast<const ob::SE3StateSpace *>(space.get()) != nullptr)
+                return true;
+            std::vector<double> reals;
+            ob::State *state = space->allocState();
+            space->copyToReals(reals, state);
+            space->freeState(state);
+            return !space->isCompound() && dynamic_cast<const ob::RealVectorStateSpace *>(space.get()) != nullptr &&
+                   reals.size() == space->getDimension();
+        }
+
+        /** The seed planners: every registered planner but this one. */
         bool isSeedPlanner(const RegisteredPlanner &planner)
         {
-            return !planner.asymptoticallyOptimal && planner.name != "localpursuit";
+            return planner.name != "localpursuit";
         }
     }  // namespace
 
     LocalPursuitPlanner::LocalPursuitPlanner(const ob::SpaceInformationPtr &si)
-      : ob::Planner(si, "LocalPursuitPlanner"), pursuit_(si), bestCost_(std::numeric_limits<double>::infinity())
+      : ob::Planner(si, "LocalPursuitPlanner")
+      , pursuit_(si)
+      , bestCost_(std::numeric_limits<double>::infinity())
+      , seedCost_(std::numeric_limits<double>::infinity())
     {
         specs_.approximateSolutions = false;
         specs_.optimizingPaths = true;
@@ -42,6 +66,12 @@ namespace ompl_ext
 
         params_.declareParam<std::string>(
             "seed_planner", [this](const std::string &name) { setSeedPlanner(name); }, [this] { return seedPlanner_; });
+        params_.declareParam<double>(
+            "seed_slice", [this](double seconds) { setSeedSlice(seconds); }, [this] { return seedSlice_; });
+        params_["seed_slice"].setRangeSuggestion("0.01:0.01:10.");
+        params_.declareParam<bool>(
+            "quick_first_seed", [this](bool v) { setQuickFirstSeed(v); }, [this] { return quickFirstSeed_; });
+        params_["quick_first_seed"].setRangeSuggestion("0,1");
         params_.declareParam<bool>(
             "simplify_seed", [this](bool v) { setSimplifySeed(v); }, [this] { return simplifySeed_; });
         for (const auto &[name, param] : pursuit_.params().getParams())
@@ -49,6 +79,7 @@ namespace ompl_ext
                 params_.add(param);
 
         addPlannerProgressProperty("best cost REAL", [this] { return std::to_string(bestCost_.load()); });
+        addPlannerProgressProperty("seed cost REAL", [this] { return std::to_string(seedCost_.load()); });
         addPlannerProgressProperty("iterations INTEGER", [this] { return std::to_string(iterations_.load()); });
     }
 
@@ -61,11 +92,21 @@ namespace ompl_ext
             throw std::invalid_argument("LocalPursuitPlanner: unknown seed planner '" + name + "' (" +
                                         joinNames(seeds) + ")");
         seedPlanner_ = name;
+        globalSeed_.reset();
+        globalSeedProblem_.reset();
     }
 
-    ob::PlannerPtr LocalPursuitPlanner::allocateSeedPlanner() const
+    void LocalPursuitPlanner::setSeedSlice(double seconds)
     {
-        return makePlanner(seedPlanner_, si_);
+        if (!(std::isfinite(seconds) && seconds > 0.0))
+            throw std::invalid_argument("LocalPursuitPlanner: seed_slice must be a finite number of seconds > 0, got " +
+                                        std::to_string(seconds));
+        seedSlice_ = seconds;
+    }
+
+    bool LocalPursuitPlanner::globalSeeds() const
+    {
+        return registeredPlanner(seedPlanner_).asymptoticallyOptimal;
     }
 
     void LocalPursuitPlanner::clear()
@@ -73,7 +114,10 @@ namespace ompl_ext
         ob::Planner::clear();
         best_.reset();
         bestCost_ = std::numeric_limits<double>::infinity();
+        seedCost_ = std::numeric_limits<double>::infinity();
         iterations_ = 0;
+        globalSeed_.reset();
+        globalSeedProblem_.reset();
     }
 
     ob::PlannerStatus LocalPursuitPlanner::solve(const ob::PlannerTerminationCondition &ptc)
@@ -82,12 +126,12 @@ namespace ompl_ext
         const ob::OptimizationObjectivePtr objective = pdef_->hasOptimizationObjective() ?
                                                            pdef_->getOptimizationObjective() :
                                                            std::make_shared<ob::PathLengthOptimizationObjective>(si_);
-        // The seed planners get a problem of their own, so only pursued paths reach pdef_.
+        // The seed planners get a problem of their own, so only this planner's paths reach pdef_.
         auto seedProblem = std::make_shared<ob::ProblemDefinition>(si_);
         for (unsigned int i = 0; i < pdef_->getStartStateCount(); ++i)
             seedProblem->addStartState(pdef_->getStartState(i));
         seedProblem->setGoal(pdef_->getGoal());
-        og::PathSimplifier simplifier(si_, pdef_->getGoal());
+        seedProblem->setOptimizationObjective(objective);
         // Every accepted pursuit iteration is reported as it comes; pursuit stops once the objective is met.
         bool satisfied = false;
         LocalPursuit::Options options = pursuit_.options();
@@ -96,30 +140,128 @@ namespace ompl_ext
             return satisfied ? CallbackReturn::STOP : CallbackReturn::CONTINUE;
         };
         const LocalPursuit pursuit(si_, options);
+        const bool informed = seedPlanner_ != "rrtstar";
+        if (globalSeeds() && informed && !informedSamplingSupported(si_->getStateSpace()))
+        {
+            OMPL_WARN("%s: the seed planner %s samples informed sets, which OMPL supports only on R^n, SE(2) and "
+                      "SE(3), not on space '%s'; seeding with RRTConnect instead",
+                      getName().c_str(), seedPlanner_.c_str(), si_->getStateSpace()->getName().c_str());
+            solveWithFreshSeeds(seedProblem, pursuit, objective, ptc, satisfied, "rrtconnect");
+        }
+        else if (globalSeeds())
+        {
+            try
+            {
+                solveWithGlobalSeeds(seedProblem, pursuit, objective, ptc, satisfied);
+            }
+            catch (const ompl::Exception &e)
+            {
+                // E.g. Informed RRT*'s sampler supports only R^n, SE(2) and SE(3).
+                OMPL_WARN("%s: the seed planner %s failed on this problem (%s); seeding with RRTConnect instead",
+                          getName().c_str(), seedPlanner_.c_str(), e.what());
+                globalSeed_.reset();
+                globalSeedProblem_.reset();
+                if (!satisfied)
+                    solveWithFreshSeeds(seedProblem, pursuit, objective, ptc, satisfied, "rrtconnect");
+            }
+        }
+        else
+            solveWithFreshSeeds(seedProblem, pursuit, objective, ptc, satisfied, seedPlanner_);
+        if (!best_)
+            return ob::PlannerStatus::TIMEOUT;
+        OMPL_INFORM("%s: best cost %f after %u seed paths", getName().c_str(), bestCost_.load(), iterations_.load());
+        return ob::PlannerStatus::EXACT_SOLUTION;
+    }
 
+    bool LocalPursuitPlanner::pursueSeed(og::PathGeometric path, const LocalPursuit &pursuit,
+                                         const ob::OptimizationObjectivePtr &objective,
+                                         const ob::PlannerTerminationCondition &ptc, const bool &satisfied)
+    {
+        seedCost_ = std::min(seedCost_.load(), path.cost(objective).value());
+        // The seed is a solution already: report it at once, then the pursued path when it is better.
+        if (offer(path, objective))
+            return true;
+        if (simplifySeed_)
+            og::PathSimplifier(si_, pdef_->getGoal()).simplifyMax(path);
+        pursuit.optimize(path, ptc);
+        ++iterations_;
+        return satisfied || offer(path, objective);
+    }
+
+    void LocalPursuitPlanner::solveWithFreshSeeds(const ob::ProblemDefinitionPtr &seedProblem,
+                                                  const LocalPursuit &pursuit,
+                                                  const ob::OptimizationObjectivePtr &objective,
+                                                  const ob::PlannerTerminationCondition &ptc, const bool &satisfied,
+                                                  const std::string &seedPlanner)
+    {
         while (!ptc)
         {
-            ob::PlannerPtr seed = allocateSeedPlanner();
+            ob::PlannerPtr seed = makePlanner(seedPlanner, si_);
             seed->setProblemDefinition(seedProblem);
             seed->setup();
             seedProblem->clearSolutionPaths();
             if (seed->solve(ptc) != ob::PlannerStatus::EXACT_SOLUTION)
                 break;
-            og::PathGeometric path = *seedProblem->getSolutionPath()->as<og::PathGeometric>();
-            // The seed is a solution already: report it at once, then the pursued path when it is better.
-            if (offer(path, objective))
-                break;
-            if (simplifySeed_)
-                simplifier.simplifyMax(path);
-            pursuit.optimize(path, ptc);
-            ++iterations_;
-            if (satisfied || offer(path, objective))
+            if (pursueSeed(*seedProblem->getSolutionPath()->as<og::PathGeometric>(), pursuit, objective, ptc,
+                           satisfied))
                 break;
         }
-        if (!best_)
-            return ob::PlannerStatus::TIMEOUT;
-        OMPL_INFORM("%s: best cost %f after %u seed paths", getName().c_str(), bestCost_.load(), iterations_.load());
-        return ob::PlannerStatus::EXACT_SOLUTION;
+    }
+
+    void LocalPursuitPlanner::solveWithGlobalSeeds(const ob::ProblemDefinitionPtr &seedProblem,
+                                                   const LocalPursuit &pursuit,
+                                                   const ob::OptimizationObjectivePtr &objective,
+                                                   const ob::PlannerTerminationCondition &ptc, const bool &satisfied)
+    {
+        // The seed planner and its tree live on across solve() calls while the problem is the same.
+        bool sameProblem = globalSeed_ && globalSeedProblem_->getGoal() == pdef_->getGoal() &&
+                           globalSeedProblem_->getStartStateCount() == pdef_->getStartStateCount();
+        for (unsigned int i = 0; sameProblem && i < pdef_->getStartStateCount(); ++i)
+            sameProblem = si_->equalStates(globalSeedProblem_->getStartState(i), pdef_->getStartState(i));
+        if (!sameProblem)
+        {
+            globalSeedCost_ = std::numeric_limits<double>::infinity();
+            globalSeedProblem_ = seedProblem;
+            globalSeed_ = makePlanner(seedPlanner_, si_);
+            globalSeed_->setProblemDefinition(globalSeedProblem_);
+            globalSeed_->setup();
+        }
+        globalSeedProblem_->setOptimizationObjective(objective);
+        if (quickFirstSeed_ && !best_)
+        {
+            // A first path as fast as RRTConnect finds one, pursued at once, then the global search.
+            ob::PlannerPtr first = makePlanner("rrtconnect", si_);
+            first->setProblemDefinition(seedProblem);
+            first->setup();
+            seedProblem->clearSolutionPaths();
+            if (first->solve(ptc) == ob::PlannerStatus::EXACT_SOLUTION &&
+                pursueSeed(*seedProblem->getSolutionPath()->as<og::PathGeometric>(), pursuit, objective, ptc,
+                           satisfied))
+                return;
+        }
+        while (!ptc)
+        {
+            globalSeedProblem_->clearSolutionPaths();
+            const ob::PlannerStatus status = globalSeed_->solve(
+                ob::plannerOrTerminationCondition(ptc, ob::timedPlannerTerminationCondition(seedSlice_)));
+            if (status != ob::PlannerStatus::EXACT_SOLUTION && status != ob::PlannerStatus::APPROXIMATE_SOLUTION &&
+                status != ob::PlannerStatus::TIMEOUT)
+            {
+                OMPL_ERROR("%s: the seed planner %s stopped: %s", getName().c_str(), globalSeed_->getName().c_str(),
+                           status.asString().c_str());
+                break;
+            }
+            if (!globalSeedProblem_->hasExactSolution())
+                continue;
+            const og::PathGeometric &found = *globalSeedProblem_->getSolutionPath()->as<og::PathGeometric>();
+            // Only a better solution is worth pursuing: pursuit of the same one would give the same path.
+            const ob::Cost cost = found.cost(objective);
+            if (!objective->isCostBetterThan(cost, ob::Cost(globalSeedCost_)))
+                continue;
+            globalSeedCost_ = cost.value();
+            if (pursueSeed(found, pursuit, objective, ptc, satisfied))
+                break;
+        }
     }
 
     bool LocalPursuitPlanner::offer(const og::PathGeometric &path, const ob::OptimizationObjectivePtr &objective)

@@ -70,7 +70,7 @@ ompl_benchmark_statistics "$out"/logs_se3/*.log -d "$out/se3_benchmark.db"
 rm -rf "$out/logs_terrain" "$out/terrain_benchmark.db"
 ./build/release/benchmarks/ompl_ext_benchmark "${terrain_bench_worlds[@]}" --out "$out/logs_terrain" \
   --runs "$terrain_bench_runs" --time "$terrain_bench_time" --jobs "$jobs" --seed 1 \
-  --planners rrtconnect rrtstar informedrrtstar bitstar abitstar aitstar localpursuit
+  --planners rrtconnect rrtstar informedrrtstar bitstar abitstar aitstar localpursuit localpursuit_rrtconnect
 ompl_benchmark_statistics "$out"/logs_terrain/*.log -d "$out/terrain_benchmark.db"
 ./build/release/benchmarks/ompl_ext_terrain_distance --benchmark_out="$out/terrain_distance.json" \
   --benchmark_out_format=json

@@ -5,9 +5,12 @@
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
 #include <ompl/tools/benchmark/Benchmark.h>
+#include <ompl/util/Console.h>
 #include <ompl/util/Time.h>
 
+#include <cmath>
 #include <filesystem>
+#include <limits>
 #include <fstream>
 #include <sstream>
 
@@ -17,6 +20,33 @@ namespace
     namespace og = ompl::geometric;
     namespace oe = ompl_ext::environment;
     using ompl_ext::LocalPursuitPlanner;
+
+    /** Collects OMPL's warnings while it lives. */
+    class WarningCatcher : public ompl::msg::OutputHandler
+    {
+    public:
+        WarningCatcher() : previous_(ompl::msg::getOutputHandler())
+        {
+            ompl::msg::useOutputHandler(this);
+        }
+        ~WarningCatcher() override
+        {
+            ompl::msg::useOutputHandler(previous_);
+        }
+        void log(const std::string &text, ompl::msg::LogLevel level, const char *, int) override
+        {
+            if (level == ompl::msg::LOG_WARN)
+                text_ += text + "\n";
+        }
+        const std::string &text() const
+        {
+            return text_;
+        }
+
+    private:
+        ompl::msg::OutputHandler *previous_;
+        std::string text_;
+    };
 
     og::SimpleSetupPtr boxes()
     {
@@ -60,6 +90,75 @@ TEST(LocalPursuitPlanner, SolvesWithinTheTimeLimitAndImprovesOnItsSeeds)
     }
 }
 
+// With an asymptotically optimal seed planner, resumed in slices: every cost reported is at most the best seed
+// path's cost (so at most that planner's own best) when it is reported, costs only fall, and it solves again after
+// clear(). Without the quick RRTConnect seed, two or more seeds pursued means the planner improved after its first
+// solution, so its tree was kept across slices. Three rounds per planner, so three seeds of OMPL's generator.
+// (Running the AO planner alone for comparison needs the same random sequence, which OMPL 1.5 cannot re-seed
+// within one process; the seed planner's own best is read instead.)
+TEST(LocalPursuitPlanner, GlobalSeedsNeverReportWorseThanTheirPlanner)
+{
+    for (const auto &[seedPlanner, quickFirstSeed] :
+         {std::pair{"rrtstar", false}, std::pair{"bitstar", false}, std::pair{"informedrrtstar", true}})
+    {
+        auto setup = boxes();
+        auto planner = std::make_shared<LocalPursuitPlanner>(setup->getSpaceInformation());
+        planner->setSeedPlanner(seedPlanner);
+        planner->setSeedSlice(0.05);
+        planner->setQuickFirstSeed(quickFirstSeed);
+        setup->setPlanner(planner);
+        setup->setup();
+        std::vector<std::pair<double, double>> reported;  // (cost reported, seed planner's best then)
+        setup->getProblemDefinition()->setIntermediateSolutionCallback(
+            [&](const ob::Planner *, const std::vector<const ob::State *> &, const ob::Cost cost) {
+                reported.emplace_back(cost.value(), planner->seedCost());
+            });
+        for (int round = 0; round < 3; ++round)
+        {
+            reported.clear();
+            ASSERT_EQ(setup->solve(ob::timedPlannerTerminationCondition(1.0)), ob::PlannerStatus::EXACT_SOLUTION)
+                << seedPlanner;
+            ASSERT_GE(reported.size(), 2u) << seedPlanner;
+            for (std::size_t i = 0; i < reported.size(); ++i)
+            {
+                EXPECT_LE(reported[i].first, reported[i].second * (1 + 1e-12)) << seedPlanner << " report " << i;
+                if (i > 0)
+                {
+                    EXPECT_LT(reported[i].first, reported[i - 1].first) << seedPlanner;
+                    EXPECT_LE(reported[i].second, reported[i - 1].second) << seedPlanner;
+                }
+            }
+            EXPECT_LE(planner->bestCost(), planner->seedCost()) << seedPlanner;
+            EXPECT_GE(planner->iterations(), 2u) << seedPlanner;
+            const og::PathGeometric &path = setup->getSolutionPath();
+            EXPECT_TRUE(path.check()) << seedPlanner;
+            EXPECT_NEAR(path.length(), planner->bestCost(), 1e-9) << seedPlanner;
+            EXPECT_GE(path.length(), 12.884545 * (1 - 1e-9)) << "no valid path beats the exact optimum";
+            setup->clear();
+            EXPECT_EQ(planner->iterations(), 0u);
+            EXPECT_TRUE(std::isinf(planner->seedCost()));
+        }
+    }
+}
+
+// The default seed planner, Informed RRT*, samples informed subsets, which OMPL supports on R^n, SE(2) and SE(3)
+// only (on the sphere its sampler fails an assertion). There the planner says so and seeds with RRTConnect
+// instead: the user still gets a pursued path.
+TEST(LocalPursuitPlanner, FallsBackToRRTConnectSeedsWhereTheSeedPlannerFails)
+{
+    auto setup =
+        oe::loadEnvironment((std::filesystem::path(OMPL_EXT_SOURCE_DIR) / "environments/s2_caps.yaml").string())
+            .makeSimpleSetup();
+    auto planner = std::make_shared<LocalPursuitPlanner>(setup->getSpaceInformation());
+    setup->setPlanner(planner);
+    WarningCatcher warnings;
+    ASSERT_EQ(setup->solve(ob::timedPlannerTerminationCondition(1.0)), ob::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_TRUE(setup->getSolutionPath().check());
+    EXPECT_GE(planner->iterations(), 2u) << "fresh RRTConnect seeds, one after another";
+    EXPECT_NE(warnings.text().find("the seed planner informedrrtstar samples informed sets"), std::string::npos)
+        << warnings.text();
+}
+
 TEST(LocalPursuitPlanner, StopsWhenTheObjectiveIsSatisfied)
 {
     auto setup = boxes();
@@ -81,9 +180,37 @@ TEST(LocalPursuitPlanner, ParametersAndProgressProperties)
     const auto &properties = planner.getPlannerProgressProperties();
     EXPECT_EQ(properties.count("best cost REAL"), 1u);
     EXPECT_EQ(properties.count("iterations INTEGER"), 1u);
+    EXPECT_EQ(planner.getSeedPlanner(), "informedrrtstar") << "the default";
+    EXPECT_TRUE(planner.getQuickFirstSeed()) << "the default";
     EXPECT_TRUE(planner.params().setParam("seed_planner", "prm"));
     EXPECT_EQ(planner.getSeedPlanner(), "prm");
     EXPECT_FALSE(planner.params().setParam("seed_planner", "astar"));
+    EXPECT_TRUE(planner.params().setParam("quick_first_seed", "0"));
+    EXPECT_FALSE(planner.getQuickFirstSeed());
+    EXPECT_TRUE(planner.params().setParam("seed_planner", "aitstar"));
+    EXPECT_EQ(planner.getSeedPlanner(), "aitstar");
+    EXPECT_EQ(properties.count("seed cost REAL"), 1u);
+    EXPECT_TRUE(planner.params().setParam("seed_slice", "0.25"));
+    EXPECT_DOUBLE_EQ(planner.getSeedSlice(), 0.25);
+    for (const char *bad : {"0", "-1"})
+    {
+        EXPECT_FALSE(planner.params().setParam("seed_slice", bad)) << bad;
+    }
+    // OMPL's ParamSet cannot parse "nan" or "inf" itself; the setter rejects them.
+    for (const double bad : {0.0, std::nan(""), std::numeric_limits<double>::infinity()})
+    {
+        try
+        {
+            planner.setSeedSlice(bad);
+            ADD_FAILURE() << "the slice " << bad << " was accepted";
+        }
+        catch (const std::invalid_argument &e)
+        {
+            EXPECT_NE(std::string(e.what()).find("seed_slice must be a finite number of seconds > 0"), std::string::npos)
+                << e.what();
+        }
+    }
+    EXPECT_DOUBLE_EQ(planner.getSeedSlice(), 0.25);
     EXPECT_TRUE(planner.params().setParam("simplify_seed", "1"));
     EXPECT_TRUE(planner.getSimplifySeed());
     EXPECT_TRUE(planner.params().setParam("separation", "0.5"));

@@ -55,8 +55,8 @@ TEST(PlannerRegistry, EveryNameBuildsThePlannerItNames)
     EXPECT_GE(names.size(), 12u);
 }
 
-// An unknown name is an error that lists the known ones; the seed planner accepts exactly the registry's
-// first-solution planners and says which they are.
+// An unknown name is an error that lists the known ones; the seed planner accepts every registered planner but
+// LocalPursuitPlanner itself and says which they are.
 TEST(PlannerRegistry, UnknownNamesAreErrorsListingTheKnownOnes)
 {
     const ob::SpaceInformationPtr si = plane();
@@ -67,12 +67,15 @@ TEST(PlannerRegistry, UnknownNamesAreErrorsListingTheKnownOnes)
     ompl_ext::LocalPursuitPlanner planner(si);
     for (const ompl_ext::RegisteredPlanner &entry : ompl_ext::registeredPlanners())
     {
-        const bool seed = !entry.asymptoticallyOptimal && entry.name != "localpursuit";
+        const bool seed = entry.name != "localpursuit";
         const std::string error = errorOf([&] { planner.setSeedPlanner(entry.name); });
         EXPECT_EQ(error.empty(), seed) << entry.name << ": " << error;
         if (!seed)
         {
-            EXPECT_NE(error.find("rrtconnect, rrt, prm, lazyprm, est, kpiece"), std::string::npos) << error;
+            EXPECT_NE(error.find("rrtconnect, rrt, rrtstar, informedrrtstar, bitstar, abitstar, aitstar, prm, lazyprm, "
+                                 "est, kpiece"),
+                      std::string::npos)
+                << error;
         }
     }
 }

@@ -107,6 +107,8 @@ def obstacle_comparison(rows):
                 "valid": sum(int(r["valid"]) for r in g),
                 "valid_strict": sum(int(r["valid_strict"]) for r in g),
                 "valid_fine": sum(int(r.get("valid_fine", 0)) for r in g),
+                "valid_strict_half": (sum(int(r["valid_strict_half"]) for r in g)
+                                      if all("valid_strict_half" in r for r in g) else None),
                 "median_seconds": median(float(r["seconds"]) for r in g),
                 "time_ratio": median(float(r["seconds"]) / base[r["run"]] for r in g),
                 "to_simplifymax": (median(reached), len(reached)) if reached else None,
@@ -177,32 +179,51 @@ def planner_tables(curves, limits, optima):
     return figures
 
 
+def is_ours(planner):
+    """LocalPursuitPlanner in any configuration (its seedings are logged as LocalPursuitPlanner_*)."""
+    return planner.startswith("LocalPursuitPlanner")
+
+
+def solved_at(runs, t):
+    return sum(cost_at(run, t) < math.inf for run in runs)
+
+
 def headline(curves, limits, optima):
-    """LocalPursuitPlanner against the best asymptotically optimal planner at each budget, the ratio of its 1 s
-    cost to the best rival's at the last budget, and whether it is at or below all of them; None if the
+    """Per problem, the best LocalPursuitPlanner configuration against the best asymptotically optimal planner at
+    each budget (both named); the ratio of our best median at 1 s to the best rival's at the last budget, and
+    whether it is at or below all of them; whether ours is the lowest median of all planners at the last budget;
+    and whether the configuration best at 1 s has solved at least as many runs by then as RRTConnect. None if the
     database lacks LocalPursuitPlanner or every rival."""
     budgets = [b for b in HEADLINE_BUDGETS if all(b <= limit + 1e-9 for limit in limits.values())]
     names = {p for planners in curves.values() for p in planners}
-    if "LocalPursuitPlanner" not in names or not names.intersection(COMPETITORS) or not budgets:
+    if not any(is_ours(p) for p in names) or not names.intersection(COMPETITORS) or not budgets:
         return None
     last = budgets[-1]
     rows = []
     for problem in sorted(curves):
         planners = curves[problem]
-        if "LocalPursuitPlanner" not in planners or not any(p in planners for p in COMPETITORS):
+        ours = [p for p in planners if is_ours(p)]
+        if not ours or not any(p in planners for p in COMPETITORS):
             continue
         reference = reference_cost(planners, optima.get(problem))
-        cells = []
-        for b in budgets:
-            lpp = median_ratio(planners["LocalPursuitPlanner"], b, reference)
-            others = {p: median_ratio(planners[p], b, reference) for p in COMPETITORS if p in planners}
-            best = min(others, key=others.get)
-            cells.append((lpp, others[best], best))
-        lpp1 = median_ratio(planners["LocalPursuitPlanner"], 1.0, reference)
-        best_last = min(median_ratio(planners[p], last, reference) for p in COMPETITORS if p in planners)
-        rows.append({"problem": problem, "cells": cells,
-                     "ratio": lpp1 / best_last if best_last < math.inf and lpp1 < math.inf else None,
-                     "at_or_below": lpp1 <= best_last})
+
+        def best_of(candidates, b):
+            ratios = {p: median_ratio(planners[p], b, reference) for p in candidates}
+            best = min(ratios, key=ratios.get)
+            return ratios[best], best
+
+        rivals = [p for p in COMPETITORS if p in planners]
+        cells = [best_of(ours, b) + best_of(rivals, b) for b in budgets]
+        ours_1s, ours_1s_name = best_of(ours, 1.0)
+        rival_last, _ = best_of(rivals, last)
+        ours_last, _ = best_of(ours, last)
+        others_last, _ = best_of([p for p in planners if not is_ours(p)], last)
+        rrtc = planners.get("RRTConnect")
+        rows.append({"problem": problem, "cells": cells, "ours_1s": ours_1s_name,
+                     "ratio": ours_1s / rival_last if rival_last < math.inf and ours_1s < math.inf else None,
+                     "at_or_below": ours_1s <= rival_last, "lowest_at_last": ours_last <= others_last,
+                     "solved_1s": (solved_at(planners[ours_1s_name], 1.0), len(planners[ours_1s_name]),
+                                   solved_at(rrtc, 1.0) if rrtc else None, len(rrtc) if rrtc else None)})
     return {"budgets": budgets, "last": last, "rivals": [p for p in COMPETITORS if p in names], "rows": rows}
 
 

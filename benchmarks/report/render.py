@@ -173,18 +173,20 @@ def obstacle_comparison(out, results, figures, settings_by_file, cost):
                "that number over the output's motions (what validating the output once costs). 'valid (fine)' is "
                "an independent re-check: FCL collision of solid primitives (closed-form angles on S²) at "
                f"{distinct('fine_samples_per_step')} samples per resolution step, sharing no code with the "
-               "validators. 'to sMax length' is when LocalPursuit's anytime iterates first reached simplifyMax's "
+               "validators. 'strict at δ/2' is the strict check at half the margin: what a discrete check at δ must at "
+               "least keep. 'to sMax length' is when LocalPursuit's anytime iterates first reached simplifyMax's "
                "length on the same path (median over the paths where it did). δ is the clearance margin.\n")
     out.append("| problem [check] | δ | strict | method | median length / ref | max | valid (check) | valid (strict) "
-               "| valid (fine) | median time [ms] | time / simplifyMax | to sMax length [ms] | median checks "
-               "| checks / motion |")
-    out.append("|---|---:|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
+               "| valid (strict at δ/2) | valid (fine) | median time [ms] | time / simplifyMax | to sMax length [ms] "
+               "| median checks | checks / motion |")
+    out.append("|---|---:|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
     for r in figures["rows"]:
         n = r["count"]
         to_smax = (f"{1e3 * r['to_simplifymax'][0]:.2f} ({r['to_simplifymax'][1]}/{n})"
                    if r["to_simplifymax"] else "–")
         out.append(f"| {r['problem']} | {r['clearance']} | {r['strict']} | {r['method']} | "
                    f"{r['median_ratio']:.4f} | {r['max_ratio']:.4f} | {r['valid']}/{n} | {r['valid_strict']}/{n} | "
+                   + (f"{r['valid_strict_half']}/{n}" if r["valid_strict_half"] is not None else "–") + " | "
                    f"{r['valid_fine']}/{n} | {1e3 * r['median_seconds']:.2f} | {r['time_ratio']:.2f} | {to_smax} | "
                    f"{r['median_checks']:.0f} | {r['checks_per_motion']:.1f} |")
     out.append("")
@@ -235,7 +237,10 @@ def planners(out, results, tables, head, db_settings, db_name, pictures, title, 
                "after OMPL's default simplification, when that was ready). Reference = the environment's exact "
                "optimum where known, else the best cost any planner reached. Entries: median cost / reference over "
                "runs (unsolved runs count as infinite), and the share of runs solved by t. "
-               "`LocalPursuitPlanner_simplify` is RRTConnect + simplifyMax + pursuit.\n")
+               "`LocalPursuitPlanner` runs with its defaults (README, 'As an anytime planner'); "
+               "`LocalPursuitPlanner_X` is seeded by planner X (fresh RRTConnect paths, or an asymptotically optimal "
+               "planner's improving solutions, that planner resumed in slices); `LocalPursuitPlanner_simplify` is "
+               "RRTConnect + simplifyMax + pursuit.\n")
     if head is not None:
         headline(out, head)
     fig, axes = plt.subplots(1, len(tables), figsize=(3.0 * len(tables), 3.4), squeeze=False)
@@ -278,19 +283,25 @@ def planners(out, results, tables, head, db_settings, db_name, pictures, title, 
 
 def headline(out, head):
     budgets, last = head["budgets"], head["last"]
-    out.append("Headline: median cost / reference of LocalPursuitPlanner (LPP) and of the best of the asymptotically "
-               "optimal planners (" + ", ".join(head["rivals"]) + ") at each budget (that planner named); the ratio "
-               f"of LPP's median at 1 s to the best of them at {last:g} s; and whether LPP at 1 s is at or below every "
-               f"one of them at {last:g} s.\n")
-    out.append("| problem | " + " | ".join(f"LPP {b:g} s | best other {b:g} s" for b in budgets) +
-               f" | LPP 1 s / best other {last:g} s | LPP 1 s <= all at {last:g} s |")
-    out.append("|---|" + "---:|---:|" * len(budgets) + "---:|---|")
+    out.append("Headline: median cost / reference of the best LocalPursuitPlanner configuration in the database "
+               "(LPP*) and of the best of the asymptotically optimal planners (" + ", ".join(head["rivals"]) +
+               ") at each budget (each named); the ratio "
+               f"of LPP*'s median at 1 s to the best of them at {last:g} s; whether LPP* at 1 s is at or below every "
+               f"one of them at {last:g} s; whether LPP* is the lowest median of all planners at {last:g} s; and the "
+               "runs solved by 1 s of the configuration best at 1 s, against RRTConnect's.\n")
+    out.append("| problem | " + " | ".join(f"LPP* {b:g} s | best other {b:g} s" for b in budgets) +
+               f" | LPP* 1 s / best other {last:g} s | LPP* 1 s <= all at {last:g} s | lowest at {last:g} s "
+               "| solved by 1 s: LPP* / RRTC |")
+    out.append("|---|" + "---:|---:|" * len(budgets) + "---:|---|---|---|")
     for row in head["rows"]:
         cells = []
-        for lpp, best, name in row["cells"]:
-            cells += [fmt(lpp), f"{fmt(best)} ({name})"]
+        for ours, ours_name, best, name in row["cells"]:
+            cells += [f"{fmt(ours)} ({short_name(ours_name)})", f"{fmt(best)} ({name})"]
         cells.append(fmt(row["ratio"]))
         cells.append("yes" if row["at_or_below"] else "no")
+        cells.append("yes" if row["lowest_at_last"] else "no")
+        solved, runs, rrtc_solved, rrtc_runs = row["solved_1s"]
+        cells.append(f"{solved}/{runs} / " + (f"{rrtc_solved}/{rrtc_runs}" if rrtc_runs else "–"))
         out.append(f"| {row['problem']} | " + " | ".join(cells) + " |")
     out.append("")
 

@@ -7,27 +7,37 @@
 #include <ompl/geometric/PathGeometric.h>
 
 #include <atomic>
+#include <limits>
 #include <string>
 
 namespace ompl_ext
 {
     OMPL_CLASS_FORWARD(LocalPursuitPlanner);
 
-    /** \brief An anytime planner: a seed planner (RRTConnect by default) finds a path, LocalPursuit shortens it,
-        and until the termination condition fires a fresh seed planner looks for another path (often in another
-        homotopy class), which is pursued too; the best path is kept and reported to the ProblemDefinition as it
-        improves (each seed path is reported as soon as it is found, then every accepted pursuit iteration on
-        it). Cost is the ProblemDefinition's optimisation objective (path length if none), and the run stops
-        early when that objective is satisfied.
+    /** \brief An anytime planner: a seed planner finds paths and LocalPursuit shortens each; the best path is kept
+        and reported to the ProblemDefinition as it improves (each seed path as soon as it is found, then every
+        accepted pursuit iteration on it). Cost is the ProblemDefinition's optimisation objective (path length if
+        none), and the run stops early when that objective is satisfied. Two kinds of seed planner:
+        - asymptotically optimal planners (informedrrtstar, the default, rrtstar, bitstar, abitstar, aitstar): one
+          instance searches globally and is resumed in slices of "seed_slice" seconds (OMPL planners go on where
+          they stopped); after each slice in which its best solution improved, a copy of that solution is pursued.
+          Its tree is kept across slices and solve() calls until clear(), so every cost reported is at most the
+          seed planner's own best at the end of the slice. With "quick_first_seed" (default on) the first path
+          comes from RRTConnect, pursued at once, before the global search starts. The informed planners (all but
+          rrtstar) need a space OMPL's informed sampler supports (R^n, SE(2), SE(3)); elsewhere the planner warns
+          and uses fresh RRTConnect seeds;
+        - first-solution planners (rrtconnect, rrt, prm, lazyprm, est, kpiece): until the termination condition
+          fires, a fresh seed planner looks for another path (often in another homotopy class).
 
-        Progress properties, as OMPL's anytime planners: "best cost REAL" and "iterations INTEGER" (seeds
-        pursued); both are atomics, safe to read from ompl::tools::Benchmark's progress thread.
+        Progress properties, as OMPL's anytime planners: "best cost REAL", "seed cost REAL" (the best seed path's
+        cost before pursuit) and "iterations INTEGER" (seeds pursued); all are atomics, safe to read from
+        ompl::tools::Benchmark's progress thread.
 
-        Parameters (params()): "seed_planner" (rrtconnect, rrt, prm, lazyprm, est, kpiece), "simplify_seed"
-        (run PathSimplifier::simplifyMax on each seed path before pursuit), and LocalPursuit's own
-        ("separation", "step", "min_separation_fraction", "max_iterations", "relative_tolerance"). Pursuit here
-        defaults to relative_tolerance 1e-4 and min_separation_fraction 0.01 (looser than LocalPursuit's own), so
-        time goes to new seeds rather than to gains below 0.01%.
+        Parameters (params()): "seed_planner", "seed_slice" (seconds, > 0), "quick_first_seed", "simplify_seed"
+        (run PathSimplifier::simplifyMax on each seed path before pursuit), and LocalPursuit's own ("separation",
+        "step", "min_separation_fraction", "max_iterations", "relative_tolerance"). Pursuit here defaults to
+        relative_tolerance 1e-4 and min_separation_fraction 0.01 (looser than LocalPursuit's own), so time goes to
+        new seeds rather than to gains below 0.01%.
 
         Does not support: approximate solutions (it reports only exact ones), multiple threads, and goals a
         seed planner cannot sample or reach (those of the seed planner's own limits). */
@@ -41,12 +51,32 @@ namespace ompl_ext
         void clear() override;
         void getPlannerData(ompl::base::PlannerData &data) const override;
 
-        /** \brief The planner that proposes paths, by name: rrtconnect (default), rrt, prm, lazyprm, est,
-            kpiece. Throws std::invalid_argument for another name. */
+        /** \brief The planner that proposes paths, by name: rrtconnect, rrt, prm, lazyprm, est, kpiece, or one of the
+            asymptotically optimal informedrrtstar (default), rrtstar, bitstar, abitstar, aitstar. Throws
+            std::invalid_argument, naming the valid values, for another name. */
         void setSeedPlanner(const std::string &name);
         const std::string &getSeedPlanner() const
         {
             return seedPlanner_;
+        }
+
+        /** \brief Seconds an asymptotically optimal seed planner runs between pursuits (default 0.1). Throws
+            std::invalid_argument unless finite and positive. */
+        void setSeedSlice(double seconds);
+        double getSeedSlice() const
+        {
+            return seedSlice_;
+        }
+
+        /** \brief With an asymptotically optimal seed planner: take the first path from RRTConnect, pursued at once,
+            before the global search starts (default true), so a first solution comes as soon as RRTConnect's. */
+        void setQuickFirstSeed(bool quick)
+        {
+            quickFirstSeed_ = quick;
+        }
+        bool getQuickFirstSeed() const
+        {
+            return quickFirstSeed_;
         }
 
         /** \brief Run PathSimplifier::simplifyMax on each seed path before pursuit (default false). */
@@ -71,6 +101,12 @@ namespace ompl_ext
             return bestCost_;
         }
 
+        /** \brief Cost of the best seed path before pursuit (infinity before the first). */
+        double seedCost() const
+        {
+            return seedCost_;
+        }
+
         /** \brief Seed paths pursued since the last clear(). */
         unsigned int iterations() const
         {
@@ -78,18 +114,43 @@ namespace ompl_ext
         }
 
     private:
-        ompl::base::PlannerPtr allocateSeedPlanner() const;
+        /** True if the seed planner is asymptotically optimal (resumed in slices, not replaced). */
+        bool globalSeeds() const;
+
+        /** Simplifies \e path if asked, pursues it and offers the result; true if the objective is then satisfied.
+            \e satisfied is set by the pursuit's iteration callback. */
+        bool pursueSeed(ompl::geometric::PathGeometric path, const LocalPursuit &pursuit,
+                        const ompl::base::OptimizationObjectivePtr &objective,
+                        const ompl::base::PlannerTerminationCondition &ptc, const bool &satisfied);
+
+        /** The first kind of seed planner: a fresh \e seedPlanner per seed path. */
+        void solveWithFreshSeeds(const ompl::base::ProblemDefinitionPtr &seedProblem, const LocalPursuit &pursuit,
+                                 const ompl::base::OptimizationObjectivePtr &objective,
+                                 const ompl::base::PlannerTerminationCondition &ptc, const bool &satisfied,
+                                 const std::string &seedPlanner);
+
+        /** The second kind: one seed planner resumed in slices, its improved solutions pursued. */
+        void solveWithGlobalSeeds(const ompl::base::ProblemDefinitionPtr &seedProblem, const LocalPursuit &pursuit,
+                                  const ompl::base::OptimizationObjectivePtr &objective,
+                                  const ompl::base::PlannerTerminationCondition &ptc, const bool &satisfied);
 
         /** Keeps \e path if it beats the best so far and reports it to the ProblemDefinition; true if the
             objective is then satisfied. */
         bool offer(const ompl::geometric::PathGeometric &path, const ompl::base::OptimizationObjectivePtr &objective);
 
-        std::string seedPlanner_{"rrtconnect"};
+        std::string seedPlanner_{"informedrrtstar"};
+        double seedSlice_{0.1};
+        bool quickFirstSeed_{true};
         bool simplifySeed_{false};
         LocalPursuit pursuit_;
         std::atomic<double> bestCost_;
+        std::atomic<double> seedCost_;
         std::atomic<unsigned int> iterations_{0};
         std::shared_ptr<ompl::geometric::PathGeometric> best_;
+        /** The asymptotically optimal seed planner and its problem, kept until clear(). */
+        ompl::base::PlannerPtr globalSeed_;
+        ompl::base::ProblemDefinitionPtr globalSeedProblem_;
+        double globalSeedCost_{std::numeric_limits<double>::infinity()};  ///< its best solution last pursued
     };
 }  // namespace ompl_ext
 

@@ -137,17 +137,28 @@ class Planners(Section):
         self.assertIn(f"### boxes_r2 (reference {reference:.4f}, 3 runs, 0.2 s per run)", text)
         self.assertIn(f"| LocalPursuitPlanner | {expected:.4f} (3/3) |", text)
 
-    def test_headline_compares_with_the_best_rival(self):
-        # Two problems' worth of runs as (time, cost) points: LPP reaches 1.0 at 1 s, RRT* 1.1 by 10 s.
-        curves = {"w": {"LocalPursuitPlanner": [[(0.5, 1.2), (1.0, 1.0)]] * 3,
+    def test_headline_compares_our_best_configuration_with_the_best_rival(self):
+        # Runs as (time, cost) points. Our plain configuration reaches 1.05 at 1 s, the BIT*-seeded one 1.0 at 1 s
+        # but solves only 2 of 3 runs by then; RRT* reaches 1.1 by 10 s; RRTConnect solves all at 0.5 s, and at
+        # 10 s nothing is below 1.0.
+        curves = {"w": {"LocalPursuitPlanner": [[(0.5, 1.2), (1.0, 1.05)]] * 3,
+                        "LocalPursuitPlanner_BITstar": [[(0.9, 1.0)], [(0.9, 1.0)], [(2.0, 1.0)]],
+                        "RRTConnect": [[(0.5, 1.3)]] * 3,
                         "RRTstar": [[(0.5, 1.5), (9.0, 1.1)]] * 3,
                         "AITstar": [[(0.5, 1.4), (9.0, 1.2)]] * 3}}
         head = compute.headline(curves, {"w": 10.0}, {"w": 1.0})
         row = head["rows"][0]
+        self.assertEqual(row["ours_1s"], "LocalPursuitPlanner_BITstar")
         self.assertAlmostEqual(row["ratio"], 1.0 / 1.1)
         self.assertTrue(row["at_or_below"])
-        self.assertEqual(row["cells"][2][2], "RRTstar")  # the best rival at 10 s
+        self.assertTrue(row["lowest_at_last"])
+        self.assertEqual(row["solved_1s"], (2, 3, 3, 3))
+        self.assertEqual(row["cells"][1][1], "LocalPursuitPlanner_BITstar")  # ours best at 1 s
+        self.assertEqual(row["cells"][2][3], "RRTstar")  # the best rival at 10 s
         self.assertEqual(compute.cost_at([(0.5, 2.0)], 0.4), math.inf)
+        # A rival below ours at 10 s: not the lowest.
+        curves["w"]["BITstar"] = [[(5.0, 0.99)]] * 3
+        self.assertFalse(compute.headline(curves, {"w": 10.0}, {"w": 1.0})["rows"][0]["lowest_at_last"])
 
 
 class SpatialPlanners(Section):
