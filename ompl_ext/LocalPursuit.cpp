@@ -477,22 +477,9 @@ namespace ompl_ext
             /** After a trip that shortened the path by the fraction \e improvement (0 if not \e accepted) and was
                 \e clean (reached the goal, not blocked): true to go on, perhaps at a halved separation; false to
                 stop, with the reason in \e why. A trip keeps its separation while it pays 0.1% (or the tolerance, if
-                larger) above the floor, the tolerance at it. The run also stops after a clean trip whose gain, with
-                the one before it (not the first trip's), extrapolates as a geometric series to less than the
-                tolerance still to come. */
+                larger) above the floor, the tolerance at it. */
             bool next(bool accepted, bool clean, double improvement, std::string &why)
             {
-                // The first trip's gain comes from reshaping the raw path, not from converging: it predicts nothing.
-                const double previous = ++trips_ > 2 ? lastImprovement_ : 0.0;
-                lastImprovement_ = accepted ? improvement : 0.0;
-                if (clean && previous > improvement &&
-                    improvement * improvement / (previous - improvement) < options_.relativeTolerance)
-                {
-                    // The gains of the last two trips, continued as a geometric series, sum to less than the
-                    // tolerance: the trip that would confirm it is not worth its cost.
-                    why = "the remaining improvement, extrapolated from the last two trips, is below tolerance";
-                    return false;
-                }
                 const bool aboveFloor = automatic_ && separation_ > floor_;
                 const double keepAbove = aboveFloor ?
                                              std::max(options_.relativeTolerance, magic::kKeepSeparationImprovement) :
@@ -520,8 +507,6 @@ namespace ompl_ext
             const bool automatic_;
             const double floor_;
             double separation_;
-            double lastImprovement_{0.0};  ///< of the last trip, 0 if it was rejected
-            unsigned int trips_{0};
         };
 
         /** One iteration: a follower's trip behind \e path (behind it reversed when \e reversed, the follower's

@@ -38,6 +38,16 @@ namespace ompl_ext
                    reals.size() == space->getDimension();
         }
 
+        /** What two successive pursuit iterations that shortened a path by the fractions \e previousGain and then
+            \e lastGain predict all later ones will, if the gains went on as a geometric series: lastGain² /
+            (previousGain − lastGain). Infinity if the gains do not shrink (no prediction). */
+        double extrapolatedRemainingGain(double previousGain, double lastGain)
+        {
+            if (!(previousGain > lastGain && lastGain >= 0.0))
+                return std::numeric_limits<double>::infinity();
+            return lastGain * lastGain / (previousGain - lastGain);
+        }
+
         /** The seed planners: every registered planner but this one. */
         bool isSeedPlanner(const RegisteredPlanner &planner)
         {
@@ -73,6 +83,10 @@ namespace ompl_ext
             "quick_first_seed", [this](bool v) { setQuickFirstSeed(v); }, [this] { return quickFirstSeed_; });
         params_["quick_first_seed"].setRangeSuggestion("0,1");
         params_.declareParam<bool>(
+            "abandon_hopeless_seeds", [this](bool v) { setAbandonHopelessSeeds(v); },
+            [this] { return abandonHopelessSeeds_; });
+        params_["abandon_hopeless_seeds"].setRangeSuggestion("0,1");
+        params_.declareParam<bool>(
             "simplify_seed", [this](bool v) { setSimplifySeed(v); }, [this] { return simplifySeed_; });
         for (const auto &[name, param] : pursuit_.params().getParams())
             if (name != "alternate_direction")
@@ -80,6 +94,8 @@ namespace ompl_ext
 
         addPlannerProgressProperty("best cost REAL", [this] { return std::to_string(bestCost_.load()); });
         addPlannerProgressProperty("seed cost REAL", [this] { return std::to_string(seedCost_.load()); });
+        addPlannerProgressProperty("abandoned seeds INTEGER",
+                                   [this] { return std::to_string(abandonedSeeds_.load()); });
         addPlannerProgressProperty("iterations INTEGER", [this] { return std::to_string(iterations_.load()); });
     }
 
@@ -116,6 +132,7 @@ namespace ompl_ext
         bestCost_ = std::numeric_limits<double>::infinity();
         seedCost_ = std::numeric_limits<double>::infinity();
         iterations_ = 0;
+        abandonedSeeds_ = 0;
         globalSeed_.reset();
         globalSeedProblem_.reset();
     }
@@ -135,9 +152,12 @@ namespace ompl_ext
         // Every accepted pursuit iteration is reported as it comes; pursuit stops once the objective is met.
         bool satisfied = false;
         LocalPursuit::Options options = pursuit_.options();
+        const bool lengthObjective =
+            dynamic_cast<const ob::PathLengthOptimizationObjective *>(objective.get()) != nullptr;
         options.iterationCallback = [&](const og::PathGeometric &path) {
             satisfied = offer(path, objective);
-            return satisfied ? CallbackReturn::STOP : CallbackReturn::CONTINUE;
+            const bool hopeless = abandonHopelessSeeds_ && lengthObjective && seedIsHopeless(path.length());
+            return satisfied || hopeless ? CallbackReturn::STOP : CallbackReturn::CONTINUE;
         };
         const LocalPursuit pursuit(si_, options);
         const bool informed = seedPlanner_ != "rrtstar";
@@ -178,14 +198,29 @@ namespace ompl_ext
                                          const ob::PlannerTerminationCondition &ptc, const bool &satisfied)
     {
         seedCost_ = std::min(seedCost_.load(), path.cost(objective).value());
+        bestBeforeSeed_ = bestCost_;
         // The seed is a solution already: report it at once, then the pursued path when it is better.
         if (offer(path, objective))
             return true;
         if (simplifySeed_)
             og::PathSimplifier(si_, pdef_->getGoal()).simplifyMax(path);
-        pursuit.optimize(path, ptc);
+        seedLengths_ = {path.length()};
+        const LocalPursuit::Summary summary = pursuit.optimize(path, ptc);
         ++iterations_;
+        if (summary.termination == LocalPursuit::Termination::CALLBACK_STOP && !satisfied)
+            ++abandonedSeeds_;
         return satisfied || offer(path, objective);
+    }
+
+    bool LocalPursuitPlanner::seedIsHopeless(double length)
+    {
+        seedLengths_.push_back(length);
+        const std::size_t k = seedLengths_.size() - 1;  // accepted iterations on this seed
+        if (k < 3)  // the first iteration's gain comes from reshaping the seed: it predicts nothing
+            return false;
+        const double previousGain = 1.0 - seedLengths_[k - 1] / seedLengths_[k - 2];
+        const double lastGain = 1.0 - seedLengths_[k] / seedLengths_[k - 1];
+        return length * (1.0 - extrapolatedRemainingGain(previousGain, lastGain)) >= bestBeforeSeed_;
     }
 
     void LocalPursuitPlanner::solveWithFreshSeeds(const ob::ProblemDefinitionPtr &seedProblem,

@@ -159,6 +159,39 @@ TEST(LocalPursuitPlanner, FallsBackToRRTConnectSeedsWhereTheSeedPlannerFails)
         << warnings.text();
 }
 
+// Fresh RRTConnect seeds on maze_se2 find several homotopy classes; a seed predicted to converge to a worse one
+// than the best so far is abandoned before pursuit converges, and the costs reported still only fall. Three solves, so
+// three seeds of OMPL's generator; at least one abandoned seed among them.
+TEST(LocalPursuitPlanner, AbandonsSeedsThatCanNoLongerBeatTheBest)
+{
+    auto setup =
+        oe::loadEnvironment((std::filesystem::path(OMPL_EXT_SOURCE_DIR) / "environments/maze_se2.yaml").string())
+            .makeSimpleSetup();
+    auto planner = std::make_shared<LocalPursuitPlanner>(setup->getSpaceInformation());
+    planner->setSeedPlanner("rrtconnect");
+    setup->setPlanner(planner);
+    setup->setup();
+    std::vector<double> reported;
+    setup->getProblemDefinition()->setIntermediateSolutionCallback(
+        [&](const ob::Planner *, const std::vector<const ob::State *> &, const ob::Cost cost) {
+            reported.push_back(cost.value());
+        });
+    unsigned int abandoned = 0;
+    for (int round = 0; round < 3; ++round)
+    {
+        reported.clear();
+        ASSERT_EQ(setup->solve(ob::timedPlannerTerminationCondition(1.5)), ob::PlannerStatus::EXACT_SOLUTION);
+        for (std::size_t i = 1; i < reported.size(); ++i)
+            EXPECT_LT(reported[i], reported[i - 1]);
+        EXPECT_LE(planner->abandonedSeeds(), planner->iterations());
+        EXPECT_TRUE(setup->getSolutionPath().check());
+        abandoned += planner->abandonedSeeds();
+        setup->clear();
+        EXPECT_EQ(planner->abandonedSeeds(), 0u);
+    }
+    EXPECT_GE(abandoned, 1u);
+}
+
 TEST(LocalPursuitPlanner, StopsWhenTheObjectiveIsSatisfied)
 {
     auto setup = boxes();
@@ -185,6 +218,10 @@ TEST(LocalPursuitPlanner, ParametersAndProgressProperties)
     EXPECT_TRUE(planner.params().setParam("seed_planner", "prm"));
     EXPECT_EQ(planner.getSeedPlanner(), "prm");
     EXPECT_FALSE(planner.params().setParam("seed_planner", "astar"));
+    EXPECT_TRUE(planner.getAbandonHopelessSeeds()) << "the default";
+    EXPECT_TRUE(planner.params().setParam("abandon_hopeless_seeds", "0"));
+    EXPECT_FALSE(planner.getAbandonHopelessSeeds());
+    EXPECT_EQ(properties.count("abandoned seeds INTEGER"), 1u);
     EXPECT_TRUE(planner.params().setParam("quick_first_seed", "0"));
     EXPECT_FALSE(planner.getQuickFirstSeed());
     EXPECT_TRUE(planner.params().setParam("seed_planner", "aitstar"));

@@ -60,12 +60,10 @@ namespace ompl_ext
             /** \brief Maximum number of iterations (trips of a follower). Must be >= 1. */
             unsigned int maxIterations{100};
 
-            /** \brief Stop when an accepted iteration shortens the path by less than this fraction of its length,
-                or when the gains of the last two iterations (the first excepted, whose gain comes from reshaping the
-                raw path), continued as a geometric series (g₂²/(g₁ − g₂)), sum to less than it. The default stops once
-               the iterations gain less than 0.1%: among obstacles the first iterations gain tens of percent and later
-               ones cost as much for a few hundredths; set it lower to converge further (0 runs until no iteration
-               gains). In [0, 1). */
+            /** \brief Stop when an accepted iteration shortens the path by less than this fraction of its length.
+                The default stops once an iteration gains less than 0.1%: among obstacles the first iterations
+                gain tens of percent and later ones cost as much for a few hundredths; set it lower to converge
+                further. In [0, 1). */
             double relativeTolerance{1e-3};
 
             /** \brief Shuttle: pursue the reversed path every other iteration, as the paper's robots drive back

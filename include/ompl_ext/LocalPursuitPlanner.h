@@ -9,6 +9,7 @@
 #include <atomic>
 #include <limits>
 #include <string>
+#include <vector>
 
 namespace ompl_ext
 {
@@ -30,12 +31,14 @@ namespace ompl_ext
           fires, a fresh seed planner looks for another path (often in another homotopy class).
 
         Progress properties, as OMPL's anytime planners: "best cost REAL", "seed cost REAL" (the best seed path's
-        cost before pursuit) and "iterations INTEGER" (seeds pursued); all are atomics, safe to read from
+        cost before pursuit), "iterations INTEGER" (seeds pursued) and "abandoned seeds INTEGER" (seeds whose
+        pursuit stopped when predicted not to beat the best path); all are atomics, safe to read from
         ompl::tools::Benchmark's progress thread.
 
-        Parameters (params()): "seed_planner", "seed_slice" (seconds, > 0), "quick_first_seed", "simplify_seed"
-        (run PathSimplifier::simplifyMax on each seed path before pursuit), and LocalPursuit's own ("separation",
-        "step", "min_separation_fraction", "max_iterations", "relative_tolerance"). Pursuit here defaults to
+        Parameters (params()): "seed_planner", "seed_slice" (seconds, > 0), "quick_first_seed",
+        "abandon_hopeless_seeds", "simplify_seed" (run PathSimplifier::simplifyMax on each seed path before
+        pursuit), and LocalPursuit's own ("separation", "step", "min_separation_fraction", "max_iterations",
+        "relative_tolerance"). Pursuit here defaults to
         relative_tolerance 1e-4 and min_separation_fraction 0.01 (looser than LocalPursuit's own), so time goes to
         new seeds rather than to gains below 0.01%.
 
@@ -79,6 +82,20 @@ namespace ompl_ext
             return quickFirstSeed_;
         }
 
+        /** \brief Stop pursuing a seed predicted not to beat the best path (default true): when the path length is
+            the objective and, from the seed's third accepted pursuit iteration on, its length less the gains its
+            last two iterations predict (continued as a geometric series) is still no shorter than the best path of
+            the seeds before it, the seed is taken to converge to a worse homotopy class, and its time goes to the
+            next seed. A heuristic: pursuit's gains are not geometric, and a seed abandoned might have won. */
+        void setAbandonHopelessSeeds(bool abandon)
+        {
+            abandonHopelessSeeds_ = abandon;
+        }
+        bool getAbandonHopelessSeeds() const
+        {
+            return abandonHopelessSeeds_;
+        }
+
         /** \brief Run PathSimplifier::simplifyMax on each seed path before pursuit (default false). */
         void setSimplifySeed(bool simplify)
         {
@@ -107,6 +124,12 @@ namespace ompl_ext
             return seedCost_;
         }
 
+        /** \brief Seeds whose pursuit was stopped early since the last clear() (setAbandonHopelessSeeds()). */
+        unsigned int abandonedSeeds() const
+        {
+            return abandonedSeeds_;
+        }
+
         /** \brief Seed paths pursued since the last clear(). */
         unsigned int iterations() const
         {
@@ -122,6 +145,10 @@ namespace ompl_ext
         bool pursueSeed(ompl::geometric::PathGeometric path, const LocalPursuit &pursuit,
                         const ompl::base::OptimizationObjectivePtr &objective,
                         const ompl::base::PlannerTerminationCondition &ptc, const bool &satisfied);
+
+        /** Records an accepted pursuit iteration of \e length on the current seed; true if the seed is predicted
+            not to beat the best path of the seeds before it (setAbandonHopelessSeeds()). */
+        bool seedIsHopeless(double length);
 
         /** The first kind of seed planner: a fresh \e seedPlanner per seed path. */
         void solveWithFreshSeeds(const ompl::base::ProblemDefinitionPtr &seedProblem, const LocalPursuit &pursuit,
@@ -141,11 +168,16 @@ namespace ompl_ext
         std::string seedPlanner_{"informedrrtstar"};
         double seedSlice_{0.1};
         bool quickFirstSeed_{true};
+        bool abandonHopelessSeeds_{true};
         bool simplifySeed_{false};
         LocalPursuit pursuit_;
         std::atomic<double> bestCost_;
         std::atomic<double> seedCost_;
         std::atomic<unsigned int> iterations_{0};
+        std::atomic<unsigned int> abandonedSeeds_{0};
+        /** The current seed's length before pursuit and after each accepted iteration, and the best cost before it. */
+        std::vector<double> seedLengths_;
+        double bestBeforeSeed_{std::numeric_limits<double>::infinity()};
         std::shared_ptr<ompl::geometric::PathGeometric> best_;
         /** The asymptotically optimal seed planner and its problem, kept until clear(). */
         ompl::base::PlannerPtr globalSeed_;
