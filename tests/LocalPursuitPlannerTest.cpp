@@ -161,8 +161,9 @@ TEST(LocalPursuitPlanner, FallsBackToRRTConnectSeedsWhereTheSeedPlannerFails)
 
 // Fresh RRTConnect seeds on maze_se2 find several homotopy classes; a seed predicted to converge to a worse one
 // than the best so far is abandoned before pursuit converges, and the costs reported still only fall. Three solves, so
-// three seeds of OMPL's generator; at least one abandoned seed among them.
-TEST(LocalPursuitPlanner, AbandonsSeedsThatCanNoLongerBeatTheBest)
+// three seeds of OMPL's generator; at least one abandoned seed among them. 3 s per solve: a first RRTConnect path
+// takes milliseconds, but once took over 1.5 s on a loaded machine.
+TEST(LocalPursuitPlanner, AbandonsSeedsPredictedNotToBeatTheBest)
 {
     auto setup =
         oe::loadEnvironment((std::filesystem::path(OMPL_EXT_SOURCE_DIR) / "environments/maze_se2.yaml").string())
@@ -180,7 +181,7 @@ TEST(LocalPursuitPlanner, AbandonsSeedsThatCanNoLongerBeatTheBest)
     for (int round = 0; round < 3; ++round)
     {
         reported.clear();
-        ASSERT_EQ(setup->solve(ob::timedPlannerTerminationCondition(1.5)), ob::PlannerStatus::EXACT_SOLUTION);
+        ASSERT_EQ(setup->solve(ob::timedPlannerTerminationCondition(3.0)), ob::PlannerStatus::EXACT_SOLUTION);
         for (std::size_t i = 1; i < reported.size(); ++i)
             EXPECT_LT(reported[i], reported[i - 1]);
         EXPECT_LE(planner->abandonedSeeds(), planner->iterations());
