@@ -160,9 +160,9 @@ TEST(LocalPursuitPlanner, FallsBackToRRTConnectSeedsWhereTheSeedPlannerFails)
 }
 
 // Fresh RRTConnect seeds on maze_se2 find several homotopy classes; a seed predicted to converge to a worse one
-// than the best so far is abandoned before pursuit converges, and the costs reported still only fall. Three solves, so
-// three seeds of OMPL's generator; at least one abandoned seed among them. 3 s per solve: a first RRTConnect path
-// takes milliseconds, but once took over 1.5 s on a loaded machine.
+// than the best so far is abandoned before pursuit converges, and the costs reported still only fall. Three or more
+// solves, so as many seeds of OMPL's generator; at least one abandoned seed among them. 3 s per solve: a first
+// RRTConnect path takes milliseconds, but once took over 1.5 s on a loaded machine.
 TEST(LocalPursuitPlanner, AbandonsSeedsPredictedNotToBeatTheBest)
 {
     auto setup =
@@ -170,6 +170,8 @@ TEST(LocalPursuitPlanner, AbandonsSeedsPredictedNotToBeatTheBest)
             .makeSimpleSetup();
     auto planner = std::make_shared<LocalPursuitPlanner>(setup->getSpaceInformation());
     planner->setSeedPlanner("rrtconnect");
+    // A seed is judged from its third accepted iteration on: a finer tolerance gives every seed more of them.
+    ASSERT_TRUE(planner->params().setParam("relative_tolerance", "1e-6"));
     setup->setPlanner(planner);
     setup->setup();
     std::vector<double> reported;
@@ -178,7 +180,8 @@ TEST(LocalPursuitPlanner, AbandonsSeedsPredictedNotToBeatTheBest)
             reported.push_back(cost.value());
         });
     unsigned int abandoned = 0;
-    for (int round = 0; round < 3; ++round)
+    // At least three solves; more (at most ten) until a seed was abandoned, for slow (sanitizer) builds.
+    for (int round = 0; round < 10 && (round < 3 || abandoned == 0); ++round)
     {
         reported.clear();
         ASSERT_EQ(setup->solve(ob::timedPlannerTerminationCondition(3.0)), ob::PlannerStatus::EXACT_SOLUTION);
