@@ -48,6 +48,15 @@ namespace
         std::string text_;
     };
 
+    /** Appends every cost the planner reports to the problem (its intermediate solutions) to \e reported. */
+    void recordReportedCosts(og::SimpleSetup &setup, std::vector<double> &reported)
+    {
+        setup.getProblemDefinition()->setIntermediateSolutionCallback(
+            [&reported](const ob::Planner *, const std::vector<const ob::State *> &, const ob::Cost cost) {
+                reported.push_back(cost.value());
+            });
+    }
+
     og::SimpleSetupPtr boxes()
     {
         return oe::loadEnvironment((std::filesystem::path(OMPL_EXT_SOURCE_DIR) / "environments/boxes_r2.yaml").string())
@@ -66,10 +75,7 @@ TEST(LocalPursuitPlanner, SolvesWithinTheTimeLimitAndImprovesOnItsSeeds)
     setup->setPlanner(planner);
     setup->setup();
     std::vector<double> reported;
-    setup->getProblemDefinition()->setIntermediateSolutionCallback(
-        [&](const ob::Planner *, const std::vector<const ob::State *> &, const ob::Cost cost) {
-            reported.push_back(cost.value());
-        });
+    recordReportedCosts(*setup, reported);
     for (int round = 0; round < 3; ++round)
     {
         reported.clear();
@@ -175,10 +181,7 @@ TEST(LocalPursuitPlanner, AbandonsSeedsPredictedNotToBeatTheBest)
     setup->setPlanner(planner);
     setup->setup();
     std::vector<double> reported;
-    setup->getProblemDefinition()->setIntermediateSolutionCallback(
-        [&](const ob::Planner *, const std::vector<const ob::State *> &, const ob::Cost cost) {
-            reported.push_back(cost.value());
-        });
+    recordReportedCosts(*setup, reported);
     unsigned int abandoned = 0;
     // At least three solves; more (at most ten) until a seed was abandoned, for slow (sanitizer) builds.
     for (int round = 0; round < 10 && (round < 3 || abandoned == 0); ++round)
