@@ -124,6 +124,14 @@ namespace ompl_ext
                 si_->copyState(target_.get(), leaderPath_.getState(0));
             }
 
+            /** True if checkMotion has rejected the motion from the follower's state \e from to \e to (a trail vertex
+                found hidden in the search for the farthest point in sight), so that it need not be checked again. */
+            bool knownHidden(std::size_t from, const ob::State *to) const
+            {
+                return from < hiddenVertex_.size() && hiddenVertex_[from] != Trail::kNoVertex &&
+                       si_->equalStates(to, trail_.vertex(hiddenVertex_[from]));
+            }
+
             /** Runs the trip. On REACHED_GOAL the follower's trail goes from the leader's first state
                 to exactly its last one; on SPLICED it ends on the leader's trail. */
             PursuitOutcome run(const ob::PlannerTerminationCondition &ptc)
@@ -153,6 +161,18 @@ namespace ompl_ext
             std::size_t current() const
             {
                 return follower_.getStateCount() - 1;
+            }
+
+            /** The index of the trail vertex the follower stands on (it moved to a target at that vertex), or
+                Trail::kNoVertex. */
+            std::size_t vertexUnderFollower() const
+            {
+                if (!followerAtTarget_)
+                    return Trail::kNoVertex;
+                const std::size_t vertex = trail_.vertexAt(targetArc_);
+                return vertex != Trail::kNoVertex && si_->equalStates(q_.get(), trail_.vertex(vertex)) ?
+                           vertex :
+                           Trail::kNoVertex;
             }
 
             /** Pursue the trail point at \e arc, which checkMotion has just passed from the follower's state. */
@@ -200,15 +220,19 @@ namespace ompl_ext
             {
                 double reachable = targetArc_;
                 double blocked = leaderArc_;
+                const std::size_t standingOn = vertexUnderFollower();
                 for (std::size_t k = trail_.nextVertexIndex(reachable), stride = 1; k < trail_.vertexCount();
                      k += stride, stride *= 2)
                 {
                     const double arc = trail_.vertexArc(k);
                     if (arc >= blocked)
                         break;
-                    if (!inSight(arc))
+                    // From a trail vertex, the next one is in sight by the trail's own motion, which was checked.
+                    if (!(standingOn != Trail::kNoVertex && k == standingOn + 1) && !inSight(arc))
                     {
                         blocked = arc;
+                        hiddenVertex_.resize(follower_.getStateCount(), Trail::kNoVertex);
+                        hiddenVertex_[current()] = k;
                         break;
                     }
                     reachable = arc;
@@ -273,6 +297,7 @@ namespace ompl_ext
                     {
                         si_->freeState(follower_.getStates().back());
                         follower_.getStates().pop_back();
+                        hiddenVertex_.resize(std::min(hiddenVertex_.size(), last));
                         si_->copyState(q_.get(), follower_.getState(last - 1));
                         aimAt(arc, true);
                         followerAtTarget_ = false;
@@ -308,6 +333,15 @@ namespace ompl_ext
                        bendLength(visible, d) - bendLength(hidden, d) <= cornerLengthTolerance_;
             }
 
+            /** True if the target is a trail vertex and \e arc lies on the trail's own (checked) motion from it, so
+               that the point there is in sight from the target. */
+            bool onTrailMotionFromTarget(double arc) const
+            {
+                const std::size_t vertex = trail_.vertexAt(targetArc_);
+                return vertex != Trail::kNoVertex && trail_.nextVertexIndex(targetArc_) == vertex + 1 &&
+                       arc <= trail_.vertexArc(vertex + 1);
+            }
+
             /** When the target is the farthest trail point in sight, the motion toward it grazes the obstacle that
                 hides the rest of the trail. Stop where the trail beyond the target comes into view (the corner),
                 so the next motion bends there: a shorter step keeps the length bound (each step lowers D by its own
@@ -317,8 +351,9 @@ namespace ompl_ext
             {
                 if (!targetBehindCorner_ || targetArc_ >= length_)
                     return maxFraction;
-                trail_.pointAt(std::min(length_, targetArc_ + magic::kCornerLookAheadFraction * step_), leader_.get());
-                if (!seesBeyondTarget(maxFraction))
+                const double lookAheadArc = std::min(length_, targetArc_ + magic::kCornerLookAheadFraction * step_);
+                trail_.pointAt(lookAheadArc, leader_.get());
+                if (!(maxFraction >= 1.0 && onTrailMotionFromTarget(lookAheadArc)) && !seesBeyondTarget(maxFraction))
                     return maxFraction;  // nothing more in sight within this step
                 // Gallop back from the step's end (behind a taut leader the corner is near it), then bisect.
                 double hidden = 0.0, visible = maxFraction;
@@ -390,6 +425,7 @@ namespace ompl_ext
             PursuitOutcome splice()
             {
                 spliceOntoTrail(si_, leaderPath_, spliceStates_, spliceVertex_, follower_);
+                hiddenVertex_.resize(std::min(hiddenVertex_.size(), spliceStates_));
                 return spliceVertex_ > 0 ? PursuitOutcome::SPLICED : PursuitOutcome::BLOCKED;
             }
 
@@ -416,29 +452,36 @@ namespace ompl_ext
             // The last time the follower stood on a trail vertex: its trail's size then, and the vertex.
             std::size_t spliceStates_{1};
             std::size_t spliceVertex_{0};
+            /** For each follower state (by index), the first trail vertex the search found hidden from it, if any. */
+            std::vector<std::size_t> hiddenVertex_;
         };
 
-        /** Drops vertices made redundant by a valid motion between their neighbours: with \e anyDetour only
-            those on (within 1e-12 of) that motion — the follower's repeated steps toward one target — otherwise
-            every vertex whose neighbours are joined by a valid motion (a greedy shortcut pass). By the triangle
-            inequality neither lengthens the path. */
+        /** Drops vertices made redundant by a valid motion between their neighbours: with \e anyDetour every vertex
+            whose neighbours are joined by a valid motion (a greedy shortcut pass), otherwise only those on (within
+            1e-12 of) that motion — the follower's repeated steps toward one target. By the triangle inequality
+            neither lengthens the path. A motion \e knownHidden(i, state) says was rejected already (from the path's
+            state i) is not checked again. */
         void dropRedundantStates(const ob::SpaceInformationPtr &si, og::PathGeometric &path, MotionChecker &checkMotion,
-                                 bool anyDetour)
+                                 bool anyDetour, const std::function<bool(std::size_t, const ob::State *)> &knownHidden)
         {
             std::vector<ob::State *> &states = path.getStates();
             if (states.size() < 3)
                 return;
             std::vector<ob::State *> kept{states.front()};
+            std::size_t keptIndex = 0;  // index in the input of kept.back()
             for (std::size_t i = 1; i + 1 < states.size(); ++i)
             {
                 const double viaState = si->distance(kept.back(), states[i]) + si->distance(states[i], states[i + 1]);
                 const double direct = si->distance(kept.back(), states[i + 1]);
                 const bool redundant =
                     anyDetour ? direct <= viaState : viaState - direct <= magic::kCollinearTolerance * viaState;
-                if (redundant && checkMotion(kept.back(), states[i + 1]))
+                if (redundant && !knownHidden(keptIndex, states[i + 1]) && checkMotion(kept.back(), states[i + 1]))
                     si->freeState(states[i]);
                 else
+                {
                     kept.push_back(states[i]);
+                    keptIndex = i;
+                }
             }
             kept.push_back(states.back());
             states.swap(kept);
@@ -526,11 +569,13 @@ namespace ompl_ext
             }
             record.separation = schedule.separation();
             record.step = schedule.step();
-            const PursuitOutcome outcome =
-                Pursuit(si, reversed ? leader : path, record.separation, record.step, checkMotion, follower).run(ptc);
+            Pursuit pursuit(si, reversed ? leader : path, record.separation, record.step, checkMotion, follower);
+            const PursuitOutcome outcome = pursuit.run(ptc);
             if (outcome == PursuitOutcome::REACHED_GOAL || outcome == PursuitOutcome::SPLICED)
             {
-                dropRedundantStates(si, follower, checkMotion, schedule.automatic());
+                dropRedundantStates(
+                    si, follower, checkMotion, schedule.automatic(),
+                    [&pursuit](std::size_t from, const ob::State *to) { return pursuit.knownHidden(from, to); });
                 if (reversed)
                     follower.reverse();
                 record.length = follower.length();

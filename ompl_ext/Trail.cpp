@@ -22,7 +22,7 @@ namespace ompl_ext
         const auto upper = std::upper_bound(arc_.begin(), arc_.end(), s);
         const std::size_t i = static_cast<std::size_t>(upper - arc_.begin()) - 1;
         const double segment = arc_[i + 1] - arc_[i];
-        if (segment <= 0.0)
+        if (segment <= 0.0 || s == arc_[i])
             return si_->copyState(out, states_[i]);
         si_->getStateSpace()->interpolate(states_[i], states_[i + 1], (s - arc_[i]) / segment, out);
     }

@@ -46,8 +46,8 @@ namespace ompl_ext
             return arc_[i];
         }
 
-        /** \brief Writes the point at arc length \e s into \e out; s <= 0 and s >= length() give the first and last
-            states exactly. */
+        /** \brief Writes the point at arc length \e s into \e out; at a vertex's arc length (s <= 0 and s >= length()
+            included) that vertex exactly. */
         void pointAt(double s, ompl::base::State *out) const;
 
         /** \brief Index of the first vertex at arc length exactly \e s, or kNoVertex if none is there. */
