@@ -96,12 +96,13 @@ namespace ompl_ext
 
         /** One trip of a follower behind a leader that replays a path, as named steps: retarget (the leader if
             visible, else the farthest trail point in sight, else a walk along the trail), then one move toward
-            the target. The follower's trail is built in \e follower; its scratch states are owned here. */
+            the target, stopping at the corner where the trail beyond comes into view if \e placeCorners. The
+            follower's trail is built in \e follower; its scratch states are owned here. */
         class Pursuit
         {
         public:
             Pursuit(const ob::SpaceInformationPtr &si, const og::PathGeometric &leaderPath, double separation,
-                    double step, MotionChecker &checkMotion, og::PathGeometric &follower)
+                    double step, bool placeCorners, MotionChecker &checkMotion, og::PathGeometric &follower)
               : si_(si)
               , leaderPath_(leaderPath)
               , trail_(si, leaderPath)
@@ -110,6 +111,7 @@ namespace ompl_ext
               , searchTolerance_(step * magic::kSightSearchFraction)
               , cornerTolerance_(step * magic::kCornerSearchFraction)
               , cornerLengthTolerance_(length_ * magic::kCornerLengthFraction)
+              , placeCorners_(placeCorners)
               , checkMotion_(checkMotion)
               , follower_(follower)
               , q_(si)
@@ -349,7 +351,7 @@ namespace ompl_ext
                 a quarter of it, so a follower whose view widens gradually (a rotating body) does not crawl. */
             double cornerFraction(double maxFraction, double d)
             {
-                if (!targetBehindCorner_ || targetArc_ >= length_)
+                if (!placeCorners_ || !targetBehindCorner_ || targetArc_ >= length_)
                     return maxFraction;
                 const double lookAheadArc = std::min(length_, targetArc_ + magic::kCornerLookAheadFraction * step_);
                 trail_.pointAt(lookAheadArc, leader_.get());
@@ -437,6 +439,7 @@ namespace ompl_ext
             const double searchTolerance_;
             const double cornerTolerance_;
             const double cornerLengthTolerance_;
+            const bool placeCorners_;
             MotionChecker &checkMotion_;
             og::PathGeometric &follower_;
             ob::ScopedState<> q_;       ///< the follower
@@ -569,7 +572,11 @@ namespace ompl_ext
             }
             record.separation = schedule.separation();
             record.step = schedule.step();
-            Pursuit pursuit(si, reversed ? leader : path, record.separation, record.step, checkMotion, follower);
+            // The automatic schedule's first trip follows a raw path, whose bends the next trip places anew: it
+            // moves to the farthest trail point in sight, as a shortcut does, and places no corners.
+            record.placedCorners = !schedule.automatic() || record.iteration > 1;
+            Pursuit pursuit(si, reversed ? leader : path, record.separation, record.step, record.placedCorners,
+                            checkMotion, follower);
             const PursuitOutcome outcome = pursuit.run(ptc);
             if (outcome == PursuitOutcome::REACHED_GOAL || outcome == PursuitOutcome::SPLICED)
             {
@@ -822,9 +829,11 @@ namespace ompl_ext
                 if (options_.iterationCallback && options_.iterationCallback(path) == CallbackReturn::STOP)
                     return finish(Termination::CALLBACK_STOP, "the iteration callback asked to stop");
             }
+            const bool clean = record.accepted && outcome == PursuitOutcome::REACHED_GOAL;
+            if (clean && !record.placedCorners)
+                continue;  // a trip that placed no corners shows no convergence: the next one places them
             std::string why;
-            if (!schedule.next(record.accepted, record.accepted && outcome == PursuitOutcome::REACHED_GOAL, improvement,
-                               why))
+            if (!schedule.next(record.accepted, clean, improvement, why))
                 return finish(Termination::CONVERGED, why);
         }
         return finish(Termination::MAX_ITERATIONS, "reached maxIterations = " + std::to_string(options_.maxIterations));

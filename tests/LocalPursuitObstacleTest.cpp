@@ -173,6 +173,59 @@ TEST(LocalPursuitAmongObstacles, ReachesTheVisibilityGraphOptimumOnBoxWorlds)
     }
 }
 
+// A taut path costs a trip few checks: from each vertex the next is in sight by the path's own checked motion, so
+// is the corner search's look-ahead along it, and the vertex after it, found hidden there, is not checked again
+// when the trip's trail drops redundant states. Counted on the visibility-graph optimum of box worlds at the
+// margin, which pursuit cannot shorten: about 3 checks per motion (at most 4 asked), where checking each of those
+// again cost about 5.
+TEST(LocalPursuitAmongObstacles, ATautPathCostsATripFewChecksPerMotion)
+{
+    const oe::Environment base = bundled("boxes_r2");
+    for (unsigned int seed : {0u, 1u, 2u})
+    {
+        oe::Environment env = base;
+        ompl::RNG rng(200 + seed);
+        if (seed > 0)
+        {
+            env.obstacles.clear();
+            while (env.obstacles.size() < 12)
+            {
+                const oc::Box box{{rng.uniformReal(1.0, 9.0), rng.uniformReal(1.0, 9.0)},
+                                  {rng.uniformReal(0.5, 2.0), rng.uniformReal(0.5, 2.0)},
+                                  0.0};
+                if ((box.center - Eigen::Vector2d(0.5, 0.5)).norm() > 1.8 &&
+                    (box.center - Eigen::Vector2d(9.5, 9.5)).norm() > 1.8)
+                    env.obstacles.emplace_back(box);
+            }
+        }
+        auto setup = env.makeSimpleSetup();
+        const ob::SpaceInformationPtr &si = setup->getSpaceInformation();
+        const auto corners = oc::VisibilityGraph(env.obstacles, env.low, env.high, 1e-6, env.clearance)
+                                 .shortestPath({env.start[0], env.start[1]}, {env.goal[0], env.goal[1]});
+        og::PathGeometric path(si);
+        ob::ScopedState<> s(si->getStateSpace());
+        for (const Eigen::Vector2d &corner : corners)
+        {
+            s[0] = corner.x(), s[1] = corner.y();
+            path.append(s.get());
+        }
+        ASSERT_GE(path.getStateCount(), 3u) << "seed " << seed << ": the optimum should bend";
+        expectValid(si, path);
+        const double length = path.length();
+        LocalPursuit::Options options;  // one trip that places corners, with the leader at the goal
+        options.separation = length;
+        options.maxIterations = 1;
+        const LocalPursuit::Summary summary = LocalPursuit(si, options).optimize(path);
+        ASSERT_TRUE(summary.isSolutionUsable()) << summary.message;
+        EXPECT_LE(path.length(), length);
+        EXPECT_GT(path.length(), length * (1 - 1e-5)) << "the optimum cannot be shortened";
+        const std::size_t motions = summary.initialStates - 1;
+        const unsigned long tripChecks = summary.motionChecks - motions;  // less the input's validation
+        EXPECT_LE(tripChecks, 4 * motions) << "seed " << seed << ": " << summary.briefReport();
+        expectValid(si, path);
+    }
+}
+
 namespace
 {
     /** Passes checks to \e inner and remembers each motion it was asked about, in the order asked. */

@@ -407,7 +407,8 @@ TEST_F(LocalPursuitWallWorld, GoesAroundTheWallAndNeverThroughIt)
 
 // Behind a taut leader the follower finds each next corner by galloping from its target (the next vertex, then
 // strides doubling from the search tolerance), not by bisecting the whole trail ahead: a trip costs a few checks
-// per corner. Here 18 in all, 3 of them validating the input; bisection took 46.
+// per corner. Here 21 in all over the schedule's two trips (the first places no corners, so a second must show
+// convergence), 3 of them validating the input; one trip by bisection took 46.
 TEST_F(LocalPursuitWallWorld, ATautPathCostsFewChecksPerCorner)
 {
     si_->setMotionValidator(std::make_shared<ExactWallMotionValidator>(si_.get()));
@@ -416,7 +417,9 @@ TEST_F(LocalPursuitWallWorld, ATautPathCostsFewChecksPerCorner)
     const auto summary = LocalPursuit(si_).optimize(p);
     expectGuarantees(si_, taut, p, summary);
     EXPECT_GT(p.length(), taut.length() - 0.02);
-    ASSERT_EQ(summary.iterations.size(), 1u) << summary.fullReport();
+    ASSERT_EQ(summary.iterations.size(), 2u) << summary.fullReport();
+    EXPECT_FALSE(summary.iterations[0].placedCorners);
+    EXPECT_TRUE(summary.iterations[1].placedCorners);
     EXPECT_LE(summary.motionChecks, 24u) << summary.fullReport();
 }
 

@@ -47,8 +47,10 @@ namespace ompl_ext
                 schedule: Δ starts at the input path's length, so where the goal is reachable by one valid motion
                 the follower heads straight for it, and Δ (with ε) is halved whenever a trip is blocked, rejected
                 or shortens the path by less than 0.1%, down to minSeparationFraction of the initial length (a trip
-                that gains less than relativeTolerance ends the run instead). A positive value is used for every
-                iteration (the paper's setting). Must be >= 0. */
+                that gains less than relativeTolerance ends the run instead). The schedule's first trip follows a raw
+                path, whose bends the next trip places anew: its follower moves to the farthest trail point in sight,
+                as a shortcut does, without stopping at corners, and the run goes on to a trip that does. A positive
+                value is used for every iteration (the paper's setting). Must be >= 0. */
             double separation{0.0};
 
             /** \brief Step ε of leader and follower. 0 (default) means ε = Δ. Must be >= 0. */
@@ -100,6 +102,7 @@ namespace ompl_ext
             double length{0.0};         ///< length of the follower's trail (whether accepted or not)
             std::size_t states{0};      ///< states of the follower's trail
             bool accepted{false};       ///< false if the trail was longer than its leader's or got stuck
+            bool placedCorners{true};   ///< false for the automatic schedule's first trip (see Options::separation)
             double seconds{0.0};        ///< wall time of the iteration
         };
 
