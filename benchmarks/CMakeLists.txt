@@ -21,6 +21,9 @@ target_link_libraries(ompl_ext_make_environments PRIVATE ompl_ext::ompl_ext CLI1
 add_executable(ompl_ext_compare_obstacles ObstacleComparison.cpp FineCollisionCheck.cpp)
 target_link_libraries(ompl_ext_compare_obstacles PRIVATE ompl_ext_run_settings ompl_ext::ompl_ext CLI11::CLI11 ompl_ext_warnings)
 
+add_executable(ompl_ext_optimal_class OptimalClassConvergence.cpp FineCollisionCheck.cpp)
+target_link_libraries(ompl_ext_optimal_class PRIVATE ompl_ext_run_settings ompl_ext::ompl_ext CLI11::CLI11 ompl_ext_warnings)
+
 add_executable(ompl_ext_benchmark BenchmarkHarness.cpp)
 target_link_libraries(ompl_ext_benchmark PRIVATE ompl_ext::ompl_ext CLI11::CLI11 ompl_ext_warnings)
 

@@ -41,8 +41,12 @@ def obstacle_section(results, out):
     if load.exists(results, "clearance_cost.csv"):
         cost = (compute.clearance_cost(load.rows(results, "clearance_cost.csv")),
                 load.settings(results, "clearance_cost.csv"))
+    optimal = None
+    if load.exists(results, "optimal_class.csv"):
+        optimal = (compute.optimal_class(load.rows(results, "optimal_class.csv")),
+                   load.settings(results, "optimal_class.csv"))
     render.obstacle_comparison(out, results, compute.obstacle_comparison(rows),
-                               {f: load.settings(results, f) for f in files}, cost)
+                               {f: load.settings(results, f) for f in files}, cost, optimal)
 
 
 def planners_from(results, out, db_name, logs, title, prefix):

@@ -126,6 +126,24 @@ def clearance_cost(rows):
             for r in rows]
 
 
+def optimal_class(rows, tolerance=1e-3):
+    """Per method of optimal_class.csv: worlds, how many ended within \\tolerance of the optimum, median and max
+    length / optimum, valid counts, median seconds and the median per-world time over simplifyMax's."""
+    base = {r["world"]: float(r["seconds"]) for r in rows if r["method"] == "simplifyMax"}
+    table = []
+    for method in sorted({r["method"] for r in rows}, key=lambda m: (m != "simplifyMax", m)):
+        g = [r for r in rows if r["method"] == method]
+        ratio = [float(r["final_length"]) / float(r["optimum"]) for r in g]
+        table.append({
+            "method": method, "worlds": len(g), "within": sum(x <= 1 + tolerance for x in ratio),
+            "median_ratio": median(ratio), "max_ratio": max(ratio),
+            "valid": sum(int(r["valid"]) for r in g), "valid_fine": sum(int(r["valid_fine"]) for r in g),
+            "median_seconds": median(float(r["seconds"]) for r in g),
+            "time_ratio": median(float(r["seconds"]) / base[r["world"]] for r in g),
+        })
+    return {"rows": table, "tolerance": tolerance, "check": rows[0]["motion_check"], "clearance": rows[0]["clearance"]}
+
+
 def cost_at(points, t):
     """The best cost a run had reported by time t (infinite before its first solution)."""
     best = math.inf

@@ -154,8 +154,9 @@ def open_space_comparison(out, figures, settings):
     out.append("")
 
 
-def obstacle_comparison(out, results, figures, settings_by_file, cost):
-    """\settings_by_file: {CSV name: what the run that wrote it ran with}."""
+def obstacle_comparison(out, results, figures, settings_by_file, cost, optimal=None):
+    """\settings_by_file: {CSV name: what the run that wrote it ran with}; \\cost and \\optimal: the clearance-cost
+    and optimal-class tables with their settings, or None."""
     distinct = lambda key: describe(sorted({s[key] for s in settings_by_file.values()}, key=str))
     limits = ", ".join(f"{s['time']:g} s in {f}" for f, s in settings_by_file.items())
     out.append("## Optimiser comparison among obstacles\n")
@@ -202,6 +203,8 @@ def obstacle_comparison(out, results, figures, settings_by_file, cost):
         for problem, clearance, optimum, relative in table:
             out.append(f"| {problem} | {clearance} | {optimum:.6f} | {relative:.5f} |")
         out.append("")
+    if optimal is not None:
+        optimal_class(out, *optimal)
     out.append("![obstacle comparison](obstacle_comparison.png)\n")
     problems, methods = figures["problems"], figures["methods"]
     fig, axes = plt.subplots(1, len(problems), figsize=(2.3 * len(problems), 3.6), squeeze=False)
@@ -212,6 +215,29 @@ def obstacle_comparison(out, results, figures, settings_by_file, cost):
         ax.tick_params(labelsize=7)
     axes[0][0].set_ylabel("final length / reference")
     save(fig, results, "obstacle_comparison.png")
+
+
+def optimal_class(out, figures, settings):
+    """From the optimal homotopy class: how close to the optimum each method ends."""
+    sizes = settings["box_sizes"]
+    worlds = figures["rows"][0]["worlds"]
+    out.append(f"From the optimal homotopy class ({settings['program']}): on {worlds} box worlds, the file's own "
+               f"and random ones with {settings['boxes_per_world']:g} boxes of sides {sizes[0]:g} to "
+               f"{sizes[1]:g}, at δ = {figures['clearance']}, a path in the optimal class (the visibility-graph path "
+               f"around the obstacles inflated by a further {settings['loose_inflation']:g}, each segment split at a "
+               f"point moved up to {settings['sideways_shift']:g} sideways) is shortened under the "
+               f"{figures['check']} check. Optimum: the visibility-graph path at δ, an upper bound on the true "
+               f"optimum within 10⁻⁵ relative. 'valid (fine)': the independent re-check at "
+               f"{settings['fine_samples_per_step']:g} samples per resolution step.\n")
+    out.append(f"| method | within {100 * figures['tolerance']:g}% of the optimum | median length / optimum | max | "
+               "valid (check) | valid (fine) | median time [ms] | time / simplifyMax |")
+    out.append("|---|---:|---:|---:|---:|---:|---:|---:|")
+    for r in figures["rows"]:
+        n = r["worlds"]
+        out.append(f"| {r['method']} | {r['within']}/{n} | {r['median_ratio']:.6f} | {r['max_ratio']:.6f} | "
+                   f"{r['valid']}/{n} | {r['valid_fine']}/{n} | {1e3 * r['median_seconds']:.2f} | "
+                   f"{r['time_ratio']:.2f} |")
+    out.append("")
 
 
 # Planners at equal time.

@@ -118,6 +118,24 @@ class Obstacles(Section):
         self.assertIn("with 12 tangent segments per corner arc", text)
         self.assertIn("| boxes | 0.1 | 10.500000 | 1.05000 |", text)
 
+    def test_optimal_class_counts_worlds_within_the_tolerance(self):
+        # World 0: simplifyMax 10.5 / 10, LocalPursuit 10.005 / 10 (within 0.1%); world 1: 12 / 12 and 12.024 / 12
+        # (0.2% above), LocalPursuit's fine check failing there. Time: 2 ms over 1 ms and 3 over 2.
+        figures = compute.optimal_class(load.rows(self.results, "optimal_class.csv"))
+        smax, lp = figures["rows"]
+        self.assertEqual((smax["method"], lp["method"]), ("simplifyMax", "LocalPursuit"))
+        self.assertEqual((lp["worlds"], lp["within"], smax["within"]), (2, 1, 1))
+        self.assertAlmostEqual(lp["median_ratio"], (1.0005 + 1.002) / 2)
+        self.assertAlmostEqual(lp["max_ratio"], 1.002)
+        self.assertAlmostEqual(lp["time_ratio"], 1.75)
+        self.assertEqual((lp["valid"], lp["valid_fine"]), (2, 1))
+        text = self.rendered(make_report.obstacle_section)
+        self.assertIn("random ones with 9 boxes of sides 0.25 to 1.5", text)
+        self.assertIn("inflated by a further 0.03", text)
+        self.assertIn("moved up to 0.2 sideways", text)
+        self.assertIn("at 40 samples per resolution step", text)
+        self.assertIn("| LocalPursuit | 1/2 | 1.001250 | 1.002000 | 2/2 | 1/2 | 2.50 | 1.75 |", text)
+
 
 class Planners(Section):
     def test_planner_table_from_a_fixed_log(self):
