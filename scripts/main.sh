@@ -19,13 +19,13 @@ esac
 if [ "$mode" = full ]; then
   out=results command="bash scripts/main.sh --full"
   [ "${FUZZ:-1}" = 0 ] && command="FUZZ=0 $command"
-  compare_runs=20 obstacle_runs=20 certified_runs=20 terrain_runs=10
+  compare_runs=20 obstacle_runs=20 certified_runs=20 terrain_runs=10 optimal_class_worlds=20
   bench_runs=5 bench_time=10 terrain_bench_runs=5 terrain_bench_time=5
   terrain_bench_worlds=(environments/terrain_*.yaml)
   stress_runs=100000
 else
   out=build/results-quick command="bash scripts/main.sh"
-  compare_runs=5 obstacle_runs=5 certified_runs=5 terrain_runs=3
+  compare_runs=5 obstacle_runs=5 certified_runs=5 terrain_runs=3 optimal_class_worlds=5
   bench_runs=3 bench_time=1 terrain_bench_runs=2 terrain_bench_time=1
   # Not the height map: ompl::tools::Benchmark's state-space property estimates take 20 s per run there.
   terrain_bench_worlds=(environments/terrain_corrugated.yaml environments/terrain_hills.yaml)
@@ -46,6 +46,9 @@ mkdir -p "$out"
 ./build/release/benchmarks/ompl_ext_compare_obstacles --out "$out/obstacle_comparison_certified.csv" \
   --runs "$certified_runs" --seed 1 --time 5 --motion-check certified environments/maze_se2.yaml \
   environments/bugtrap_se2.yaml environments/random_polygons_se2.yaml environments/barriers_se2.yaml
+# From the optimal homotopy class: how close pursuit ends to the visibility-graph optimum on box worlds.
+./build/release/benchmarks/ompl_ext_optimal_class environments/boxes_r2.yaml --out "$out/optimal_class.csv" \
+  --worlds "$optimal_class_worlds" --seed 1
 # Planners at equal time budgets, all under each problem's strictest motion check: one .log per problem, then
 # the Planner Arena database.
 rm -rf "$out/logs" "$out/benchmark.db"
