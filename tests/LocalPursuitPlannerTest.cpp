@@ -11,6 +11,7 @@
 #include <cmath>
 #include <filesystem>
 #include <limits>
+#include <optional>
 #include <fstream>
 #include <sstream>
 
@@ -167,8 +168,9 @@ TEST(LocalPursuitPlanner, FallsBackToRRTConnectSeedsWhereTheSeedPlannerFails)
 
 // Fresh RRTConnect seeds on maze_se2 find several homotopy classes; a seed predicted to converge to a worse one
 // than the best so far is abandoned before pursuit converges, and the costs reported still only fall. Three or more
-// solves, so as many seeds of OMPL's generator; at least one abandoned seed among them. 3 s per solve: a first
-// RRTConnect path takes milliseconds, but once took over 1.5 s on a loaded machine.
+// solves, so as many seeds of OMPL's generator; at least one abandoned seed among them. Each solve runs 3 s past its
+// first path (at most 30 s in all): that path takes milliseconds, but took over 3 s in a sanitizer build on a
+// machine shared with two other builds.
 TEST(LocalPursuitPlanner, AbandonsSeedsPredictedNotToBeatTheBest)
 {
     auto setup =
@@ -187,7 +189,16 @@ TEST(LocalPursuitPlanner, AbandonsSeedsPredictedNotToBeatTheBest)
     for (int round = 0; round < 10 && (round < 3 || abandoned == 0); ++round)
     {
         reported.clear();
-        ASSERT_EQ(setup->solve(ob::timedPlannerTerminationCondition(3.0)), ob::PlannerStatus::EXACT_SOLUTION);
+        std::optional<ompl::time::point> firstPath;
+        const ob::ProblemDefinitionPtr &pdef = setup->getProblemDefinition();
+        const ob::PlannerTerminationCondition pastFirstPath([&] {
+            if (!firstPath && pdef->hasExactSolution())
+                firstPath = ompl::time::now();
+            return firstPath && ompl::time::seconds(ompl::time::now() - *firstPath) > 3.0;
+        });
+        ASSERT_EQ(
+            setup->solve(ob::plannerOrTerminationCondition(pastFirstPath, ob::timedPlannerTerminationCondition(30.0))),
+            ob::PlannerStatus::EXACT_SOLUTION);
         for (std::size_t i = 1; i < reported.size(); ++i)
             EXPECT_LT(reported[i], reported[i - 1]);
         EXPECT_LE(planner->abandonedSeeds(), planner->iterations());
