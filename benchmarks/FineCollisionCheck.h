@@ -21,9 +21,12 @@ namespace ompl_ext::benchmarks
     class FineCollisionCheck
     {
     public:
+        /** \brief The comparisons' samples per valid segment. */
+        static constexpr unsigned int kDefaultSamplesPerSegment = 50;
+
         /** \brief Samples per motion: \e samplesPerSegment for each of the space's valid segments. */
         FineCollisionCheck(const environment::Environment &env, ompl::base::SpaceInformationPtr si,
-                           unsigned int samplesPerSegment = 50);
+                           unsigned int samplesPerSegment = kDefaultSamplesPerSegment);
 
         /** \brief True if every sampled state of every motion of \e path is in bounds and out of contact. */
         bool pathIsFree(const ompl::geometric::PathGeometric &path) const;

@@ -40,7 +40,7 @@ namespace
     /** Seconds RRTConnect may take for a raw path. */
     constexpr double kRawPlanningSeconds = 10.0;
     /** The independent re-check's samples per resolution step of a motion. */
-    constexpr unsigned int kFineSamplesPerStep = 50;
+    constexpr unsigned int kFineSamplesPerStep = ompl_ext::benchmarks::FineCollisionCheck::kDefaultSamplesPerSegment;
     /** clearance_cost.csv: the margins, as multiples of the environment's, at which the optimum is computed. */
     const std::vector<double> kClearanceCostFactors{0.0, 0.5, 1.0, 2.0, 5.0};
 

@@ -36,7 +36,7 @@ namespace
     /** The optimal-class path's corners keep this much more than the margin; its splits move up to this sideways. */
     constexpr double kLooseInflation = 0.02, kSidewaysShift = 0.3;
     /** The independent re-check's samples per resolution step of a motion. */
-    constexpr unsigned int kFineSamplesPerStep = 50;
+    constexpr unsigned int kFineSamplesPerStep = ompl_ext::benchmarks::FineCollisionCheck::kDefaultSamplesPerSegment;
 
     /** \e base with kBoxesPerWorld random axis-aligned boxes in place of its obstacles, away from start and goal. */
     oe::Environment randomBoxWorld(const oe::Environment &base, ompl::RNG &rng)

@@ -91,6 +91,23 @@ INSTANTIATE_TEST_SUITE_P(Worlds, LocalPursuitAmongObstacles,
 
 namespace
 {
+    /** boxes_r2 (\e base) with 12 random boxes of sides 0.5 to 2 in place of its own, away from start and goal. */
+    oe::Environment randomBoxWorld(const oe::Environment &base, ompl::RNG &rng)
+    {
+        oe::Environment env = base;
+        env.obstacles.clear();
+        while (env.obstacles.size() < 12)
+        {
+            const oc::Box box{{rng.uniformReal(1.0, 9.0), rng.uniformReal(1.0, 9.0)},
+                              {rng.uniformReal(0.5, 2.0), rng.uniformReal(0.5, 2.0)},
+                              0.0};
+            if ((box.center - Eigen::Vector2d(0.5, 0.5)).norm() > 1.8 &&
+                (box.center - Eigen::Vector2d(9.5, 9.5)).norm() > 1.8)
+                env.obstacles.emplace_back(box);
+        }
+        return env;
+    }
+
     /** A path in the optimal homotopy class: the visibility-graph path around the obstacles inflated by the
         margin and corners pushed out by a further 0.02, with every segment split at a point pushed sideways where
         that stays valid. */
@@ -135,21 +152,8 @@ TEST(LocalPursuitAmongObstacles, ReachesTheVisibilityGraphOptimumOnBoxWorlds)
     const oe::Environment base = bundled("boxes_r2");
     for (unsigned int seed : {0u, 1u, 2u, 3u})
     {
-        oe::Environment env = base;
         ompl::RNG rng(100 + seed);
-        if (seed > 0)  // a fresh random box world
-        {
-            env.obstacles.clear();
-            while (env.obstacles.size() < 12)
-            {
-                const oc::Box box{{rng.uniformReal(1.0, 9.0), rng.uniformReal(1.0, 9.0)},
-                                  {rng.uniformReal(0.5, 2.0), rng.uniformReal(0.5, 2.0)},
-                                  0.0};
-                if ((box.center - Eigen::Vector2d(0.5, 0.5)).norm() > 1.8 &&
-                    (box.center - Eigen::Vector2d(9.5, 9.5)).norm() > 1.8)
-                    env.obstacles.emplace_back(box);
-            }
-        }
+        const oe::Environment env = seed > 0 ? randomBoxWorld(base, rng) : base;
         const Eigen::Vector2d start(env.start[0], env.start[1]), goal(env.goal[0], env.goal[1]);
         const double optimum = oc::VisibilityGraph::length(
             oc::VisibilityGraph(env.obstacles, env.low, env.high, 1e-9, env.clearance).shortestPath(start, goal));
@@ -183,21 +187,8 @@ TEST(LocalPursuitAmongObstacles, ATautPathCostsATripFewChecksPerMotion)
     const oe::Environment base = bundled("boxes_r2");
     for (unsigned int seed : {0u, 1u, 2u})
     {
-        oe::Environment env = base;
         ompl::RNG rng(200 + seed);
-        if (seed > 0)
-        {
-            env.obstacles.clear();
-            while (env.obstacles.size() < 12)
-            {
-                const oc::Box box{{rng.uniformReal(1.0, 9.0), rng.uniformReal(1.0, 9.0)},
-                                  {rng.uniformReal(0.5, 2.0), rng.uniformReal(0.5, 2.0)},
-                                  0.0};
-                if ((box.center - Eigen::Vector2d(0.5, 0.5)).norm() > 1.8 &&
-                    (box.center - Eigen::Vector2d(9.5, 9.5)).norm() > 1.8)
-                    env.obstacles.emplace_back(box);
-            }
-        }
+        const oe::Environment env = seed > 0 ? randomBoxWorld(base, rng) : base;
         auto setup = env.makeSimpleSetup();
         const ob::SpaceInformationPtr &si = setup->getSpaceInformation();
         const auto corners = oc::VisibilityGraph(env.obstacles, env.low, env.high, 1e-6, env.clearance)
