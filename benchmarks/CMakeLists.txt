@@ -40,6 +40,12 @@ if(OMPL_EXT_BUILD_TESTS)
   set_tests_properties(BenchmarkHarness.ShardsOnSlurm PROPERTIES SKIP_RETURN_CODE 77 RUN_SERIAL TRUE TIMEOUT 600)
 endif()
 if(OMPL_EXT_BUILD_TESTS)
+  add_test(NAME ObstacleComparison.GivenInitialPath
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_compare_obstacles.py
+                   $<TARGET_FILE:ompl_ext_compare_obstacles> ${PROJECT_SOURCE_DIR}/environments/paper_r2.yaml
+                   ${PROJECT_SOURCE_DIR}/environments/paper_r2.path)
+endif()
+if(OMPL_EXT_BUILD_TESTS)
   add_test(NAME Report.SectionsOnFixtures
            COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/report/test_report_sections.py ${PROJECT_SOURCE_DIR})
 endif()

@@ -1,11 +1,11 @@
 // Optimiser comparison among obstacles (README "The clearance margin and collision checking"): on each environment, the
-// same raw RRTConnect paths are shortened by PathSimplifier::simplifyMax, LocalPursuit and shortcut-then-pursuit
-// (simplifyMax, then LocalPursuit, which never lengthens, so it is never longer than simplifyMax), side by side in one
-// run, under the environment's own motion check. Every output is then re-checked under the strictest check the problem
-// has (exact for point/disc robots among primitives, else certified), since discrete checks let paths cut corners, and
-// by an independent fine check (FineCollisionCheck: FCL collision of solid primitives at 50 samples per resolution
-// step). For LocalPursuit it also records when its anytime iterates first reached simplifyMax's length on the same raw
-// path. Writes obstacle_comparison.csv.
+// same raw RRTConnect paths (or, with --initial, one given path) are shortened by PathSimplifier::simplifyMax,
+// LocalPursuit and shortcut-then-pursuit (simplifyMax, then LocalPursuit, which never lengthens, so it is never longer
+// than simplifyMax), side by side in one run, under the environment's own motion check. Every output is then re-checked
+// under the strictest check the problem has (exact for point/disc robots among primitives, else certified), since
+// discrete checks let paths cut corners, and by an independent fine check (FineCollisionCheck: FCL collision of solid
+// primitives at 50 samples per resolution step). For LocalPursuit it also records when its anytime iterates first
+// reached simplifyMax's length on the same raw path. Writes obstacle_comparison.csv.
 #include "FineCollisionCheck.h"
 #include "RunSettings.h"
 
@@ -25,6 +25,7 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 using namespace ompl_ext;
@@ -88,6 +89,7 @@ namespace
         std::uint_fast32_t seed{1};
         double timeLimit{10.0}, clearance{-1.0};
         std::string check{"file"};
+        std::string initial;  ///< a path to start every run from instead of RRTConnect's (one environment only)
     };
 
     /** A point robot in R² among boxes and polygons: the visibility graph gives the optimum. */
@@ -125,9 +127,10 @@ namespace
         return env;
     }
 
-    /** settings.runs raw RRTConnect attempts on \e env, each path optimised by every method, one CSV row per method
-        and path; returns how many attempts found a path (a run in which RRTConnect finds none within
-        kRawPlanningSeconds is reported and left out, so a row may count fewer paths). */
+    /** settings.runs raw RRTConnect attempts on \e env (or settings.initial, the same path every run), each path
+        optimised by every method, one CSV row per method and path; returns how many attempts found a path (a run in
+        which RRTConnect finds none within kRawPlanningSeconds is reported and left out, so a row may count fewer
+        paths). */
     unsigned int compareOnProblem(const Settings &settings, const oe::Environment &env, std::ostream &csv)
     {
         const og::SimpleSetupPtr setup = env.makeSimpleSetup();
@@ -167,21 +170,7 @@ namespace
                  pursuit.optimize(p, ptc());
              }},
         };
-        unsigned int compared = 0;
-        for (unsigned int run = 0; run < settings.runs; ++run)
-        {
-            auto planner = std::make_shared<og::RRTConnect>(si);
-            planner->setProblemDefinition(setup->getProblemDefinition());
-            planner->setup();
-            setup->getProblemDefinition()->clearSolutionPaths();
-            if (planner->solve(ob::timedPlannerTerminationCondition(kRawPlanningSeconds)) !=
-                ob::PlannerStatus::EXACT_SOLUTION)
-            {
-                std::cerr << env.name << ": RRTConnect found no path in run " << run << ", left out" << std::endl;
-                continue;
-            }
-            ++compared;
-            const og::PathGeometric raw = *setup->getProblemDefinition()->getSolutionPath()->as<og::PathGeometric>();
+        const auto optimizeAll = [&](unsigned int run, const og::PathGeometric &raw) {
             for (const auto &[name, optimize] : methods)
             {
                 og::PathGeometric path = raw;
@@ -204,6 +193,35 @@ namespace
                 if (name == "simplifyMax")
                     simplifyMaxLength = path.length();
             }
+        };
+        unsigned int compared = 0;
+        std::optional<og::PathGeometric> initialPath;
+        if (!settings.initial.empty())
+        {
+            oe::Environment given = env;
+            given.initialPath = settings.initial;
+            initialPath = given.loadInitialPath(si);  // throws, naming the file and row, if it is not valid here
+        }
+        for (unsigned int run = 0; run < settings.runs; ++run)
+        {
+            if (initialPath)
+            {
+                ++compared;
+                optimizeAll(run, *initialPath);
+                continue;
+            }
+            auto planner = std::make_shared<og::RRTConnect>(si);
+            planner->setProblemDefinition(setup->getProblemDefinition());
+            planner->setup();
+            setup->getProblemDefinition()->clearSolutionPaths();
+            if (planner->solve(ob::timedPlannerTerminationCondition(kRawPlanningSeconds)) !=
+                ob::PlannerStatus::EXACT_SOLUTION)
+            {
+                std::cerr << env.name << ": RRTConnect found no path in run " << run << ", left out" << std::endl;
+                continue;
+            }
+            ++compared;
+            optimizeAll(run, *setup->getProblemDefinition()->getSolutionPath()->as<og::PathGeometric>());
         }
         return compared;
     }
@@ -228,7 +246,15 @@ int main(int argc, char **argv)
     app.add_option("--motion-check", settings.check, "motion check for the optimisers: the file's own, or one for all")
         ->check(CLI::IsMember({"file", "discrete", "exact", "certified"}))
         ->capture_default_str();
+    app.add_option("--initial", settings.initial,
+                   "start every run from this path (printAsMatrix rows) instead of an RRTConnect path; one environment")
+        ->check(CLI::ExistingFile);
     CLI11_PARSE(app, argc, argv);
+    if (!settings.initial.empty() && settings.files.size() != 1)
+    {
+        std::cerr << "--initial needs exactly one environment, got " << settings.files.size() << std::endl;
+        return 2;
+    }
     ompl::RNG::setSeed(settings.seed);
     ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
     const fs::path out(settings.out);
@@ -252,11 +278,19 @@ int main(int argc, char **argv)
     cost << std::setprecision(12);
     for (const std::string &file : settings.files)
     {
-        const oe::Environment env = loadProblem(settings, file, cost);
-        const unsigned int compared = compareOnProblem(settings, env, csv);
-        std::cout << env.name << ": " << compared << " of " << settings.runs << " raw paths compared" << std::endl;
-        if (compared == 0)
+        try
+        {
+            const oe::Environment env = loadProblem(settings, file, cost);
+            const unsigned int compared = compareOnProblem(settings, env, csv);
+            std::cout << env.name << ": " << compared << " of " << settings.runs << " raw paths compared" << std::endl;
+            if (compared == 0)
+                return 1;
+        }
+        catch (const std::exception &e)
+        {
+            std::cerr << "ompl_ext_compare_obstacles: " << e.what() << std::endl;
             return 1;
+        }
     }
     if (!cost.str().empty())
     {
