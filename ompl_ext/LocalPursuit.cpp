@@ -52,6 +52,11 @@ namespace ompl_ext
             constexpr double kCollinearTolerance = 1e-12;
             /** The automatic schedule keeps a separation while an iteration shortens the path by this fraction. */
             constexpr double kKeepSeparationImprovement = 1e-3;
+            /** The automatic schedule also ends a run once two corner-placing trips in a row at one separation gain
+                less in turn and the geometric series they start (the gains to come, if each keeps that ratio) sums
+                to less than this fraction of the relative tolerance: the trip that would only show a gain below the
+                tolerance is not run. */
+            constexpr double kPredictedGainFraction = 0.25;
         }  // namespace magic
 
         /** Counts the motion checks of one run. While \e reversed (pursuing the reversed path), it checks each
@@ -523,13 +528,27 @@ namespace ompl_ext
             /** After a trip that shortened the path by the fraction \e improvement (0 if not \e accepted) and was
                 \e clean (reached the goal, not blocked): true to go on, perhaps at a halved separation; false to
                 stop, with the reason in \e why. A trip keeps its separation while it pays 0.1% (or the tolerance, if
-                larger) above the floor, the tolerance at it. */
+                larger) above the floor, the tolerance at it. The automatic schedule also stops once the gains of two
+                clean trips in a row at one separation predict that the ones to come sum to less than
+                kPredictedGainFraction of the tolerance. */
             bool next(bool accepted, bool clean, double improvement, std::string &why)
             {
                 const bool aboveFloor = automatic_ && separation_ > floor_;
                 const double keepAbove = aboveFloor ?
                                              std::max(options_.relativeTolerance, magic::kKeepSeparationImprovement) :
                                              options_.relativeTolerance;
+                const bool predictedStalled = automatic_ && clean && previousClean_ &&
+                                              previousSeparation_ == separation_ &&
+                                              remainingGain(previousImprovement_, improvement) <
+                                                  magic::kPredictedGainFraction * options_.relativeTolerance;
+                previousClean_ = clean;
+                previousSeparation_ = separation_;
+                previousImprovement_ = improvement;
+                if (predictedStalled)
+                {
+                    why = "the gains fall geometrically and those to come sum to less than the tolerance";
+                    return false;
+                }
                 if (clean && improvement >= keepAbove)
                     return true;
                 const bool stalled = accepted && improvement < options_.relativeTolerance;
@@ -549,10 +568,24 @@ namespace ompl_ext
             }
 
         private:
+            /** The sum of the gains after \e last if each is \e last / \e before times the one before it (infinite
+                unless that ratio is below 1). */
+            static double remainingGain(double before, double last)
+            {
+                if (!(before > 0.0 && last < before))
+                    return std::numeric_limits<double>::infinity();
+                const double ratio = last / before;
+                return last * ratio / (1.0 - ratio);
+            }
+
             const LocalPursuit::Options &options_;
             const bool automatic_;
             const double floor_;
             double separation_;
+            // The last trip the schedule saw: clean or not, at which separation, and its gain.
+            bool previousClean_{false};
+            double previousSeparation_{0.0};
+            double previousImprovement_{0.0};
         };
 
         /** One iteration: a follower's trip behind \e path (behind it reversed when \e reversed, the follower's

@@ -217,6 +217,43 @@ TEST(LocalPursuitAmongObstacles, ATautPathCostsATripFewChecksPerMotion)
     }
 }
 
+// The automatic schedule stops when the gains of two trips in a row at one separation fall geometrically and the
+// rest of that series is below a quarter of the tolerance. The prediction must hold: the trips it saves, more trips
+// at that separation, would gain less than the tolerance (pursued here until they gain less than 10⁻⁶). From raw
+// RRTConnect paths on box worlds and the office floor (SE(3)); at least one run must end by the prediction, or the
+// test checks nothing.
+TEST(LocalPursuitAmongObstacles, APredictedStopLeavesLessThanTheTolerance)
+{
+    const oe::Environment boxes = bundled("boxes_r2");
+    std::vector<oe::Environment> worlds{boxes, bundled("office_se3")};
+    ompl::RNG rng(300);
+    for (int i = 0; i < 3; ++i)
+        worlds.push_back(randomBoxWorld(boxes, rng));
+    unsigned int predicted = 0;
+    for (const oe::Environment &env : worlds)
+        for (unsigned int run = 0; run < 2; ++run)
+        {
+            auto setup = env.makeSimpleSetup();
+            const ob::SpaceInformationPtr &si = setup->getSpaceInformation();
+            og::PathGeometric path = rawPath(setup);
+            const LocalPursuit pursuit(si);
+            const LocalPursuit::Summary summary = pursuit.optimize(path);
+            ASSERT_TRUE(summary.isSolutionUsable()) << summary.message;
+            if (summary.message.find("geometrically") == std::string::npos)
+                continue;
+            ++predicted;
+            LocalPursuit::Options sameTrips;
+            sameTrips.separation = summary.iterations.back().separation;
+            sameTrips.relativeTolerance = 1e-6;
+            const double length = path.length();
+            const LocalPursuit::Summary more = LocalPursuit(si, sameTrips).optimize(path);
+            ASSERT_TRUE(more.isSolutionUsable()) << more.message;
+            EXPECT_LT(length - path.length(), pursuit.options().relativeTolerance * length)
+                << env.name << " run " << run << ": " << summary.fullReport() << more.fullReport();
+        }
+    EXPECT_GE(predicted, 1u);
+}
+
 namespace
 {
     /** Passes checks to \e inner and remembers each motion it was asked about, in the order asked. */
