@@ -230,17 +230,27 @@ namespace ompl_ext
                                                   const std::string &seedPlanner)
     {
         while (!ptc)
-        {
-            ob::PlannerPtr seed = makePlanner(seedPlanner, si_);
-            seed->setProblemDefinition(seedProblem);
-            seed->setup();
-            seedProblem->clearSolutionPaths();
-            if (seed->solve(ptc) != ob::PlannerStatus::EXACT_SOLUTION)
+            if (pursueFreshSeed(seedPlanner, seedProblem, pursuit, objective, ptc, satisfied) != FreshSeed::PURSUED)
                 break;
-            if (pursueSeed(*seedProblem->getSolutionPath()->as<og::PathGeometric>(), pursuit, objective, ptc,
-                           satisfied))
-                break;
-        }
+    }
+
+    LocalPursuitPlanner::FreshSeed LocalPursuitPlanner::pursueFreshSeed(const std::string &seedPlanner,
+                                                                        const ob::ProblemDefinitionPtr &seedProblem,
+                                                                        const LocalPursuit &pursuit,
+                                                                        const ob::OptimizationObjectivePtr &objective,
+                                                                        const ob::PlannerTerminationCondition &ptc,
+                                                                        const bool &satisfied)
+    {
+        ob::PlannerPtr seed = makePlanner(seedPlanner, si_);
+        seed->setProblemDefinition(seedProblem);
+        seed->setup();
+        seedProblem->clearSolutionPaths();
+        if (seed->solve(ptc) != ob::PlannerStatus::EXACT_SOLUTION)
+            return FreshSeed::NOT_FOUND;
+        return pursueSeed(*seedProblem->getSolutionPath()->as<og::PathGeometric>(), pursuit, objective, ptc,
+                          satisfied) ?
+                   FreshSeed::SATISFIED :
+                   FreshSeed::PURSUED;
     }
 
     void LocalPursuitPlanner::solveWithGlobalSeeds(const ob::ProblemDefinitionPtr &seedProblem,
@@ -262,18 +272,10 @@ namespace ompl_ext
             globalSeed_->setup();
         }
         globalSeedProblem_->setOptimizationObjective(objective);
-        if (quickFirstSeed_ && !best_)
-        {
-            // A first path as fast as RRTConnect finds one, pursued at once, then the global search.
-            ob::PlannerPtr first = makePlanner("rrtconnect", si_);
-            first->setProblemDefinition(seedProblem);
-            first->setup();
-            seedProblem->clearSolutionPaths();
-            if (first->solve(ptc) == ob::PlannerStatus::EXACT_SOLUTION &&
-                pursueSeed(*seedProblem->getSolutionPath()->as<og::PathGeometric>(), pursuit, objective, ptc,
-                           satisfied))
-                return;
-        }
+        // A first path as fast as RRTConnect finds one, pursued at once, then the global search.
+        if (quickFirstSeed_ && !best_ &&
+            pursueFreshSeed("rrtconnect", seedProblem, pursuit, objective, ptc, satisfied) == FreshSeed::SATISFIED)
+            return;
         while (!ptc)
         {
             globalSeedProblem_->clearSolutionPaths();

@@ -146,6 +146,19 @@ namespace ompl_ext
                         const ompl::base::OptimizationObjectivePtr &objective,
                         const ompl::base::PlannerTerminationCondition &ptc, const bool &satisfied);
 
+        /** What pursueFreshSeed() did. */
+        enum class FreshSeed
+        {
+            NOT_FOUND,  ///< the planner found no exact solution before ptc
+            PURSUED,    ///< pursued; the search goes on
+            SATISFIED   ///< pursued, and the objective is satisfied
+        };
+
+        /** Plans one path with a fresh \e seedPlanner on \e seedProblem and pursues it (pursueSeed()). */
+        FreshSeed pursueFreshSeed(const std::string &seedPlanner, const ompl::base::ProblemDefinitionPtr &seedProblem,
+                                  const LocalPursuit &pursuit, const ompl::base::OptimizationObjectivePtr &objective,
+                                  const ompl::base::PlannerTerminationCondition &ptc, const bool &satisfied);
+
         /** Records an accepted pursuit iteration of \e length on the current seed; true if the seed is predicted
             not to beat the best path of the seeds before it (setAbandonHopelessSeeds()). */
         bool seedIsHopeless(double length);
