@@ -104,7 +104,11 @@ def terrain_section(results, out):
     db = os.path.join(results, "terrain_benchmark.db")
     if os.path.exists(db):
         curves, limits = load.cost_curves(db)
-        render.terrain_planners(out, compute.terrain_planners(curves, limits, {p: reference(p) for p in curves}), db)
+        references = {p: reference(p) for p in curves}
+        render.terrain_planners(out, compute.terrain_planners(curves, limits, references), db)
+        head = compute.headline(curves, limits, references)
+        if head is not None:
+            render.headline(out, head)
     if load.exists(results, "terrain_distance.json"):
         bench = load.json_file(results, "terrain_distance.json")
         context = bench["context"]

@@ -222,6 +222,27 @@ class Terrain(Section):
         self.assertIn("over 32 pairs", text)
         self.assertIn("| 4 | 1 | 0.25 | 1.0e-03 |", text)
 
+    def test_headline_of_the_terrain_planners(self):
+        """tests/data/report/logs_terrain (terrain_corrugated, RRTConnect, RRT* and LocalPursuitPlanner, 2 runs of
+        1.2 s each, from ompl_ext_benchmark), turned into a database by ompl_benchmark_statistics: the terrain section
+        has the planar section's headline, and LPP*'s entry at 1 s is the median, worked out here from the log's
+        own lines, of each run's best cost by then over the environment's reference."""
+        log = os.path.join(self.results, "logs_terrain", "terrain_corrugated.log")
+        subprocess.run(["ompl_benchmark_statistics", log, "-d", os.path.join(self.results, "terrain_benchmark.db")],
+                       check=True, capture_output=True)
+        reference = load.environment_value("terrain_corrugated", ("optimum:", "best_known:"))
+        costs = []
+        for line in log_blocks(log)["LocalPursuitPlanner"][2]:
+            # Progress properties, as the log lists them: abandoned seeds, best cost, iterations, seed cost, time.
+            samples = [s.split(",") for s in line.split(";") if s]
+            costs.append(min((float(f[1]) for f in samples if float(f[4]) <= 1.0), default=math.inf))
+        self.assertEqual(len(costs), 2)
+        text = self.rendered(make_report.terrain_section)
+        self.assertIn("Headline: median cost / reference of the best LocalPursuitPlanner configuration", text)
+        row = next(line for line in text.splitlines() if line.startswith("| terrain_corrugated |") and "(LPP)" in line)
+        self.assertEqual(row.split(" | ")[3], f"{sum(costs) / 2 / reference:.4f} (LPP)")
+        self.assertIn("(RRTstar)", row)
+
     def test_optimiser_table(self):
         rows = [{"problem": "t", "run": "0", "method": m, "final_length": length, "seconds": s}
                 for m, length, s in (("simplifyMax", "11", "1"), ("LocalPursuit", "10.5", "3"))]
