@@ -54,8 +54,8 @@ namespace ompl_ext
             constexpr double kKeepSeparationImprovement = 1e-3;
             /** The automatic schedule also ends a run once two corner-placing trips in a row at one separation gain
                 less in turn and the geometric series they start (the gains to come, if each keeps that ratio) sums
-                to less than this fraction of the relative tolerance: the trip that would only show a gain below the
-                tolerance is not run. */
+                to less than this fraction of the relative tolerance, so that the trip that would only show a small
+                gain is not run (a prediction: where gains do not fall geometrically it can stop early). */
             constexpr double kPredictedGainFraction = 0.25;
         }  // namespace magic
 
