@@ -2,6 +2,8 @@
 
 #include "ompl_ext/Trail.h"
 
+#include "ExtrapolatedGain.h"
+
 #include <ompl/base/ScopedState.h>
 #include <ompl/util/Console.h>
 #include <ompl/util/Time.h>
@@ -539,7 +541,7 @@ namespace ompl_ext
                                              options_.relativeTolerance;
                 const bool predictedStalled = automatic_ && clean && previousClean_ &&
                                               previousSeparation_ == separation_ &&
-                                              remainingGain(previousImprovement_, improvement) <
+                                              detail::extrapolatedRemainingGain(previousImprovement_, improvement) <
                                                   magic::kPredictedGainFraction * options_.relativeTolerance;
                 previousClean_ = clean;
                 previousSeparation_ = separation_;
@@ -568,16 +570,6 @@ namespace ompl_ext
             }
 
         private:
-            /** The sum of the gains after \e last if each is \e last / \e before times the one before it (infinite
-                unless that ratio is below 1). */
-            static double remainingGain(double before, double last)
-            {
-                if (!(before > 0.0 && last < before))
-                    return std::numeric_limits<double>::infinity();
-                const double ratio = last / before;
-                return last * ratio / (1.0 - ratio);
-            }
-
             const LocalPursuit::Options &options_;
             const bool automatic_;
             const double floor_;

@@ -1,5 +1,7 @@
 #include "ompl_ext/LocalPursuitPlanner.h"
 
+#include "ExtrapolatedGain.h"
+
 #include "ompl_ext/PlannerRegistry.h"
 
 #include <ompl/base/PlannerData.h>
@@ -36,16 +38,6 @@ namespace ompl_ext
             space->freeState(state);
             return !space->isCompound() && dynamic_cast<const ob::RealVectorStateSpace *>(space.get()) != nullptr &&
                    reals.size() == space->getDimension();
-        }
-
-        /** What two successive pursuit iterations that shortened a path by the fractions \e previousGain and then
-            \e lastGain predict all later ones will, if the gains went on as a geometric series: lastGain² /
-            (previousGain − lastGain). Infinity if the gains do not shrink (no prediction). */
-        double extrapolatedRemainingGain(double previousGain, double lastGain)
-        {
-            if (!(previousGain > lastGain && lastGain >= 0.0))
-                return std::numeric_limits<double>::infinity();
-            return lastGain * lastGain / (previousGain - lastGain);
         }
 
         /** The seed planners: every registered planner but this one. */
@@ -220,7 +212,7 @@ namespace ompl_ext
             return false;
         const double previousGain = 1.0 - seedLengths_[k - 1] / seedLengths_[k - 2];
         const double lastGain = 1.0 - seedLengths_[k] / seedLengths_[k - 1];
-        return length * (1.0 - extrapolatedRemainingGain(previousGain, lastGain)) >= bestBeforeSeed_;
+        return length * (1.0 - detail::extrapolatedRemainingGain(previousGain, lastGain)) >= bestBeforeSeed_;
     }
 
     void LocalPursuitPlanner::solveWithFreshSeeds(const ob::ProblemDefinitionPtr &seedProblem,
