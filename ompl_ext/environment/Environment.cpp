@@ -1,5 +1,6 @@
 #include "ompl_ext/environment/Environment.h"
 
+#include "FileSupport.h"
 #include "ompl_ext/PlannerRegistry.h"
 
 #include "ompl_ext/collision/CertifiedMotionValidator.h"
@@ -397,11 +398,32 @@ namespace ompl_ext::environment
         double segmentFraction(const Environment &env, const ob::StateSpace &space)
         {
             if (env.resolution > 0.0)
+            {
+                if (!(env.resolution >= kMinResolution && env.resolution < 1.0))
+                    throw EnvironmentError(env.file, lineOf(env, "resolution"), "resolution",
+                                           "must be in [" + detail::formatNumber(kMinResolution) + ", 1), got " +
+                                               detail::formatNumber(env.resolution));
                 return env.resolution;
-            double fraction = std::min(kMaxResolutionFraction,
-                                       kThinnestFeatureFraction * thinnestFeature(env) / space.getMaximumExtent());
+            }
+            const double thinnest = thinnestFeature(env);
+            const double featureFraction = kThinnestFeatureFraction * thinnest / space.getMaximumExtent();
+            if (!(featureFraction >= kMinResolution))
+                throw EnvironmentError(env.file, lineOf(env, "obstacles"), "obstacles",
+                                       "the thinnest obstacle (" + detail::formatNumber(thinnest) +
+                                           " wide) needs an automatic resolution below " +
+                                           detail::formatNumber(kMinResolution) + " of the space's extent");
+            double fraction = std::min(kMaxResolutionFraction, featureFraction);
             if (env.clearance > 0.0 && !(env.obstacles.empty() && env.caps.empty() && env.spatial.obstacles.empty()))
-                fraction = std::min(fraction, env.clearance / sweepPerUnitFraction(env, space));
+            {
+                const double marginFraction = env.clearance / sweepPerUnitFraction(env, space);
+                if (!(marginFraction >= kMinResolution))
+                    throw EnvironmentError(env.file, lineOf(env, "clearance"), "clearance",
+                                           "a margin of " + detail::formatNumber(env.clearance) +
+                                               " needs an automatic resolution below " +
+                                               detail::formatNumber(kMinResolution) +
+                                               " of the space's extent: raise it, or set a resolution");
+                fraction = std::min(fraction, marginFraction);
+            }
             return fraction;
         }
 

@@ -4,6 +4,7 @@
 
 #include <charconv>
 #include <filesystem>
+#include <sstream>
 #include <stdexcept>
 
 namespace ompl_ext::environment::detail
@@ -40,6 +41,13 @@ namespace ompl_ext::environment::detail
         if (error != std::errc() || stop != end || begin == end)
             return std::nullopt;
         return value;
+    }
+
+    std::string formatNumber(double value)
+    {
+        std::ostringstream out;
+        out << value;
+        return out.str();
     }
 
     std::string trim(const std::string &text)

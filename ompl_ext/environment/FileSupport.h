@@ -21,6 +21,9 @@ namespace ompl_ext::environment::detail
         "nan" too, which the caller rejects as not finite); nothing if \e text is not such a number. */
     std::optional<double> parseNumber(const std::string &text);
 
+    /** \e value as a message prints it: 6 significant digits, in scientific notation when tiny or huge. */
+    std::string formatNumber(double value);
+
     /** \e text without leading and trailing spaces, tabs and carriage returns. */
     std::string trim(const std::string &text);
 }  // namespace ompl_ext::environment::detail

@@ -496,8 +496,11 @@ namespace ompl_ext::environment
             if (root["resolution"])
             {
                 env.resolution = in.positive(root["resolution"], "resolution");
-                if (!(env.resolution <= 1.0))
-                    in.fail(root["resolution"], "resolution", "must be in (0, 1]");
+                if (!(env.resolution >= kMinResolution && env.resolution < 1.0))
+                    in.fail(root["resolution"], "resolution",
+                            "must be in [" + detail::formatNumber(kMinResolution) +
+                                ", 1) (OMPL's longest valid segment "
+                                "fraction)");
             }
             if (root["clearance"])
             {

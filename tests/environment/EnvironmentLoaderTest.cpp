@@ -375,6 +375,20 @@ INSTANTIATE_TEST_SUITE_P(
                     "obstacles:\n  - {type: box, center: [3, 1], size: [1, 1]}\nstart: [1, 1]\ngoal: [5, 5]\n"
                     "clearance: 2\n",
                 "6: start: in collision or closer than the clearance margin"},
+        // OMPL needs its longest valid segment fraction in (ε, 1 − ε) and threw an exception naming no file.
+        BadFile{"resolution_one", kValidHeader + "start: [1, 1]\ngoal: [2, 2]\nresolution: 1\n",
+                "6: resolution: must be in [1e-05, 1)"},
+        BadFile{"resolution_tiny", kValidHeader + "start: [1, 1]\ngoal: [2, 2]\nresolution: 1e-9\n",
+                "6: resolution: must be in [1e-05, 1)"},
+        BadFile{"clearance_tiny",
+                kValidHeader +
+                    "obstacles:\n  - {type: box, center: [3, 1], size: [1, 1]}\nstart: [1, 1]\ngoal: [5, 5]\n"
+                    "clearance: 1e-9\n",
+                "8: clearance: a margin of 1e-09 needs an automatic resolution below 1e-05"},
+        BadFile{"obstacle_too_thin",
+                kValidHeader +
+                    "obstacles:\n  - {type: box, center: [3, 1], size: [1e-9, 1]}\nstart: [1, 1]\ngoal: [5, 5]\n",
+                "4: obstacles: the thinnest obstacle (1e-09 wide) needs an automatic resolution below 1e-05"},
         BadFile{"cfg_control", "[problem]\nworld = w.dae\nrobot = r.dae\ncontrol = kinematic_car\n",
                 "4: problem.control: control problems ('kinematic_car'"},
         BadFile{"cfg_objective", "[problem]\nworld = w.dae\nrobot = r.dae\nobjective = max_min_clearance\n",

@@ -96,6 +96,11 @@ namespace ompl_ext::environment
         the quaternion is normalised (files print a few digits), beyond it the file is rejected. */
     inline constexpr double kQuaternionNormTolerance = 1e-3;
 
+    /** \brief The smallest resolution (OMPL's longest valid segment fraction) a file may set or the automatic one may
+        reach: below it a discrete check of one motion across the space would take over 10⁵ state checks.
+        OMPL itself needs the fraction in (ε, 1 − ε). */
+    inline constexpr double kMinResolution = 1e-5;
+
     /** \brief Numbers in a start or goal: 2 on R², S² and terrain, 3 (x, y, yaw) on the SE(2)-like spaces, 7 on SE(3)
         (x, y, z and the quaternion qx, qy, qz, qw, as OMPL prints SE(3) states). */
     std::size_t poseDimension(SpaceType type);
@@ -164,8 +169,10 @@ namespace ompl_ext::environment
             walls are not tunnelled through) and, with a margin δ > 0, a step along which no point of the robot
             moves more than δ: then every motion passing a discrete check is collision-free (each point between
             two samples is within δ/2 of a sample that is δ from obstacles). Throws EnvironmentError (key
-            "clearance" for a negative or NaN margin; "start"/"goal" if start or goal is out of bounds, in
-            collision, or closer than δ to an obstacle). */
+            "clearance" for a negative or NaN margin; "resolution" for one outside [kMinResolution, 1); "clearance"
+            or "obstacles" if the margin or the thinnest obstacle would put the automatic resolution below
+            kMinResolution; "start"/"goal" if start or goal is out of bounds, in collision, or closer than δ to an
+            obstacle). */
         ompl::geometric::SimpleSetupPtr makeSimpleSetup() const;
 
         /** \brief The initial path from initialPath, checked against \e si (every state valid, every motion
