@@ -405,9 +405,13 @@ namespace ompl_ext::environment
                                                detail::formatNumber(env.resolution));
                 return env.resolution;
             }
+            const double extent = space.getMaximumExtent();
+            if (!std::isfinite(extent))
+                throw EnvironmentError(env.file, lineOf(env, "space"), "space.bounds",
+                                       "the space's extent is not finite (" + detail::formatNumber(extent) + ")");
             const double thinnest = thinnestFeature(env);
-            const double featureFraction = kThinnestFeatureFraction * thinnest / space.getMaximumExtent();
-            if (!(featureFraction >= kMinResolution))
+            const double featureFraction = kThinnestFeatureFraction * thinnest / extent;
+            if (std::isfinite(thinnest) && !(featureFraction >= kMinResolution))
                 throw EnvironmentError(env.file, lineOf(env, "obstacles"), "obstacles",
                                        "the thinnest obstacle (" + detail::formatNumber(thinnest) +
                                            " wide) needs an automatic resolution below " +

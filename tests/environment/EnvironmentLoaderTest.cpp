@@ -389,6 +389,10 @@ INSTANTIATE_TEST_SUITE_P(
                 kValidHeader +
                     "obstacles:\n  - {type: box, center: [3, 1], size: [1e-9, 1]}\nstart: [1, 1]\ngoal: [5, 5]\n",
                 "4: obstacles: the thinnest obstacle (1e-09 wide) needs an automatic resolution below 1e-05"},
+        BadFile{"bounds_overflow",
+                "name: t\nspace: {type: r2, bounds: {low: [-1e308, 0], high: [1e308, 10]}}\n"
+                "start: [1, 1]\ngoal: [2, 2]\n",
+                "2: space.bounds: the space's extent is not finite (inf)"},
         BadFile{"cfg_control", "[problem]\nworld = w.dae\nrobot = r.dae\ncontrol = kinematic_car\n",
                 "4: problem.control: control problems ('kinematic_car'"},
         BadFile{"cfg_objective", "[problem]\nworld = w.dae\nrobot = r.dae\nobjective = max_min_clearance\n",
