@@ -42,7 +42,19 @@ run() {
   executions=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo 0)
   echo "$target,$((SECONDS - start)),$executions,$(ls "$corpus/$target" | wc -l),$([ "$status" = 0 ] && echo 0 || echo 1),$commit" \
     > "build/fuzz/$target.summary"
-  if [ "$status" != 0 ]; then echo "fuzz: $target failed (status $status); see $log"; tail -30 "$log"; fi
+  if [ "$status" != 0 ]; then
+    echo "fuzz: $target failed (status $status); see $log"
+    # What a CI log needs to reproduce it: the seed, the error, and the input itself (base64, if small).
+    grep -a -m1 '^INFO: Seed:' "$log" || true
+    grep -a -m3 'error escaped\|ERROR: \|runtime error' "$log" || true
+    tail -30 "$log"
+    local artifact
+    artifact=$(grep -a -o 'Test unit written to [^ ]*' "$log" | tail -1 | sed 's/^Test unit written to //')
+    if [ -n "$artifact" ] && [ -f "$artifact" ] && [ "$(stat -c %s "$artifact")" -le 65536 ]; then
+      echo "fuzz: the input ($artifact), base64:"
+      base64 "$artifact"
+    fi
+  fi
   return "$status"
 }
 failed=0
