@@ -399,10 +399,8 @@ namespace ompl_ext::environment
         {
             if (env.resolution > 0.0)
             {
-                if (!(env.resolution >= kMinResolution && env.resolution < 1.0))
-                    throw EnvironmentError(env.file, lineOf(env, "resolution"), "resolution",
-                                           "must be in [" + detail::formatNumber(kMinResolution) + ", 1), got " +
-                                               detail::formatNumber(env.resolution));
+                if (const auto problem = detail::resolutionProblem(env.resolution))
+                    throw EnvironmentError(env.file, lineOf(env, "resolution"), "resolution", *problem);
                 return env.resolution;
             }
             const double extent = space.getMaximumExtent();

@@ -1,6 +1,7 @@
 #include "FileSupport.h"
 
 #include "ompl_ext/collision/MeshLoader.h"
+#include "ompl_ext/environment/Environment.h"
 
 #include <charconv>
 #include <filesystem>
@@ -48,6 +49,14 @@ namespace ompl_ext::environment::detail
         std::ostringstream out;
         out << value;
         return out.str();
+    }
+
+    std::optional<std::string> resolutionProblem(double resolution)
+    {
+        if (resolution >= kMinResolution && resolution < 1.0)
+            return std::nullopt;
+        return "must be in [" + formatNumber(kMinResolution) + ", 1) (OMPL's longest valid segment fraction), got " +
+               formatNumber(resolution);
     }
 
     std::string trim(const std::string &text)

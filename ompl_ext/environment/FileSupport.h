@@ -21,6 +21,10 @@ namespace ompl_ext::environment::detail
         "nan" too, which the caller rejects as not finite); nothing if \e text is not such a number. */
     std::optional<double> parseNumber(const std::string &text);
 
+    /** What is wrong with \e resolution as OMPL's longest valid segment fraction (outside [kMinResolution, 1)), or
+        nothing. */
+    std::optional<std::string> resolutionProblem(double resolution);
+
     /** \e value as a message prints it: 6 significant digits, in scientific notation when tiny or huge. */
     std::string formatNumber(double value);
 

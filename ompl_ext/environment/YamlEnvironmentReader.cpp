@@ -496,11 +496,8 @@ namespace ompl_ext::environment
             if (root["resolution"])
             {
                 env.resolution = in.positive(root["resolution"], "resolution");
-                if (!(env.resolution >= kMinResolution && env.resolution < 1.0))
-                    in.fail(root["resolution"], "resolution",
-                            "must be in [" + detail::formatNumber(kMinResolution) +
-                                ", 1) (OMPL's longest valid segment "
-                                "fraction)");
+                if (const auto problem = detail::resolutionProblem(env.resolution))
+                    in.fail(root["resolution"], "resolution", *problem);
             }
             if (root["clearance"])
             {
