@@ -148,7 +148,11 @@ namespace ompl_ext::collision
                 result.status = MotionCertificate::Status::BUDGET;
                 break;
             }
-            const double mid = 0.5 * (i.t0 + i.t1);
+            // Split in the middle of the part neither end's clearance certifies, [t₀ + c₀/B, t₁ − c₁/B] (not empty,
+            // as the interval is not certified; B > 0, or c₀ + c₁ > 0 would have certified it): the sample then
+            // lies at least δ/(2B) from every earlier one, which bounds the queries by 2⌈B/δ⌉ + 3, and a sample at
+            // the interval's midpoint inside one end's free ball would certify nothing new there.
+            const double mid = 0.5 * ((i.t0 + i.c0 / sweep) + (i.t1 - i.c1 / sweep));
             si_->getStateSpace()->interpolate(s1, s2, mid, work);
             const double cm = checker_->contactDistance(work);
             ++result.queries;

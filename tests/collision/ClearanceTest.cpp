@@ -204,7 +204,8 @@ class CertifiedSoundness : public ::testing::TestWithParam<std::tuple<bool, std:
 
 // 10⁴ random motions per robot type (half on SE(2), half on Dubins), many ending near contact: a certified motion
 // never has a state in contact under dense exact sampling (1000 samples), and every motion that dense sampling
-// finds at least 1.05·δ from obstacles (ends included) is certified within budget(B) queries. Under sanitizers,
+// finds at least 1.05·δ from obstacles (ends included) is certified within budget(B) queries; no motion, certified
+// or not, takes more than 2⌈B/δ⌉ + 3 queries (the split rule keeps samples δ/(2B) apart). Under sanitizers,
 // which look for memory and undefined-behaviour errors rather than rare geometry, a tenth of them.
 TEST_P(CertifiedSoundness, SoundAndCompleteAtTheMarginWithinItsBudget)
 {
@@ -216,7 +217,8 @@ TEST_P(CertifiedSoundness, SoundAndCompleteAtTheMarginWithinItsBudget)
             ompl::RNG rng(dubins ? 21 : 22);
             ob::ScopedState<ob::SE2StateSpace> a(w.si->getStateSpace()), b(w.si->getStateSpace()),
                 x(w.si->getStateSpace());
-            unsigned int certified = 0, farMotions = 0, unsoundMotions = 0, missed = 0, overBudget = 0;
+            unsigned int certified = 0, farMotions = 0, unsoundMotions = 0, missed = 0, overBudget = 0,
+                         overSampleBound = 0;
             const int motions = ompl_ext::test::scaledForSanitizers(5000);
             for (int k = 0; k < motions; ++k)
             {
@@ -249,10 +251,13 @@ TEST_P(CertifiedSoundness, SoundAndCompleteAtTheMarginWithinItsBudget)
                 const double sweep =
                     oc::CertifiedMotionValidator::planarSweepBound(w.si, robot.boundingRadius())(a.get(), b.get());
                 overBudget += result.queries > w.validator->budget(sweep);
+                // Every sample lies at least δ/(2B) (in t) from the others, so no motion needs more than this.
+                overSampleBound += result.queries > 2.0 * std::ceil(sweep / kMargin) + 3.0;
             }
             EXPECT_EQ(unsoundMotions, 0u) << (dubins ? "dubins" : "se2");
             EXPECT_EQ(missed, 0u) << farMotions << " motions at least 1.05 δ from obstacles";
             EXPECT_EQ(overBudget, 0u);
+            EXPECT_EQ(overSampleBound, 0u);
             EXPECT_GT(certified, static_cast<unsigned int>(motions / 10));
             EXPECT_GT(farMotions, static_cast<unsigned int>(motions / 10));
         }

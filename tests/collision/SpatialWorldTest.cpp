@@ -255,7 +255,8 @@ class SpatialCertifiedSoundness : public ::testing::TestWithParam<std::size_t>
 
 // 3000 random SE(3) motions per robot (box, sphere), many ending near contact: a certified motion never has a state
 // in contact under dense closed-form sampling (one sample per 0.002 of sweep), and every motion whose samples are all
-// at least 1.05·δ from obstacles is certified within budget(B) queries. A tenth of them under sanitizers.
+// at least 1.05·δ from obstacles is certified within budget(B) queries, and none takes more than 2⌈B/δ⌉ + 3. A tenth of
+// them under sanitizers.
 TEST_P(SpatialCertifiedSoundness, SoundAndCompleteAtTheMarginWithinItsBudget)
 {
     const oc::SpatialRobot robot =
@@ -264,7 +265,7 @@ TEST_P(SpatialCertifiedSoundness, SoundAndCompleteAtTheMarginWithinItsBudget)
     const auto sweepBound = oc::CertifiedMotionValidator::spatialSweepBound(w.si, robot.boundingRadius());
     ompl::RNG rng(41 + GetParam());
     ob::ScopedState<ob::SE3StateSpace> a(w.si->getStateSpace()), b(w.si->getStateSpace()), x(w.si->getStateSpace());
-    unsigned int certified = 0, farMotions = 0, unsound = 0, missed = 0, overBudget = 0;
+    unsigned int certified = 0, farMotions = 0, unsound = 0, missed = 0, overBudget = 0, overSampleBound = 0;
     const int motions = ompl_ext::test::scaledForSanitizers(3000);
     const auto setRotation = [](ob::SE3StateSpace::StateType *s, const Eigen::Quaterniond &q) {
         s->rotation().x = q.x();
@@ -305,10 +306,12 @@ TEST_P(SpatialCertifiedSoundness, SoundAndCompleteAtTheMarginWithinItsBudget)
             missed += !result.certified();
         }
         overBudget += result.queries > w.validator->budget(sweep);
+        overSampleBound += result.queries > 2.0 * std::ceil(sweep / kMargin) + 3.0;
     }
     EXPECT_EQ(unsound, 0u);
     EXPECT_EQ(missed, 0u) << farMotions << " motions at least 1.05 δ from obstacles";
     EXPECT_EQ(overBudget, 0u);
+    EXPECT_EQ(overSampleBound, 0u);
     EXPECT_GT(certified, static_cast<unsigned int>(motions / 10));
     EXPECT_GT(farMotions, static_cast<unsigned int>(motions / 10));
     EXPECT_LT(farMotions, static_cast<unsigned int>(motions)) << "some motions must come near contact";

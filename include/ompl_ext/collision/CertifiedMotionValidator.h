@@ -40,7 +40,8 @@ namespace ompl_ext::collision
     /** \brief Sound continuous collision checking by the endpoint-clearance bisection rule of Schwarzer, Saha and
         Latombe (IEEE T-RO 2005). With c(t) the contact distance along the space's own interpolation curve and B
         the sweep bound (no point of the robot moves more than B·Δt), a sub-motion [t₀, t₁] is free when
-        c(t₀) + c(t₁) > B·(t₁ − t₀); otherwise it is split at its midpoint. The validity checker must be a
+        c(t₀) + c(t₁) > B·(t₁ − t₀); otherwise it is split in the middle of the part neither end certifies,
+        [t₀ + c(t₀)/B, t₁ − c(t₁)/B]. The validity checker must be a
         MarginValidityChecker whose contactDistance() is a lower bound on the true distance to contact.
 
         An accepted motion is collision-free (its end state valid at the margin δ); interior states are only guaranteed
