@@ -9,6 +9,8 @@
 // `ompl_benchmark_statistics -a` merges into one database; --jobs N runs N processes at a time on one machine.
 // Planner parameters are set with --param planner.name=value (OMPL's ParamSet names, e.g. rrtstar.range=0.5).
 // For the harness's own test, the environment variable OMPL_EXT_BENCHMARK_ABORT=planner/run aborts that run.
+#include "BenchmarkLog.h"
+
 #include "ompl_ext/LocalPursuitPlanner.h"
 #include "ompl_ext/PlannerRegistry.h"
 #include "ompl_ext/environment/EnvironmentLoader.h"
@@ -38,6 +40,8 @@ namespace
     namespace ob = ompl::base;
     namespace og = ompl::geometric;
     namespace oe = ompl_ext::environment;
+    using ompl_ext::benchmarks::Log;
+    using ompl_ext::benchmarks::PlannerBlock;
 
     /** Harness configurations beyond the registry's planners: LocalPursuitPlanner seeded by simplified RRTConnect
         paths (kSimplifiedSeed), and seeded by planner X (kSeedPrefix + X: localpursuit_rrtconnect, the fresh
@@ -102,141 +106,6 @@ namespace
         }
         planner->setName(logName(name));
         return planner;
-    }
-
-    /** One planner's block of an OMPL log. */
-    struct PlannerBlock
-    {
-        std::string name;
-        std::vector<std::string> header;  ///< common properties and the run property names
-        std::vector<std::string> propertyNames;
-        std::vector<std::string> runs;
-        std::vector<std::string> progressHeader;  ///< "N progress properties..." and their names
-        std::vector<std::string> progressRuns;
-    };
-
-    /** A parsed single-planner log: the experiment header (up to the planner count) and the planner's block. */
-    struct Log
-    {
-        std::vector<std::string> header;
-        PlannerBlock planner;
-    };
-
-    int leadingNumber(const std::string &line)
-    {
-        return std::stoi(line.substr(0, line.find(' ')));
-    }
-
-    Log readLog(const std::string &file)
-    {
-        std::ifstream in(file);
-        std::vector<std::string> lines;
-        for (std::string line; std::getline(in, line);)
-            lines.push_back(line);
-        Log log;
-        std::size_t i = 0;
-        const auto isPlannerCount = [](const std::string &line) {
-            const auto space = line.find(' ');
-            return space != std::string::npos && space > 0 && line.substr(space) == " planners" &&
-                   std::all_of(line.begin(), line.begin() + static_cast<long>(space), ::isdigit);
-        };
-        while (i < lines.size() && !isPlannerCount(lines[i]))
-            log.header.push_back(lines[i++]);
-        if (i >= lines.size())
-            throw std::runtime_error("malformed log " + file);
-        ++i;  // "1 planners"
-        PlannerBlock &p = log.planner;
-        p.name = lines.at(i++);
-        const int common = leadingNumber(lines.at(i));
-        for (int k = 0; k <= common; ++k)
-            p.header.push_back(lines.at(i++));
-        const int properties = leadingNumber(lines.at(i));
-        p.header.push_back(lines.at(i++));
-        for (int k = 0; k < properties; ++k)
-        {
-            p.propertyNames.push_back(lines.at(i));
-            p.header.push_back(lines.at(i++));
-        }
-        const int runs = leadingNumber(lines.at(i++));
-        for (int k = 0; k < runs; ++k)
-            p.runs.push_back(lines.at(i++));
-        if (lines.at(i) != ".")
-        {
-            const int progress = leadingNumber(lines.at(i));
-            for (int k = 0; k <= progress; ++k)
-                p.progressHeader.push_back(lines.at(i++));
-            const int progressRuns = leadingNumber(lines.at(i++));
-            for (int k = 0; k < progressRuns; ++k)
-                p.progressRuns.push_back(lines.at(i++));
-        }
-        return log;
-    }
-
-    /** The values of an OMPL run line ("v1; v2; ...; "); an empty value is a property the run lacks. */
-    std::vector<std::string> runValues(const std::string &line)
-    {
-        std::vector<std::string> values;
-        std::size_t start = 0;
-        for (std::size_t end; (end = line.find(';', start)) != std::string::npos; start = end + 1)
-        {
-            const std::size_t first = line.find_first_not_of(' ', start);
-            values.push_back(first < end ? line.substr(first, end - first) : "");
-        }
-        return values;
-    }
-
-    /** Adds \e from's runs to \e block. Each run's log lists only the properties that run has (an unsolved run has
-        no solution length, for one), so the block's property names grow to the union and every run's values are put
-        under their own names, empty where a run lacks one. */
-    void appendRuns(PlannerBlock &block, const PlannerBlock &from)
-    {
-        std::vector<std::vector<std::string>> rows;
-        for (const std::string &line : block.runs)
-            rows.push_back(runValues(line));
-        for (const std::string &name : from.propertyNames)
-            if (std::find(block.propertyNames.begin(), block.propertyNames.end(), name) == block.propertyNames.end())
-                block.propertyNames.push_back(name);
-        for (const std::string &line : from.runs)
-        {
-            const std::vector<std::string> values = runValues(line);
-            std::vector<std::string> row(block.propertyNames.size());
-            for (std::size_t k = 0; k < from.propertyNames.size() && k < values.size(); ++k)
-                row[static_cast<std::size_t>(
-                    std::find(block.propertyNames.begin(), block.propertyNames.end(), from.propertyNames[k]) -
-                    block.propertyNames.begin())] = values[k];
-            rows.push_back(row);
-        }
-        block.runs.clear();
-        for (std::vector<std::string> &row : rows)
-        {
-            row.resize(block.propertyNames.size());
-            std::ostringstream line;
-            for (const std::string &value : row)
-                line << value << "; ";
-            block.runs.push_back(line.str());
-        }
-        const std::size_t common = static_cast<std::size_t>(leadingNumber(block.header.at(0))) + 1;
-        block.header.resize(common);
-        block.header.push_back(std::to_string(block.propertyNames.size()) + " properties for each run");
-        block.header.insert(block.header.end(), block.propertyNames.begin(), block.propertyNames.end());
-        block.progressRuns.insert(block.progressRuns.end(), from.progressRuns.begin(), from.progressRuns.end());
-    }
-
-    /** A run line for a run whose process crashed: status Crash, not solved, the whole time used. */
-    std::string crashedRun(const std::vector<std::string> &propertyNames, double timeLimit)
-    {
-        std::ostringstream line;
-        for (const std::string &name : propertyNames)
-        {
-            if (name == "solved BOOLEAN" || name == "approximate solution BOOLEAN")
-                line << "0";
-            else if (name == "status ENUM")
-                line << static_cast<int>(ob::PlannerStatus::CRASH);
-            else if (name == "time REAL")
-                line << timeLimit;
-            line << "; ";
-        }
-        return line.str();
     }
 
     struct Shard
@@ -471,13 +340,13 @@ namespace
             if (const auto logs = results.logs.find(planner); logs != results.logs.end())
                 for (const auto &[run, file] : logs->second)
                 {
-                    Log log = readLog(file);
+                    Log log = ompl_ext::benchmarks::readLog(file);
                     if (header.empty())
                         header = log.header;
                     if (block.name.empty())
                         block = log.planner;
                     else
-                        appendRuns(block, log.planner);
+                        ompl_ext::benchmarks::appendRuns(block, log.planner);
                 }
             const auto crashes = results.crashes.find(planner);
             const std::size_t crashed = crashes == results.crashes.end() ? 0 : crashes->second.size();
@@ -490,7 +359,7 @@ namespace
             }
             for (std::size_t k = 0; k < crashed; ++k)
             {
-                block.runs.push_back(crashedRun(block.propertyNames, settings.timeLimit));
+                block.runs.push_back(ompl_ext::benchmarks::crashedRun(block.propertyNames, settings.timeLimit));
                 if (!block.progressHeader.empty())
                     block.progressRuns.emplace_back();
             }
@@ -498,37 +367,6 @@ namespace
                 blocks.push_back(block);
         }
         return blocks;
-    }
-
-    /** Writes one OMPL log of \e blocks under \e header, with the run count of the whole campaign. */
-    void writeLog(const std::string &target, const std::vector<std::string> &header,
-                  const std::vector<PlannerBlock> &blocks, unsigned int runs)
-    {
-        std::ofstream merged(target);
-        for (const std::string &line : header)
-            merged << (line.find(" runs per planner") != std::string::npos ?
-                           std::to_string(runs) + " runs per planner" :
-                           line)
-                   << "\n";
-        merged << blocks.size() << " planners\n";
-        for (const PlannerBlock &block : blocks)
-        {
-            merged << block.name << "\n";
-            for (const std::string &line : block.header)
-                merged << line << "\n";
-            merged << block.runs.size() << " runs\n";
-            for (const std::string &line : block.runs)
-                merged << line << "\n";
-            if (!block.progressHeader.empty())
-            {
-                for (const std::string &line : block.progressHeader)
-                    merged << line << "\n";
-                merged << block.progressRuns.size() << " runs\n";
-                for (const std::string &line : block.progressRuns)
-                    merged << line << "\n";
-            }
-            merged << ".\n";
-        }
     }
 
     /** Keeps each run's final path: OUT/paths/PROBLEM.PLANNER.RUN.path. */
@@ -566,7 +404,7 @@ namespace
             (fs::path(settings.out) /
              (problem + (shard.count > 1 ? ".shard" + std::to_string(shard.index) : std::string()) + ".log"))
                 .string();
-        writeLog(target, header, blocks, settings.runs);
+        ompl_ext::benchmarks::writeLog(target, header, blocks, settings.runs);
         std::cout << "wrote " << target << std::endl;
         keepPaths(settings.out, results);
     }

@@ -24,8 +24,12 @@ target_link_libraries(ompl_ext_compare_obstacles PRIVATE ompl_ext_run_settings o
 add_executable(ompl_ext_optimal_class OptimalClassConvergence.cpp FineCollisionCheck.cpp)
 target_link_libraries(ompl_ext_optimal_class PRIVATE ompl_ext_run_settings ompl_ext::ompl_ext CLI11::CLI11 ompl_ext_warnings)
 
+add_library(ompl_ext_benchmark_log STATIC BenchmarkLog.cpp)
+target_include_directories(ompl_ext_benchmark_log PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(ompl_ext_benchmark_log PUBLIC ompl::ompl PRIVATE ompl_ext_warnings)
+
 add_executable(ompl_ext_benchmark BenchmarkHarness.cpp)
-target_link_libraries(ompl_ext_benchmark PRIVATE ompl_ext::ompl_ext CLI11::CLI11 ompl_ext_warnings)
+target_link_libraries(ompl_ext_benchmark PRIVATE ompl_ext_benchmark_log ompl_ext::ompl_ext CLI11::CLI11 ompl_ext_warnings)
 
 if(OMPL_EXT_BUILD_TESTS)
   add_test(NAME BenchmarkHarness.ArgumentsShardsAndSeeds
@@ -59,3 +63,12 @@ target_link_libraries(ompl_ext_terrain_distance PRIVATE ompl_ext::ompl_ext bench
 
 add_executable(ompl_ext_formation FormationExperiment.cpp)
 target_link_libraries(ompl_ext_formation PRIVATE ompl_ext_run_settings ompl_ext::ompl_ext CLI11::CLI11 ompl_ext_warnings)
+if(OMPL_EXT_BUILD_TESTS)
+  # The harness's merge of one-planner logs, on logs ompl::tools::Benchmark writes.
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  add_executable(ompl_ext_benchmark_log_tests ${PROJECT_SOURCE_DIR}/tests/main.cpp
+                                              ${PROJECT_SOURCE_DIR}/tests/benchmarks/BenchmarkLogTest.cpp)
+  target_link_libraries(ompl_ext_benchmark_log_tests PRIVATE ompl_ext_benchmark_log GTest::gtest ompl_ext_warnings)
+  gtest_discover_tests(ompl_ext_benchmark_log_tests DISCOVERY_TIMEOUT 60)
+endif()
