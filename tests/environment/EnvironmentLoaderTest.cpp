@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <system_error>
 
 namespace
 {
@@ -20,12 +21,30 @@ namespace
 
     const fs::path kSource(OMPL_EXT_SOURCE_DIR);
 
-    /** Writes \e text to a fresh file in a per-test temporary directory and returns its path. */
+    /** A temporary directory of this process, removed when the process ends (each test runs in its own). */
+    const fs::path &scratchDirectory()
+    {
+        struct Scratch
+        {
+            fs::path dir;
+            ~Scratch()
+            {
+                std::error_code ignored;
+                fs::remove_all(dir, ignored);
+            }
+        };
+        static const Scratch scratch{[] {
+            const fs::path dir = fs::temp_directory_path() / ("ompl_ext_env_test_" + std::to_string(::getpid()));
+            fs::create_directories(dir);
+            return dir;
+        }()};
+        return scratch.dir;
+    }
+
+    /** Writes \e text to a fresh file in the scratch directory and returns its path. */
     std::string writeFile(const std::string &name, const std::string &text)
     {
-        const fs::path dir = fs::temp_directory_path() / ("ompl_ext_env_test_" + std::to_string(::getpid()));
-        fs::create_directories(dir);
-        const fs::path file = dir / name;
+        const fs::path file = scratchDirectory() / name;
         std::ofstream(file) << text;
         return file.string();
     }

@@ -14,15 +14,25 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <system_error>
 
 namespace ompl_ext::fuzz
 {
     namespace fs = std::filesystem;
 
-    /** The scratch directory, made once per process. */
+    /** The scratch directory, made once per process and removed when it exits normally. */
     inline const fs::path &scratch()
     {
-        static const fs::path dir = [] {
+        struct Scratch
+        {
+            fs::path dir;
+            ~Scratch()
+            {
+                std::error_code ignored;
+                fs::remove_all(dir, ignored);
+            }
+        };
+        static const Scratch made{[] {
             ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
             std::string pattern = (fs::temp_directory_path() / "ompl_ext_fuzz_XXXXXX").string();
             if (mkdtemp(pattern.data()) == nullptr)
@@ -32,8 +42,8 @@ namespace ompl_ext::fuzz
                     if (entry.is_regular_file() && !fs::exists(fs::path(pattern) / entry.path().filename()))
                         fs::create_symlink(entry.path(), fs::path(pattern) / entry.path().filename());
             return fs::path(pattern);
-        }();
-        return dir;
+        }()};
+        return made.dir;
     }
 
     /** Writes the input to scratch()/name (replacing a link of that name) and returns the path. */
