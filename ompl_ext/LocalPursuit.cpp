@@ -66,16 +66,46 @@ namespace ompl_ext
             from b to a the curve from a to b reversed (Reeds-Shepp words tie). */
         struct MotionChecker
         {
+            explicit MotionChecker(const ob::SpaceInformationPtr &si) : si(si)
+            {
+            }
+
             const ob::SpaceInformationPtr &si;
             unsigned long count{0};
             bool reversed{false};
+            LocalPursuit::MotionCheckCounts byStep;
+            unsigned long LocalPursuit::MotionCheckCounts::*step{&LocalPursuit::MotionCheckCounts::input};
 
             bool operator()(const ob::State *a, const ob::State *b)
             {
                 ++count;
+                ++(byStep.*step);
                 return reversed ? si->checkMotion(b, a) : si->checkMotion(a, b);
             }
         };
+
+        /** Charges the motion checks made while it lives to one step of the pursuit (restores the previous one). */
+        class StepScope
+        {
+        public:
+            StepScope(MotionChecker &checker, unsigned long LocalPursuit::MotionCheckCounts::*step)
+              : checker_(checker), previous_(checker.step)
+            {
+                checker_.step = step;
+            }
+            ~StepScope()
+            {
+                checker_.step = previous_;
+            }
+            StepScope(const StepScope &) = delete;
+            StepScope &operator=(const StepScope &) = delete;
+
+        private:
+            MotionChecker &checker_;
+            unsigned long LocalPursuit::MotionCheckCounts::*previous_;
+        };
+
+        using Counts = LocalPursuit::MotionCheckCounts;
 
         enum class PursuitOutcome
         {
@@ -199,7 +229,7 @@ namespace ompl_ext
             {
                 targetBehindCorner_ = false;
                 trail_.pointAt(leaderArc_, leader_.get());
-                if (checkMotion_(q_.get(), leader_.get()))
+                if (StepScope scope(checkMotion_, &Counts::leader); checkMotion_(q_.get(), leader_.get()))
                 {
                     aimAt(leaderArc_, false);
                     return true;
@@ -227,6 +257,7 @@ namespace ompl_ext
                 sight lies just beyond the next vertex, which this finds in three probes. */
             double farthestVisibleArc()
             {
+                const StepScope scope(checkMotion_, &Counts::sightSearch);
                 double reachable = targetArc_;
                 double blocked = leaderArc_;
                 const std::size_t standingOn = vertexUnderFollower();
@@ -274,6 +305,7 @@ namespace ompl_ext
                 to a trail vertex (backtrack()). False if that fails too. */
             bool walkTrail()
             {
+                const StepScope scope(checkMotion_, &Counts::walk);
                 const double nextVertex = trail_.nextVertexArc(targetArc_);
                 const double stepArc = std::min({leaderArc_, targetArc_ + step_, nextVertex});
                 for (const double arc : {stepArc, nextVertex})
@@ -358,6 +390,7 @@ namespace ompl_ext
                 a quarter of it, so a follower whose view widens gradually (a rotating body) does not crawl. */
             double cornerFraction(double maxFraction, double d)
             {
+                const StepScope scope(checkMotion_, &Counts::cornerSearch);
                 if (!placeCorners_ || !targetBehindCorner_ || targetArc_ >= length_)
                     return maxFraction;
                 const double lookAheadArc = std::min(length_, targetArc_ + magic::kCornerLookAheadFraction * step_);
@@ -411,6 +444,7 @@ namespace ompl_ext
                 checked already if the target was checked from here). */
             bool moveAlong(double fraction)
             {
+                const StepScope scope(checkMotion_, &Counts::move);
                 const bool reachesTarget = fraction >= 1.0;
                 if (reachesTarget)
                     si_->copyState(probe_.get(), target_.get());
@@ -605,6 +639,7 @@ namespace ompl_ext
             const PursuitOutcome outcome = pursuit.run(ptc);
             if (outcome == PursuitOutcome::REACHED_GOAL || outcome == PursuitOutcome::SPLICED)
             {
+                const StepScope scope(checkMotion, &Counts::cleanup);
                 dropRedundantStates(
                     si, follower, checkMotion, schedule.automatic(),
                     [&pursuit](std::size_t from, const ob::State *to) { return pursuit.knownHidden(from, to); });
@@ -723,6 +758,10 @@ namespace ompl_ext
     {
         std::ostringstream out;
         out << briefReport() << "\n";
+        const MotionCheckCounts &c = motionChecksByStep;
+        out << "  motion checks by step: input " << c.input << ", leader " << c.leader << ", sight search "
+            << c.sightSearch << ", corner search " << c.cornerSearch << ", move " << c.move << ", walk " << c.walk
+            << ", cleanup " << c.cleanup << "\n";
         out << "  iter  separation        step          length  states  accepted     seconds\n";
         for (const auto &it : iterations)
             out << std::setw(6) << it.iteration << std::setw(12) << std::setprecision(5) << it.separation
@@ -799,7 +838,7 @@ namespace ompl_ext
         summary.initialStates = path.getStateCount();
         if (!si_->isSetup())
             si_->setup();
-        MotionChecker checkMotion{si_};
+        MotionChecker checkMotion(si_);
         auto finish = [&](Termination termination, std::string message) {
             summary.termination = termination;
             summary.message = std::move(message);
@@ -808,6 +847,7 @@ namespace ompl_ext
             summary.finalLength = termination == Termination::INVALID_INPUT ? summary.initialLength : path.length();
             summary.finalStates = path.getStateCount();
             summary.motionChecks = checkMotion.count;
+            summary.motionChecksByStep = checkMotion.byStep;
             summary.totalSeconds = ompl::time::seconds(ompl::time::now() - start);
             return summary;
         };

@@ -53,7 +53,7 @@ class LocalPursuitAmongObstacles : public ::testing::TestWithParam<const char *>
 // On the bundled worlds, under the strict motion checks (exact on boxes_r2, certified on the SE(2), Dubins and
 // S² worlds, whose files default to faster discrete checks), from raw RRTConnect paths of two runs (at most
 // 5 s of pursuit each): never longer, every iteration's accepted length non-increasing, endpoints kept,
-// every state and motion valid.
+// every state and motion valid, and the motion checks by step add up.
 TEST_P(LocalPursuitAmongObstacles, MonotoneValidAndKeepsEndpoints)
 {
     oe::Environment env = bundled(GetParam());
@@ -81,6 +81,14 @@ TEST_P(LocalPursuitAmongObstacles, MonotoneValidAndKeepsEndpoints)
         EXPECT_EQ(si->distance(path.getStates().back(), input.getState(input.getStateCount() - 1)), 0.0);
         expectValid(si, path);
         EXPECT_LT(path.length(), 0.999 * input.length()) << "a raw RRTConnect path is never taut";
+        // Every check is charged to one step, and validating the input costs one per motion.
+        const LocalPursuit::MotionCheckCounts &byStep = summary.motionChecksByStep;
+        EXPECT_EQ(byStep.total(), summary.motionChecks) << summary.fullReport();
+        EXPECT_EQ(byStep.input, input.getStateCount() - 1) << summary.fullReport();
+        if (!summary.iterations.empty())
+        {
+            EXPECT_GT(byStep.leader, 0u) << "every trip looks for its leader first";
+        }
     }
 }
 

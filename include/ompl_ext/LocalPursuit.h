@@ -110,6 +110,23 @@ namespace ompl_ext
             double seconds{0.0};        ///< wall time of the iteration
         };
 
+        /** \brief Motion checks by the step of the pursuit that asked for them (their sum is Summary::motionChecks). */
+        struct MotionCheckCounts
+        {
+            unsigned long input{0};         ///< validating the input's motions
+            unsigned long leader{0};        ///< is the leader in sight?
+            unsigned long sightSearch{0};   ///< the search for the farthest trail point in sight
+            unsigned long cornerSearch{0};  ///< the search for the corner where the trail beyond comes into view
+            unsigned long move{0};          ///< the follower's moves
+            unsigned long walk{0};          ///< walking along the trail, and stepping back, when nothing is in sight
+            unsigned long cleanup{0};       ///< dropping redundant states from each new trail
+
+            unsigned long total() const
+            {
+                return input + leader + sightSearch + cornerSearch + move + walk + cleanup;
+            }
+        };
+
         /** \brief What a run did, in the spirit of ceres::Solver::Summary. */
         struct Summary
         {
@@ -120,13 +137,14 @@ namespace ompl_ext
             std::size_t initialStates{0};
             std::size_t finalStates{0};
             std::vector<IterationSummary> iterations;
-            unsigned long motionChecks{0};  ///< calls to SpaceInformation::checkMotion
-            double inputCheckSeconds{0.0};  ///< time spent validating the input (its states and motions)
+            unsigned long motionChecks{0};         ///< calls to SpaceInformation::checkMotion
+            MotionCheckCounts motionChecksByStep;  ///< the same calls, by the step that made them
+            double inputCheckSeconds{0.0};         ///< time spent validating the input (its states and motions)
             double totalSeconds{0.0};
 
             /** \brief One paragraph: termination, lengths, iterations, checks, time. */
             std::string briefReport() const;
-            /** \brief The brief report followed by a table of the iterations. */
+            /** \brief The brief report, the motion checks by step and a table of the iterations. */
             std::string fullReport() const;
             /** \brief True unless the input was rejected. The path is valid in every case. */
             bool isSolutionUsable() const;
