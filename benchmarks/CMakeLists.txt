@@ -69,6 +69,7 @@ if(OMPL_EXT_BUILD_TESTS)
   include(GoogleTest)
   add_executable(ompl_ext_benchmark_log_tests ${PROJECT_SOURCE_DIR}/tests/main.cpp
                                               ${PROJECT_SOURCE_DIR}/tests/benchmarks/BenchmarkLogTest.cpp)
+  target_include_directories(ompl_ext_benchmark_log_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_link_libraries(ompl_ext_benchmark_log_tests PRIVATE ompl_ext_benchmark_log GTest::gtest ompl_ext_warnings)
   gtest_discover_tests(ompl_ext_benchmark_log_tests DISCOVERY_TIMEOUT 60)
 endif()

@@ -3,6 +3,7 @@
 // under its own name, in either order, and be accepted by ompl_benchmark_statistics.
 
 #include "BenchmarkLog.h"
+#include "ScratchDirectory.h"
 
 #include <ompl/base/ScopedState.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
@@ -11,8 +12,6 @@
 #include <ompl/tools/benchmark/Benchmark.h>
 
 #include <gtest/gtest.h>
-
-#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -74,8 +73,8 @@ namespace
 
 TEST(BenchmarkLog, MergedRunsKeepEachValueUnderItsOwnName)
 {
-    const fs::path dir = fs::temp_directory_path() / ("ompl_ext_benchmark_log_" + std::to_string(::getpid()));
-    fs::create_directories(dir);
+    const ompl_ext::test::ScratchDirectory scratch("ompl_ext_benchmark_log_");
+    const fs::path &dir = scratch.path();
     const std::string solvedFile = (dir / "solved.log").string(), unsolvedFile = (dir / "unsolved.log").string();
     writeOneRunLog(solvedFile, false);
     writeOneRunLog(unsolvedFile, true);
@@ -121,12 +120,12 @@ TEST(BenchmarkLog, MergedRunsKeepEachValueUnderItsOwnName)
             EXPECT_EQ(std::system(command.c_str()), 0) << command;
         }
     }
-    fs::remove_all(dir);
 }
 
 TEST(BenchmarkLog, ALogWithoutAPlannerCountIsRejectedNamingTheFile)
 {
-    const fs::path file = fs::temp_directory_path() / ("ompl_ext_not_a_log_" + std::to_string(::getpid()) + ".log");
+    const ompl_ext::test::ScratchDirectory scratch("ompl_ext_benchmark_log_");
+    const fs::path file = scratch.path() / "not_a_log.log";
     std::ofstream(file) << "OMPL version 1.5.2\nexperiment merge\n";
     try
     {
@@ -137,5 +136,4 @@ TEST(BenchmarkLog, ALogWithoutAPlannerCountIsRejectedNamingTheFile)
     {
         EXPECT_NE(std::string(e.what()).find(file.string()), std::string::npos) << e.what();
     }
-    fs::remove(file);
 }

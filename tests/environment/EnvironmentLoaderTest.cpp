@@ -1,5 +1,7 @@
 #include "ompl_ext/environment/EnvironmentLoader.h"
 
+#include "ScratchDirectory.h"
+
 #include <gtest/gtest.h>
 #include <ompl/base/ScopedState.h>
 #include <ompl/base/goals/GoalState.h>
@@ -10,7 +12,6 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <system_error>
 
 namespace
 {
@@ -24,21 +25,8 @@ namespace
     /** A temporary directory of this process, removed when the process ends (each test runs in its own). */
     const fs::path &scratchDirectory()
     {
-        struct Scratch
-        {
-            fs::path dir;
-            ~Scratch()
-            {
-                std::error_code ignored;
-                fs::remove_all(dir, ignored);
-            }
-        };
-        static const Scratch scratch{[] {
-            const fs::path dir = fs::temp_directory_path() / ("ompl_ext_env_test_" + std::to_string(::getpid()));
-            fs::create_directories(dir);
-            return dir;
-        }()};
-        return scratch.dir;
+        static const ompl_ext::test::ScratchDirectory scratch("ompl_ext_env_test_");
+        return scratch.path();
     }
 
     /** Writes \e text to a fresh file in the scratch directory and returns its path. */

@@ -4,6 +4,7 @@
 foreach(target FuzzEnvironmentYaml FuzzOmplAppConfig FuzzInitialPath FuzzHeightMap)
   add_executable(${target} ${target}.cpp)
   target_compile_definitions(${target} PRIVATE OMPL_EXT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_link_libraries(${target} PRIVATE ompl_ext::ompl_ext ompl_ext_warnings)
   target_link_options(${target} PRIVATE -fsanitize=fuzzer)
 endforeach()

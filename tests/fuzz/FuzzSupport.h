@@ -4,6 +4,8 @@
 #ifndef OMPL_EXT_TESTS_FUZZ_SUPPORT_
 #define OMPL_EXT_TESTS_FUZZ_SUPPORT_
 
+#include "ScratchDirectory.h"
+
 #include "ompl_ext/environment/Environment.h"
 
 #include <ompl/util/Console.h>
@@ -14,36 +16,26 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
-#include <system_error>
 
 namespace ompl_ext::fuzz
 {
     namespace fs = std::filesystem;
 
-    /** The scratch directory, made once per process and removed when it exits normally. */
+    /** The scratch directory, made once per process (with links to the bundled environments and test data) and
+        removed when it exits normally. */
     inline const fs::path &scratch()
     {
-        struct Scratch
-        {
-            fs::path dir;
-            ~Scratch()
-            {
-                std::error_code ignored;
-                fs::remove_all(dir, ignored);
-            }
-        };
-        static const Scratch made{[] {
+        static const ompl_ext::test::ScratchDirectory made("ompl_ext_fuzz_");
+        static const bool linked = [] {
             ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
-            std::string pattern = (fs::temp_directory_path() / "ompl_ext_fuzz_XXXXXX").string();
-            if (mkdtemp(pattern.data()) == nullptr)
-                std::abort();
             for (const char *source : {OMPL_EXT_SOURCE_DIR "/environments", OMPL_EXT_SOURCE_DIR "/tests/data"})
                 for (const auto &entry : fs::directory_iterator(source))
-                    if (entry.is_regular_file() && !fs::exists(fs::path(pattern) / entry.path().filename()))
-                        fs::create_symlink(entry.path(), fs::path(pattern) / entry.path().filename());
-            return fs::path(pattern);
-        }()};
-        return made.dir;
+                    if (entry.is_regular_file() && !fs::exists(made.path() / entry.path().filename()))
+                        fs::create_symlink(entry.path(), made.path() / entry.path().filename());
+            return true;
+        }();
+        static_cast<void>(linked);
+        return made.path();
     }
 
     /** Writes the input to scratch()/name (replacing a link of that name) and returns the path. */
