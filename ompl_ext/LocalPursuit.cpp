@@ -61,6 +61,8 @@ namespace ompl_ext
             constexpr double kPredictedGainFraction = 0.25;
         }  // namespace magic
 
+        using Counts = LocalPursuit::MotionCheckCounts;
+
         /** Counts the motion checks of one run. While \e reversed (pursuing the reversed path), it checks each
             motion in the direction the returned path takes it: a symmetric distance does not make the curve
             from b to a the curve from a to b reversed (Reeds-Shepp words tie). */
@@ -73,8 +75,8 @@ namespace ompl_ext
             const ob::SpaceInformationPtr &si;
             unsigned long count{0};
             bool reversed{false};
-            LocalPursuit::MotionCheckCounts byStep;
-            unsigned long LocalPursuit::MotionCheckCounts::*step{&LocalPursuit::MotionCheckCounts::input};
+            Counts byStep;
+            unsigned long Counts::*step{&Counts::input};  ///< the field the next check is charged to
 
             bool operator()(const ob::State *a, const ob::State *b)
             {
@@ -88,8 +90,7 @@ namespace ompl_ext
         class StepScope
         {
         public:
-            StepScope(MotionChecker &checker, unsigned long LocalPursuit::MotionCheckCounts::*step)
-              : checker_(checker), previous_(checker.step)
+            StepScope(MotionChecker &checker, unsigned long Counts::*step) : checker_(checker), previous_(checker.step)
             {
                 checker_.step = step;
             }
@@ -102,10 +103,8 @@ namespace ompl_ext
 
         private:
             MotionChecker &checker_;
-            unsigned long LocalPursuit::MotionCheckCounts::*previous_;
+            unsigned long Counts::*previous_;
         };
-
-        using Counts = LocalPursuit::MotionCheckCounts;
 
         enum class PursuitOutcome
         {
