@@ -37,6 +37,9 @@ namespace
     constexpr double kLooseInflation = 0.02, kSidewaysShift = 0.3;
     /** The independent re-check's samples per resolution step of a motion. */
     constexpr unsigned int kFineSamplesPerStep = ompl_ext::benchmarks::FineCollisionCheck::kDefaultSamplesPerSegment;
+    /** LocalPursuit(tight) runs with this relative tolerance (the default, 10⁻³, stops once an iteration gains less
+        than 0.1%: from a path this close to the optimum, about where it starts). */
+    constexpr double kTightRelativeTolerance = 1e-6;
 
     /** \e base with kBoxesPerWorld random axis-aligned boxes in place of its obstacles, away from start and goal. */
     oe::Environment randomBoxWorld(const oe::Environment &base, ompl::RNG &rng)
@@ -117,6 +120,7 @@ int main(int argc, char **argv)
         .set("loose_inflation", kLooseInflation)
         .set("sideways_shift", kSidewaysShift)
         .set("fine_samples_per_step", kFineSamplesPerStep)
+        .set("tight_relative_tolerance", kTightRelativeTolerance)
         .writeBeside(out);
     std::ofstream csv(out);
     csv << std::setprecision(12)
@@ -143,14 +147,17 @@ int main(int argc, char **argv)
         const ompl_ext::benchmarks::FineCollisionCheck fine(env, si, kFineSamplesPerStep);
         og::PathSimplifier simplifier(si);
         const ompl_ext::LocalPursuit pursuit(si);
-        for (const std::string method : {"simplifyMax", "LocalPursuit"})
+        ompl_ext::LocalPursuit::Options tight;
+        tight.relativeTolerance = kTightRelativeTolerance;
+        const ompl_ext::LocalPursuit tightPursuit(si, tight);
+        for (const std::string method : {"simplifyMax", "LocalPursuit", "LocalPursuit(tight)"})
         {
             og::PathGeometric path = input;
             const ompl::time::point start = ompl::time::now();
             if (method == "simplifyMax")
                 simplifier.simplifyMax(path);
             else
-                pursuit.optimize(path);
+                (method == "LocalPursuit" ? pursuit : tightPursuit).optimize(path);
             const double seconds = ompl::time::seconds(ompl::time::now() - start);
             csv << world << ',' << method << ',' << oe::toString(env.motionCheck) << ',' << env.clearance << ','
                 << oc::VisibilityGraph::length(optimal) << ',' << input.length() << ',' << path.length() << ','

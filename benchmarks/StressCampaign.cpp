@@ -100,6 +100,7 @@ namespace
         if (rng.uniformBool())
             o.relativeTolerance = rng.uniformReal(0.0, 0.05);
         o.alternateDirection = symmetric && rng.uniformReal(0.0, 1.0) < 0.3;
+        o.checkAllInputMotions = rng.uniformBool();
         return o;
     }
 

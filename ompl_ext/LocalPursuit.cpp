@@ -112,7 +112,8 @@ namespace ompl_ext
             SPLICED,  ///< blocked, and the follower's trail was ended on the leader's from the last vertex it stood on
             BLOCKED,
             NO_PROGRESS,
-            INTERRUPTED
+            INTERRUPTED,
+            INVALID_TRAIL_MOTION  ///< a motion of the leader's trail, checked where the trip relied on it, failed
         };
 
         /** Ends a blocked follower's trail on the leader's: keeps the follower's first \e followerStates states (the
@@ -133,12 +134,15 @@ namespace ompl_ext
         /** One trip of a follower behind a leader that replays a path, as named steps: retarget (the leader if
             visible, else the farthest trail point in sight, else a walk along the trail), then one move toward
             the target, stopping at the corner where the trail beyond comes into view if \e placeCorners. The
-            follower's trail is built in \e follower; its scratch states are owned here. */
+            follower's trail is built in \e follower; its scratch states are owned here. \e trailMotionChecked
+            says, per motion of the leader's path, whether it has passed checkMotion; a motion not yet checked is
+            checked where the trip relies on it (trailMotionValid()). */
         class Pursuit
         {
         public:
             Pursuit(const ob::SpaceInformationPtr &si, const og::PathGeometric &leaderPath, double separation,
-                    double step, bool placeCorners, MotionChecker &checkMotion, og::PathGeometric &follower)
+                    double step, bool placeCorners, MotionChecker &checkMotion, std::vector<char> &trailMotionChecked,
+                    og::PathGeometric &follower)
               : si_(si)
               , leaderPath_(leaderPath)
               , trail_(si, leaderPath)
@@ -149,6 +153,7 @@ namespace ompl_ext
               , cornerLengthTolerance_(length_ * magic::kCornerLengthFraction)
               , placeCorners_(placeCorners)
               , checkMotion_(checkMotion)
+              , trailMotionChecked_(trailMotionChecked)
               , follower_(follower)
               , q_(si)
               , leader_(si)
@@ -170,6 +175,13 @@ namespace ompl_ext
                        si_->equalStates(to, trail_.vertex(hiddenVertex_[from]));
             }
 
+            /** The motion of the leader's path (from its vertex of this index) that failed where the trip relied on it,
+                after PursuitOutcome::INVALID_TRAIL_MOTION. */
+            std::size_t invalidTrailMotion() const
+            {
+                return invalidTrailMotion_;
+            }
+
             /** Runs the trip. On REACHED_GOAL the follower's trail goes from the leader's first state
                 to exactly its last one; on SPLICED it ends on the leader's trail. */
             PursuitOutcome run(const ob::PlannerTerminationCondition &ptc)
@@ -185,9 +197,11 @@ namespace ompl_ext
                         return PursuitOutcome::INTERRUPTED;
                     const bool leaderMoved = leaderArc_ < length_;
                     leaderArc_ = std::min(leaderArc_ + step_, length_);
-                    if ((stepCount == 0 || leaderMoved || targetArc_ < leaderArc_) && !retarget())
-                        return splice();
-                    if (!moveTowardTarget())
+                    const bool retargeted = !(stepCount == 0 || leaderMoved || targetArc_ < leaderArc_) || retarget();
+                    const bool moved = retargeted && invalidTrailMotion_ == Trail::kNoVertex && moveTowardTarget();
+                    if (invalidTrailMotion_ != Trail::kNoVertex)
+                        return PursuitOutcome::INVALID_TRAIL_MOTION;
+                    if (!moved)
                         return splice();
                     if (followerAtTarget_ && targetArc_ >= length_)
                         return PursuitOutcome::REACHED_GOAL;
@@ -195,6 +209,23 @@ namespace ompl_ext
             }
 
         private:
+            /** True if the leader path's own motion from vertex \e k to k + 1 passes checkMotion: known, or checked
+                now (charged to the input, whose motion it is until the path is replaced). False records \e k as the
+                invalid trail motion, which ends the trip. */
+            bool trailMotionValid(std::size_t k)
+            {
+                if (trailMotionChecked_[k] != 0)
+                    return true;
+                const StepScope scope(checkMotion_, &Counts::input);
+                if (!checkMotion_(leaderPath_.getState(k), leaderPath_.getState(k + 1)))
+                {
+                    invalidTrailMotion_ = k;
+                    return false;
+                }
+                trailMotionChecked_[k] = 1;
+                return true;
+            }
+
             /** Index of the follower's current state. */
             std::size_t current() const
             {
@@ -266,8 +297,9 @@ namespace ompl_ext
                     const double arc = trail_.vertexArc(k);
                     if (arc >= blocked)
                         break;
-                    // From a trail vertex, the next one is in sight by the trail's own motion, which was checked.
-                    if (!(standingOn != Trail::kNoVertex && k == standingOn + 1) && !inSight(arc))
+                    // From a trail vertex, the next one is in sight by the trail's own motion.
+                    if (!(standingOn != Trail::kNoVertex && k == standingOn + 1) ? !inSight(arc) :
+                                                                                   !trailMotionValid(standingOn))
                     {
                         blocked = arc;
                         hiddenVertex_.resize(follower_.getStateCount(), Trail::kNoVertex);
@@ -373,13 +405,13 @@ namespace ompl_ext
                        bendLength(visible, d) - bendLength(hidden, d) <= cornerLengthTolerance_;
             }
 
-            /** True if the target is a trail vertex and \e arc lies on the trail's own (checked) motion from it, so
+            /** True if the target is a trail vertex and \e arc lies on the trail's own (valid) motion from it, so
                that the point there is in sight from the target. */
-            bool onTrailMotionFromTarget(double arc) const
+            bool onTrailMotionFromTarget(double arc)
             {
                 const std::size_t vertex = trail_.vertexAt(targetArc_);
                 return vertex != Trail::kNoVertex && trail_.nextVertexIndex(targetArc_) == vertex + 1 &&
-                       arc <= trail_.vertexArc(vertex + 1);
+                       arc <= trail_.vertexArc(vertex + 1) && trailMotionValid(vertex);
             }
 
             /** When the target is the farthest trail point in sight, the motion toward it grazes the obstacle that
@@ -463,9 +495,13 @@ namespace ompl_ext
                 return true;
             }
 
-            /** Blocked: ends the follower's trail on the leader's from the last trail vertex it stood on. */
+            /** Blocked: ends the follower's trail on the leader's from the last trail vertex it stood on, whose motions
+                from there on are checked first if they were not. */
             PursuitOutcome splice()
             {
+                for (std::size_t k = spliceVertex_; spliceVertex_ > 0 && k + 1 < leaderPath_.getStateCount(); ++k)
+                    if (!trailMotionValid(k))
+                        return PursuitOutcome::INVALID_TRAIL_MOTION;
                 spliceOntoTrail(si_, leaderPath_, spliceStates_, spliceVertex_, follower_);
                 hiddenVertex_.resize(std::min(hiddenVertex_.size(), spliceStates_));
                 return spliceVertex_ > 0 ? PursuitOutcome::SPLICED : PursuitOutcome::BLOCKED;
@@ -481,6 +517,7 @@ namespace ompl_ext
             const double cornerLengthTolerance_;
             const bool placeCorners_;
             MotionChecker &checkMotion_;
+            std::vector<char> &trailMotionChecked_;
             og::PathGeometric &follower_;
             ob::ScopedState<> q_;       ///< the follower
             ob::ScopedState<> leader_;  ///< the leader (scratch in cornerFraction)
@@ -497,6 +534,7 @@ namespace ompl_ext
             std::size_t spliceVertex_{0};
             /** For each follower state (by index), the first trail vertex the search found hidden from it, if any. */
             std::vector<std::size_t> hiddenVertex_;
+            std::size_t invalidTrailMotion_{Trail::kNoVertex};
         };
 
         /** Drops vertices made redundant by a valid motion between their neighbours: with \e anyDetour every vertex
@@ -615,9 +653,12 @@ namespace ompl_ext
 
         /** One iteration: a follower's trip behind \e path (behind it reversed when \e reversed, the follower's
             trail then reversed back), its redundant states dropped, into \e follower; \e record gets its figures,
-            accepted if no longer than \e length. \e leader is scratch for the reversed path. */
+            accepted if no longer than \e length. \e motionChecked says which of \e path's motions have passed
+            checkMotion (updated with those the trip checks; on INVALID_TRAIL_MOTION, \e invalidMotion is the
+            path's motion that failed). \e leader is scratch for the reversed path. */
         PursuitOutcome runIteration(const ob::SpaceInformationPtr &si, const og::PathGeometric &path, double length,
                                     bool reversed, const SeparationSchedule &schedule, MotionChecker &checkMotion,
+                                    std::vector<char> &motionChecked, std::size_t &invalidMotion,
                                     const ob::PlannerTerminationCondition &ptc, og::PathGeometric &leader,
                                     og::PathGeometric &follower, LocalPursuit::IterationSummary &record)
         {
@@ -633,9 +674,16 @@ namespace ompl_ext
             // The automatic schedule's first trip follows a raw path, whose bends the next trip places anew: it
             // moves to the farthest trail point in sight, as a shortcut does, and places no corners.
             record.placedCorners = !schedule.automatic() || record.iteration > 1;
+            if (reversed)
+                std::reverse(motionChecked.begin(), motionChecked.end());
             Pursuit pursuit(si, reversed ? leader : path, record.separation, record.step, record.placedCorners,
-                            checkMotion, follower);
+                            checkMotion, motionChecked, follower);
             const PursuitOutcome outcome = pursuit.run(ptc);
+            if (reversed)
+                std::reverse(motionChecked.begin(), motionChecked.end());
+            if (outcome == PursuitOutcome::INVALID_TRAIL_MOTION)
+                invalidMotion =
+                    reversed ? path.getStateCount() - 2 - pursuit.invalidTrailMotion() : pursuit.invalidTrailMotion();
             if (outcome == PursuitOutcome::REACHED_GOAL || outcome == PursuitOutcome::SPLICED)
             {
                 const StepScope scope(checkMotion, &Counts::cleanup);
@@ -653,48 +701,43 @@ namespace ompl_ext
             return outcome;
         }
 
-        bool allFinite(const ob::StateSpacePtr &space, const ob::State *state)
+        /** True if every coordinate of \e state is finite (\e reals is scratch). */
+        bool allFinite(const ob::StateSpacePtr &space, const ob::State *state, std::vector<double> &reals)
         {
-            std::vector<double> reals;
             space->copyToReals(reals, state);
             return std::all_of(reals.begin(), reals.end(), [](double v) { return std::isfinite(v); });
         }
 
-        /** Empty string if \e path can be optimised, else the reason. */
-        std::string checkInput(const ob::SpaceInformationPtr &si, const og::PathGeometric &path,
+        std::string invalidMotionMessage(std::size_t motion)
+        {
+            return "the motion from state " + std::to_string(motion) + " to state " + std::to_string(motion + 1) +
+                   " is invalid";
+        }
+
+        /** Empty string if \e path can be optimised, else the reason. Checks its motions too if \e allMotions. */
+        std::string checkInput(const ob::SpaceInformationPtr &si, const og::PathGeometric &path, bool allMotions,
                                MotionChecker &checkMotion)
         {
-            std::ostringstream why;
             if (path.getStateCount() < 2)
-            {
-                why << "the path has " << path.getStateCount() << " state(s); at least 2 are needed";
-                return why.str();
-            }
+                return "the path has " + std::to_string(path.getStateCount()) + " state(s); at least 2 are needed";
             const ob::StateSpacePtr &space = si->getStateSpace();
             if (path.getSpaceInformation()->getStateSpace() != space)
-            {
-                why << "the path's states belong to space '" << path.getSpaceInformation()->getStateSpace()->getName()
-                    << "', the optimiser's space is '" << space->getName() << "'";
-                return why.str();
-            }
+                return "the path's states belong to space '" + path.getSpaceInformation()->getStateSpace()->getName() +
+                       "', the optimiser's space is '" + space->getName() + "'";
+            std::vector<double> reals;
             for (std::size_t i = 0; i < path.getStateCount(); ++i)
             {
                 const ob::State *state = path.getState(i);
-                if (!allFinite(space, state))
-                    why << "state " << i << " has a NaN or infinite coordinate";
-                else if (!si->satisfiesBounds(state))
-                    why << "state " << i << " is out of the space's bounds";
-                else if (!si->isValid(state))
-                    why << "state " << i << " is invalid (rejected by the state validity checker)";
-                if (!why.str().empty())
-                    return why.str();
+                if (!allFinite(space, state, reals))
+                    return "state " + std::to_string(i) + " has a NaN or infinite coordinate";
+                if (!si->satisfiesBounds(state))
+                    return "state " + std::to_string(i) + " is out of the space's bounds";
+                if (!si->isValid(state))
+                    return "state " + std::to_string(i) + " is invalid (rejected by the state validity checker)";
             }
-            for (std::size_t i = 0; i + 1 < path.getStateCount(); ++i)
+            for (std::size_t i = 0; allMotions && i + 1 < path.getStateCount(); ++i)
                 if (!checkMotion(path.getState(i), path.getState(i + 1)))
-                {
-                    why << "the motion from state " << i << " to state " << i + 1 << " is invalid";
-                    return why.str();
-                }
+                    return invalidMotionMessage(i);
             return {};
         }
     }  // namespace
@@ -822,6 +865,9 @@ namespace ompl_ext
         params_.declareParam<bool>("alternate_direction", setter(&Options::alternateDirection),
                                    [this] { return options_.alternateDirection; });
         params_["alternate_direction"].setRangeSuggestion("0,1");
+        params_.declareParam<bool>("check_all_input_motions", setter(&Options::checkAllInputMotions),
+                                   [this] { return options_.checkAllInputMotions; });
+        params_["check_all_input_motions"].setRangeSuggestion("0,1");
     }
 
     LocalPursuit::Summary LocalPursuit::optimize(og::PathGeometric &path) const
@@ -838,7 +884,15 @@ namespace ompl_ext
         if (!si_->isSetup())
             si_->setup();
         MotionChecker checkMotion(si_);
+        std::vector<char> motionChecked;  // per motion of path: has it passed checkMotion?
         auto finish = [&](Termination termination, std::string message) {
+            // The path returned is valid: the input's motions not checked yet (no trip was accepted) are checked now.
+            for (std::size_t i = 0; termination != Termination::INVALID_INPUT && i < motionChecked.size(); ++i)
+                if (motionChecked[i] == 0 && !checkMotion(path.getState(i), path.getState(i + 1)))
+                {
+                    termination = Termination::INVALID_INPUT;
+                    message = invalidMotionMessage(i);
+                }
             summary.termination = termination;
             summary.message = std::move(message);
             if (termination == Termination::INVALID_INPUT)
@@ -855,10 +909,11 @@ namespace ompl_ext
         if (options_.alternateDirection && !si_->getStateSpace()->hasSymmetricDistance())
             return finish(Termination::INVALID_INPUT, "alternateDirection needs a symmetric distance; space '" +
                                                           si_->getStateSpace()->getName() + "' has none");
-        const std::string why = checkInput(si_, path, checkMotion);
+        const std::string why = checkInput(si_, path, options_.checkAllInputMotions, checkMotion);
         summary.inputCheckSeconds = ompl::time::seconds(ompl::time::now() - start);
         if (!why.empty())
             return finish(Termination::INVALID_INPUT, why);
+        motionChecked.assign(path.getStateCount() - 1, options_.checkAllInputMotions ? 1 : 0);
 
         summary.initialLength = path.length();
         SeparationSchedule schedule(options_, summary.initialLength);
@@ -877,8 +932,11 @@ namespace ompl_ext
             IterationSummary record;
             record.iteration = iteration;
             const bool reversed = options_.alternateDirection && iteration % 2 == 0;
-            const PursuitOutcome outcome =
-                runIteration(si_, path, length, reversed, schedule, checkMotion, ptc, leader, follower, record);
+            std::size_t invalidMotion = 0;
+            const PursuitOutcome outcome = runIteration(si_, path, length, reversed, schedule, checkMotion,
+                                                        motionChecked, invalidMotion, ptc, leader, follower, record);
+            if (outcome == PursuitOutcome::INVALID_TRAIL_MOTION)
+                return finish(Termination::INVALID_INPUT, invalidMotionMessage(invalidMotion));
             if (outcome == PursuitOutcome::INTERRUPTED)
                 return finish(Termination::TERMINATION_CONDITION,
                               "the termination condition fired during iteration " + std::to_string(iteration));
@@ -888,8 +946,9 @@ namespace ompl_ext
             if (record.accepted)
             {
                 improvement = (length - record.length) / length;
-                path = follower;
+                path.getStates().swap(follower.getStates());  // the follower's states become the path (no copies)
                 length = record.length;
+                motionChecked.assign(path.getStateCount() - 1, 1);  // the follower's motions, and those spliced on
                 if (options_.iterationCallback && options_.iterationCallback(path) == CallbackReturn::STOP)
                     return finish(Termination::CALLBACK_STOP, "the iteration callback asked to stop");
             }

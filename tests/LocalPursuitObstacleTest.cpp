@@ -52,8 +52,8 @@ class LocalPursuitAmongObstacles : public ::testing::TestWithParam<const char *>
 
 // On the bundled worlds, under the strict motion checks (exact on boxes_r2, certified on the SE(2), Dubins and
 // S² worlds, whose files default to faster discrete checks), from raw RRTConnect paths of two runs (at most
-// 5 s of pursuit each): never longer, every iteration's accepted length non-increasing, endpoints kept,
-// every state and motion valid, and the motion checks by step add up.
+// 5 s of pursuit each, the second checking every input motion up front): never longer, every iteration's accepted
+// length non-increasing, endpoints kept, every state and motion valid, and the motion checks by step add up.
 TEST_P(LocalPursuitAmongObstacles, MonotoneValidAndKeepsEndpoints)
 {
     oe::Environment env = bundled(GetParam());
@@ -64,6 +64,9 @@ TEST_P(LocalPursuitAmongObstacles, MonotoneValidAndKeepsEndpoints)
     LocalPursuit pursuit(si);
     for (int run = 0; run < 2; ++run)
     {
+        LocalPursuit::Options options;
+        options.checkAllInputMotions = run == 1;
+        pursuit.setOptions(options);
         og::PathGeometric path = rawPath(setup);
         const og::PathGeometric input = path;
         const LocalPursuit::Summary summary = pursuit.optimize(path, ob::timedPlannerTerminationCondition(5.0));
@@ -81,10 +84,14 @@ TEST_P(LocalPursuitAmongObstacles, MonotoneValidAndKeepsEndpoints)
         EXPECT_EQ(si->distance(path.getStates().back(), input.getState(input.getStateCount() - 1)), 0.0);
         expectValid(si, path);
         EXPECT_LT(path.length(), 0.999 * input.length()) << "a raw RRTConnect path is never taut";
-        // Every check is charged to one step, and validating the input costs one per motion.
+        // Every check is charged to one step, and validating the input costs at most one per motion (exactly one
+        // when all are checked up front).
         const LocalPursuit::MotionCheckCounts &byStep = summary.motionChecksByStep;
         EXPECT_EQ(byStep.total(), summary.motionChecks) << summary.fullReport();
-        EXPECT_EQ(byStep.input, input.getStateCount() - 1) << summary.fullReport();
+        if (options.checkAllInputMotions)
+            EXPECT_EQ(byStep.input, input.getStateCount() - 1) << summary.fullReport();
+        else
+            EXPECT_LE(byStep.input, input.getStateCount() - 1) << summary.fullReport();
         if (!summary.iterations.empty())
         {
             EXPECT_GT(byStep.leader, 0u) << "every trip looks for its leader first";
@@ -219,7 +226,8 @@ TEST(LocalPursuitAmongObstacles, ATautPathCostsATripFewChecksPerMotion)
         EXPECT_LE(path.length(), length);
         EXPECT_GT(path.length(), length * (1 - 1e-5)) << "the optimum cannot be shortened";
         const std::size_t motions = summary.initialStates - 1;
-        const unsigned long tripChecks = summary.motionChecks - motions;  // less the input's validation
+        // Less the checks of the input's own motions (where the trip relies on them).
+        const unsigned long tripChecks = summary.motionChecks - summary.motionChecksByStep.input;
         EXPECT_LE(tripChecks, 4 * motions) << "seed " << seed << ": " << summary.briefReport();
         expectValid(si, path);
     }

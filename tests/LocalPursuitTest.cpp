@@ -9,6 +9,7 @@
 #include <ompl/util/Console.h>
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <tuple>
 
@@ -307,6 +308,101 @@ TEST_F(LocalPursuitWallWorld, InvalidSegment)
     expectRejected(path({{1, 1}, {9, 1}}), "motion from state 0 to state 1 is invalid");
 }
 
+// By default the input's motions are checked only where the run relies on one; a path through the wall is still
+// found out when the pursuit needs the motion that crosses it (here: to splice onto the trail behind the wall).
+TEST_F(LocalPursuitWallWorld, InvalidSegmentFoundWhereThePursuitReliesOnIt)
+{
+    expectRejected(path({{1, 1}, {3, 1}, {7, 1}, {9, 1}}), "motion from state 1 to state 2 is invalid");
+    LocalPursuit::Options all;
+    all.checkAllInputMotions = true;
+    expectRejected(path({{1, 1}, {3, 1}, {7, 1}, {9, 1}}), "motion from state 1 to state 2 is invalid", all);
+}
+
+// Random inputs of valid states, many with motions through the wall, on several seeds. Checking all input motions
+// rejects exactly the paths with an invalid motion, naming the first. By default a run either rejects the path,
+// naming a motion that is invalid, and leaves it unchanged, or returns a path whose every motion is valid (the
+// invalid input motions replaced), with the input's endpoints and no longer than it.
+TEST_F(LocalPursuitWallWorld, InvalidInputMotionsAreRejectedOrReplacedNeverKept)
+{
+    LocalPursuit::Options all;
+    all.checkAllInputMotions = true;
+    unsigned int rejected = 0, replaced = 0;
+    for (std::uint_fast32_t seed : {1u, 2u, 3u, 4u, 5u})
+    {
+        ompl::RNG rng(seed);
+        for (int run = 0; run < 40; ++run)
+        {
+            og::PathGeometric input(si_);
+            ob::ScopedState<> s(si_->getStateSpace());
+            const int states = 2 + run % 5;
+            while (static_cast<int>(input.getStateCount()) < states)
+            {
+                s[0] = rng.uniformReal(0.0, 10.0);
+                s[1] = rng.uniformReal(0.0, 10.0);
+                if (si_->isValid(s.get()))
+                    input.append(s.get());
+            }
+            std::size_t firstInvalid = input.getStateCount();
+            for (std::size_t i = input.getStateCount() - 1; i-- > 0;)
+                if (!si_->checkMotion(input.getState(i), input.getState(i + 1)))
+                    firstInvalid = i;
+            og::PathGeometric p = input;
+            const auto checkedAll = LocalPursuit(si_, all).optimize(p);
+            if (firstInvalid < input.getStateCount())
+            {
+                ASSERT_FALSE(checkedAll.isSolutionUsable());
+                EXPECT_NE(checkedAll.message.find("motion from state " + std::to_string(firstInvalid) + " to"),
+                          std::string::npos)
+                    << checkedAll.message;
+                EXPECT_TRUE(sameStates(si_, p, input));
+            }
+            else
+                EXPECT_TRUE(checkedAll.isSolutionUsable()) << checkedAll.message;
+
+            p = input;
+            const auto summary = LocalPursuit(si_).optimize(p);
+            if (!summary.isSolutionUsable())
+            {
+                ++rejected;
+                std::size_t motion = 0;
+                ASSERT_EQ(std::sscanf(summary.message.c_str(), "the motion from state %zu", &motion), 1)
+                    << summary.message;
+                ASSERT_LT(motion + 1, input.getStateCount());
+                EXPECT_FALSE(si_->checkMotion(input.getState(motion), input.getState(motion + 1)));
+                EXPECT_TRUE(sameStates(si_, p, input));
+                continue;
+            }
+            replaced += firstInvalid < input.getStateCount() ? 1 : 0;
+            EXPECT_TRUE(p.check()) << "seed " << seed << ", run " << run;
+            EXPECT_TRUE(si_->equalStates(p.getState(0), input.getState(0)));
+            EXPECT_TRUE(si_->equalStates(p.getStates().back(), input.getStates().back()));
+            EXPECT_LE(p.length(), input.length());
+        }
+    }
+    // Both outcomes occur among these inputs, so the test sees both branches.
+    EXPECT_GT(rejected, 0u);
+    EXPECT_GT(replaced, 0u);
+}
+
+// A path over the wall whose start sees its goal: the first trip heads straight there, and the input's motions,
+// all replaced, are never checked (with checkAllInputMotions, each once more).
+TEST_F(LocalPursuitWallWorld, ReplacedInputMotionsAreNotChecked)
+{
+    const og::PathGeometric input = path({{1, 9}, {3, 9.5}, {5, 9}, {7, 9.5}, {9, 9}});
+    og::PathGeometric p = input;
+    const auto summary = LocalPursuit(si_).optimize(p);
+    expectGuarantees(si_, input, p, summary);
+    EXPECT_EQ(p.getStateCount(), 2u);
+    EXPECT_EQ(summary.motionChecks, 1u) << summary.fullReport();
+    EXPECT_EQ(summary.motionChecksByStep.input, 0u);
+    LocalPursuit::Options all;
+    all.checkAllInputMotions = true;
+    p = input;
+    const auto checkedAll = LocalPursuit(si_, all).optimize(p);
+    EXPECT_EQ(checkedAll.motionChecks, 1u + 4u) << checkedAll.fullReport();
+    EXPECT_EQ(checkedAll.motionChecksByStep.input, 4u);
+}
+
 TEST_F(LocalPursuitWallWorld, InvalidOptions)
 {
     LocalPursuit::Options options;
@@ -319,6 +415,8 @@ TEST_F(LocalPursuitWallWorld, InvalidOptions)
     EXPECT_FALSE(lp.params().setParam("max_iterations", "0"));
     EXPECT_FALSE(lp.params().setParam("relative_tolerance", "2"));
     EXPECT_EQ(lp.options().maxIterations, LocalPursuit::Options().maxIterations);
+    EXPECT_TRUE(lp.params().setParam("check_all_input_motions", "1"));
+    EXPECT_TRUE(lp.options().checkAllInputMotions);
     EXPECT_TRUE(lp.params().setParam("separation", "0.25"));
     EXPECT_DOUBLE_EQ(lp.options().separation, 0.25);
 }
@@ -407,8 +505,8 @@ TEST_F(LocalPursuitWallWorld, GoesAroundTheWallAndNeverThroughIt)
 
 // Behind a taut leader the follower finds each next corner by galloping from its target (the next vertex, then
 // strides doubling from the search tolerance), not by bisecting the whole trail ahead: a trip costs a few checks
-// per corner. Here 21 in all over the schedule's two trips (the first places no corners, so a second must show
-// convergence), 3 of them validating the input; one trip by bisection took 46.
+// per corner. Here 20 in all over the schedule's two trips (the first places no corners, so a second must show
+// convergence), 2 of them checking input motions the first trip relied on; one trip by bisection took 46.
 TEST_F(LocalPursuitWallWorld, ATautPathCostsFewChecksPerCorner)
 {
     si_->setMotionValidator(std::make_shared<ExactWallMotionValidator>(si_.get()));

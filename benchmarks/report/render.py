@@ -139,7 +139,8 @@ def open_space_comparison(out, figures, settings):
                "the same paths. Length ratio = final length / optimum (the geodesic; for Dubins the exact Dubins "
                f"distance). Time = median wall time of {settings['repeats']:g} repetitions per path; 'time / "
                "simplifyMax' is the median over paths of the per-path ratio. 'input check' is the share of "
-               "LocalPursuit's time spent validating its input, which PathSimplifier does not do. "
+               "LocalPursuit's time spent validating its input up front, which PathSimplifier does not do: its "
+               "states (its motions are checked where the run relies on one, and those checks count in the time). "
                "`LocalPursuit(fixed)` runs the paper's regime, a fixed separation Δ = "
                f"{fraction_of(settings['fixed_separation_fraction'], 'L₀')} with ε = "
                f"{fraction_of(settings['fixed_step_fraction'], 'Δ')}.\n")
@@ -227,8 +228,9 @@ def optimal_class(out, figures, settings):
                f"around the obstacles inflated by a further {settings['loose_inflation']:g}, each segment split at a "
                f"point moved up to {settings['sideways_shift']:g} sideways) is shortened under the "
                f"{figures['check']} check. Optimum: the visibility-graph path at δ, an upper bound on the true "
-               f"optimum within 10⁻⁵ relative. 'valid (fine)': the independent re-check at "
-               f"{settings['fine_samples_per_step']:g} samples per resolution step.\n")
+               f"optimum within 10⁻⁵ relative. LocalPursuit runs with its defaults, LocalPursuit(tight) with "
+               f"relative_tolerance {settings['tight_relative_tolerance']:g}. 'valid (fine)': the independent re-check "
+               f"at {settings['fine_samples_per_step']:g} samples per resolution step.\n")
     out.append(f"| method | within {100 * figures['tolerance']:g}% of the optimum | median length / optimum | max | "
                "valid (check) | valid (fine) | median time [ms] | time / simplifyMax |")
     out.append("|---|---:|---:|---:|---:|---:|---:|---:|")

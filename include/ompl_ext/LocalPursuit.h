@@ -77,6 +77,14 @@ namespace ompl_ext
                 direction. */
             bool alternateDirection{false};
 
+            /** \brief Check every motion of the input before the first iteration. By default (false) the input's
+                states are checked up front and its motions only where the run relies on one: a follower standing on
+                a vertex that looks along the trail, a trail spliced onto the input, or the input returned as it is.
+                Motions that the result replaces are not checked, as PathSimplifier checks none. Either way every
+                motion of the result has passed checkMotion, and an invalid input motion found ends the run with
+                Termination::INVALID_INPUT and the path unchanged. */
+            bool checkAllInputMotions{false};
+
             /** \brief Called after each accepted iteration with the new, shorter path (in the input's
                 direction), as ceres::IterationCallback is: lets an anytime planner report progress, and stop the
                 run once a path is good enough. Optional. */
@@ -94,7 +102,8 @@ namespace ompl_ext
             MAX_ITERATIONS,         ///< Options::maxIterations reached
             TERMINATION_CONDITION,  ///< the PlannerTerminationCondition fired
             CALLBACK_STOP,          ///< Options::iterationCallback returned CallbackReturn::STOP
-            INVALID_INPUT           ///< the path or the options were rejected; the path is unchanged
+            INVALID_INPUT           ///< the path (a state, or a motion checked) or the options were rejected; the
+                                    ///< path is unchanged
         };
 
         /** \brief One iteration's record. */
@@ -113,8 +122,8 @@ namespace ompl_ext
         /** \brief Motion checks by the step of the pursuit that asked for them (their sum is Summary::motionChecks). */
         struct MotionCheckCounts
         {
-            unsigned long input{0};         ///< validating the input's motions
-            unsigned long leader{0};        ///< is the leader in sight?
+            unsigned long input{0};   ///< validating the input's motions (up front, or where the run relies on one)
+            unsigned long leader{0};  ///< is the leader in sight?
             unsigned long sightSearch{0};   ///< the search for the farthest trail point in sight
             unsigned long cornerSearch{0};  ///< the search for the corner where the trail beyond comes into view
             unsigned long move{0};          ///< the follower's moves
@@ -139,7 +148,8 @@ namespace ompl_ext
             std::vector<IterationSummary> iterations;
             unsigned long motionChecks{0};         ///< calls to SpaceInformation::checkMotion
             MotionCheckCounts motionChecksByStep;  ///< the same calls, by the step that made them
-            double inputCheckSeconds{0.0};         ///< time spent validating the input (its states and motions)
+            double inputCheckSeconds{0.0};         ///< time spent validating the input up front (its states, and its
+                                                   ///< motions with Options::checkAllInputMotions)
             double totalSeconds{0.0};
 
             /** \brief One paragraph: termination, lengths, iterations, checks, time. */
@@ -172,7 +182,8 @@ namespace ompl_ext
         void setOptions(const Options &options);
 
         /** \brief The Options as named parameters ("separation", "step", "min_separation_fraction",
-            "max_iterations", "relative_tolerance", "alternate_direction"), as OMPL planners expose theirs. */
+            "max_iterations", "relative_tolerance", "alternate_direction", "check_all_input_motions"), as OMPL planners
+           expose theirs. */
         ompl::base::ParamSet &params()
         {
             return params_;

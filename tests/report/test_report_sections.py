@@ -122,8 +122,11 @@ class Obstacles(Section):
         # World 0: simplifyMax 10.5 / 10, LocalPursuit 10.005 / 10 (within 0.1%); world 1: 12 / 12 and 12.024 / 12
         # (0.2% above), LocalPursuit's fine check failing there. Time: 2 ms over 1 ms and 3 over 2.
         figures = compute.optimal_class(load.rows(self.results, "optimal_class.csv"))
-        smax, lp = figures["rows"]
+        smax, lp, tight = figures["rows"]
         self.assertEqual((smax["method"], lp["method"]), ("simplifyMax", "LocalPursuit"))
+        # LocalPursuit(tight): 10.0001 / 10 and 12.006 / 12, both within 0.1%; 4 ms over 1 and 6 over 2.
+        self.assertEqual((tight["method"], tight["within"]), ("LocalPursuit(tight)", 2))
+        self.assertAlmostEqual(tight["time_ratio"], 3.5)
         self.assertEqual((lp["worlds"], lp["within"], smax["within"]), (2, 1, 1))
         self.assertAlmostEqual(lp["median_ratio"], (1.0005 + 1.002) / 2)
         self.assertAlmostEqual(lp["max_ratio"], 1.002)
@@ -135,6 +138,7 @@ class Obstacles(Section):
         self.assertIn("moved up to 0.2 sideways", text)
         self.assertIn("at 40 samples per resolution step", text)
         self.assertIn("| LocalPursuit | 1/2 | 1.001250 | 1.002000 | 2/2 | 1/2 | 2.50 | 1.75 |", text)
+        self.assertIn("LocalPursuit(tight) with relative_tolerance 1e-07", text)
 
 
 class Planners(Section):
