@@ -14,6 +14,7 @@
 #include <cmath>
 #include <deque>
 #include <stdexcept>
+#include <string>
 #include <typeinfo>
 
 namespace ompl_ext::collision
@@ -27,11 +28,41 @@ namespace ompl_ext::collision
         /** Budget added to every motion (the endpoints and the first levels of bisection). */
         constexpr unsigned int kBaseBudget = 16;
 
+        /** A sub-motion between the sweeps s0 and s1 along the motion, with the contact distances at its ends. */
         struct Interval
         {
-            double t0, c0, t1, c1;
+            double s0, c0, s1, c1;
         };
     }  // namespace
+
+    SweepProfile SweepProfile::uniform(double total)
+    {
+        SweepProfile profile;
+        profile.append(0.0, 0.0);
+        profile.append(1.0, total);
+        return profile;
+    }
+
+    void SweepProfile::append(double tk, double sk)
+    {
+        if (knots == kMaxKnots)
+            throw std::length_error("SweepProfile: more than " + std::to_string(kMaxKnots) + " knots");
+        t[knots] = tk;
+        s[knots] = sk;
+        ++knots;
+    }
+
+    double SweepProfile::parameterAt(double sweep) const
+    {
+        for (std::size_t k = 1; k < knots; ++k)
+            if (sweep <= s[k])
+            {
+                const double rise = s[k] - s[k - 1];
+                const double fraction = rise > 0.0 ? std::max(0.0, sweep - s[k - 1]) / rise : 0.0;
+                return std::min(t[k], t[k - 1] + fraction * (t[k] - t[k - 1]));
+            }
+        return t[knots - 1];
+    }
 
     const char *toString(MotionCertificate::Status status)
     {
@@ -117,7 +148,8 @@ namespace ompl_ext::collision
             result.status = MotionCertificate::Status::END_INVALID;
             return result;
         }
-        const double sweep = sweepBound_(s1, s2);
+        const SweepProfile profile = sweepBound_(s1, s2);
+        const double sweep = profile.total();
         if (!std::isfinite(sweep))
             return result;  // BUDGET: nothing can be certified without a finite bound
         const unsigned int budget = this->budget(sweep);
@@ -125,17 +157,17 @@ namespace ompl_ext::collision
         // it is certified once its sweep is below δ, which bounds the queries by O(B/δ).
         const double rejectBelow = 0.5 * checker_->margin();
         result.queries = 2;
-        std::deque<Interval> open{{0.0, cachedContactDistance(s1), 1.0, c2}};
+        std::deque<Interval> open{{0.0, cachedContactDistance(s1), sweep, c2}};
         ob::State *work = si_->allocState();
-        double certifiedUpTo = 0.0;  // with fromStart: [0, certifiedUpTo] is certified
+        double certifiedUpTo = 0.0;  // with fromStart: the sweeps [0, certifiedUpTo] are certified
         result.status = MotionCertificate::Status::CERTIFIED;
         while (!open.empty())
         {
             const Interval i = fromStart ? open.back() : open.front();
             fromStart ? open.pop_back() : open.pop_front();
-            if (i.c0 + i.c1 > sweep * (i.t1 - i.t0))
+            if (i.c0 + i.c1 > i.s1 - i.s0)
             {
-                certifiedUpTo = std::max(certifiedUpTo, fromStart ? i.t1 : 0.0);
+                certifiedUpTo = std::max(certifiedUpTo, fromStart ? i.s1 : 0.0);
                 continue;
             }
             if (!(i.c0 > rejectBelow) || !(i.c1 > rejectBelow))
@@ -148,27 +180,28 @@ namespace ompl_ext::collision
                 result.status = MotionCertificate::Status::BUDGET;
                 break;
             }
-            // Split in the middle of the part neither end's clearance certifies, [t₀ + c₀/B, t₁ − c₁/B] (not empty,
-            // as the interval is not certified; B > 0, or c₀ + c₁ > 0 would have certified it): the sample then
-            // lies at least δ/(2B) from every earlier one, which bounds the queries by 2⌈B/δ⌉ + 3, and a sample at
-            // the interval's midpoint inside one end's free ball would certify nothing new there.
-            const double mid = 0.5 * ((i.t0 + i.c0 / sweep) + (i.t1 - i.c1 / sweep));
-            si_->getStateSpace()->interpolate(s1, s2, mid, work);
+            // Split in the middle of the part neither end's clearance certifies, the sweeps [s₀ + c₀, s₁ − c₁] (not
+            // empty, as the interval is not certified): the sample then lies at least δ/2 in sweep from every
+            // earlier one, which bounds the queries by 2⌈B/δ⌉ + 3, and a sample at the interval's midpoint inside
+            // one end's free ball would certify nothing new there.
+            const double mid = 0.5 * ((i.s0 + i.c0) + (i.s1 - i.c1));
+            si_->getStateSpace()->interpolate(s1, s2, profile.parameterAt(mid), work);
             const double cm = checker_->contactDistance(work);
             ++result.queries;
             if (fromStart)
             {
-                open.push_back({mid, cm, i.t1, i.c1});
-                open.push_back({i.t0, i.c0, mid, cm});
+                open.push_back({mid, cm, i.s1, i.c1});
+                open.push_back({i.s0, i.c0, mid, cm});
             }
             else
             {
-                open.push_back({i.t0, i.c0, mid, cm});
-                open.push_back({mid, cm, i.t1, i.c1});
+                open.push_back({i.s0, i.c0, mid, cm});
+                open.push_back({mid, cm, i.s1, i.c1});
             }
         }
         si_->freeState(work);
-        result.certifiedFraction = result.certified() ? 1.0 : (fromStart ? certifiedUpTo : 0.0);
+        result.certifiedFraction =
+            result.certified() ? 1.0 : (fromStart && certifiedUpTo > 0.0 ? profile.parameterAt(certifiedUpTo) : 0.0);
         return result;
     }
 
@@ -202,10 +235,28 @@ namespace ompl_ext::collision
         const double r = boundingRadius;
         if (const auto *dubins = dynamic_cast<const spaces::DubinsStateSpace *>(space.get()))
         {
-            // The curve is traversed at constant speed L per unit t and turns at rate L/ρ.
-            const double rho = dubins->getTurningRadius();
-            return [space, r, rho](const ob::State *a, const ob::State *b) {
-                return space->distance(a, b) * (1.0 + r / rho);
+            // The curve is traversed at constant speed L per unit t: on a straight piece every point of the body moves
+            // as its origin, on an arc it also turns at rate L/ρ, so a point r from the origin moves at most L(1 +
+            // r/ρ).
+            const double arcFactor = 1.0 + r / dubins->getTurningRadius();
+            return [space, dubins, arcFactor](const ob::State *a, const ob::State *b) {
+                const auto pieces = dubins->curvePieces(a, b);
+                double length = 0.0;
+                for (const auto &piece : pieces)
+                    length += piece.length;
+                if (!(length > 0.0))
+                    return SweepProfile::uniform(length);
+                SweepProfile profile;
+                profile.append(0.0, 0.0);
+                double t = 0.0, sweep = 0.0;
+                for (const auto &piece : pieces)
+                {
+                    t = std::min(1.0, t + piece.length / length);
+                    sweep += piece.length * (piece.turns ? arcFactor : 1.0);
+                    profile.append(t, sweep);
+                }
+                profile.t[profile.knots - 1] = 1.0;
+                return profile;
             };
         }
         if (dynamic_cast<const ob::DubinsStateSpace *>(space.get()) != nullptr)
@@ -218,10 +269,12 @@ namespace ompl_ext::collision
                 const auto *p = a->as<ob::SE2StateSpace::StateType>();
                 const auto *q = b->as<ob::SE2StateSpace::StateType>();
                 const double turn = std::abs(std::remainder(q->getYaw() - p->getYaw(), 2.0 * M_PI));
-                return std::hypot(q->getX() - p->getX(), q->getY() - p->getY()) + r * turn;
+                return SweepProfile::uniform(std::hypot(q->getX() - p->getX(), q->getY() - p->getY()) + r * turn);
             };
         if (space->getType() == ob::STATE_SPACE_REAL_VECTOR && space->getDimension() == 2)
-            return [space](const ob::State *a, const ob::State *b) { return space->distance(a, b); };
+            return [space](const ob::State *a, const ob::State *b) {
+                return SweepProfile::uniform(space->distance(a, b));
+            };
         throw std::invalid_argument("CertifiedMotionValidator: no planar sweep bound for space '" + space->getName() +
                                     "'");
     }
@@ -241,8 +294,9 @@ namespace ompl_ext::collision
                                std::sqrt((u.x * u.x + u.y * u.y + u.z * u.z + u.w * u.w) *
                                          (v.x * v.x + v.y * v.y + v.z * v.z + v.w * v.w));
             const double angle = 2.0 * std::acos(std::min(1.0, dot));
-            return Eigen::Vector3d(q->getX() - p->getX(), q->getY() - p->getY(), q->getZ() - p->getZ()).norm() +
-                   r * angle;
+            return SweepProfile::uniform(
+                Eigen::Vector3d(q->getX() - p->getX(), q->getY() - p->getY(), q->getZ() - p->getZ()).norm() +
+                r * angle);
         };
     }
 
@@ -252,6 +306,6 @@ namespace ompl_ext::collision
         if (dynamic_cast<const spaces::SphereStateSpace *>(space.get()) == nullptr)
             throw std::invalid_argument(
                 "CertifiedMotionValidator: sphereSweepBound needs ompl_ext::spaces::SphereStateSpace");
-        return [space](const ob::State *a, const ob::State *b) { return space->distance(a, b); };
+        return [space](const ob::State *a, const ob::State *b) { return SweepProfile::uniform(space->distance(a, b)); };
     }
 }  // namespace ompl_ext::collision

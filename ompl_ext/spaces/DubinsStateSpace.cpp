@@ -327,6 +327,19 @@ namespace ompl_ext::spaces
         return cache.insert(this, key, path);
     }
 
+    std::array<DubinsStateSpace::CurvePiece, 3> DubinsStateSpace::curvePieces(const ob::State *from,
+                                                                              const ob::State *to) const
+    {
+        const DubinsPath path = curve(from, to);
+        std::array<CurvePiece, 3> pieces;
+        for (int k = 0; k < 3; ++k)
+        {
+            const int i = path.reverse_ ? 2 - k : k;
+            pieces[k] = {rho_ * path.length_[i], path.type_[i] != DUBINS_STRAIGHT};
+        }
+        return pieces;
+    }
+
     bool DubinsStateSpace::curveSatisfiesBounds(const ob::State *from, const ob::State *to, double *lastInside) const
     {
         const DubinsPath path = curve(from, to);

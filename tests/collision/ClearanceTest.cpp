@@ -8,11 +8,15 @@
 #include "ompl_ext/collision/PlanarValidityChecker.h"
 #include "ompl_ext/spaces/DubinsStateSpace.h"
 
+#include <Eigen/Core>
 #include <gtest/gtest.h>
 #include <ompl/base/ScopedState.h>
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/spaces/SE2StateSpace.h>
 #include <ompl/util/RandomNumbers.h>
+
+#include <array>
+#include <cmath>
 
 namespace
 {
@@ -249,9 +253,10 @@ TEST_P(CertifiedSoundness, SoundAndCompleteAtTheMarginWithinItsBudget)
                     missed += !result.certified();
                 }
                 const double sweep =
-                    oc::CertifiedMotionValidator::planarSweepBound(w.si, robot.boundingRadius())(a.get(), b.get());
+                    oc::CertifiedMotionValidator::planarSweepBound(w.si, robot.boundingRadius())(a.get(), b.get())
+                        .total();
                 overBudget += result.queries > w.validator->budget(sweep);
-                // Every sample lies at least δ/(2B) (in t) from the others, so no motion needs more than this.
+                // Every sample lies at least δ/2 (in sweep) from the others, so no motion needs more than this.
                 overSampleBound += result.queries > 2.0 * std::ceil(sweep / kMargin) + 3.0;
             }
             EXPECT_EQ(unsoundMotions, 0u) << (dubins ? "dubins" : "se2");
@@ -266,6 +271,61 @@ TEST_P(CertifiedSoundness, SoundAndCompleteAtTheMarginWithinItsBudget)
 
 INSTANTIATE_TEST_SUITE_P(SpacesAndRobots, CertifiedSoundness,
                          ::testing::Combine(::testing::Bool(), ::testing::Values(0u, 1u)));
+
+// The Dubins sweep profile is a true bound, piece by piece: between consecutive samples along the curve no corner
+// of a 1 × 0.5 box moves farther than the profile allows. It is tighter than the uniform bound L·(1 + r/ρ) wherever
+// the curve drives straight, and equals L on a straight line.
+TEST(CertifiedMotionValidator, DubinsSweepProfileBoundsHowFarTheBodyMoves)
+{
+    const oc::PlanarRobot robot = oc::PlanarRobot::box(1.0, 0.5);
+    const CertifiedWorld w = certifiedWorld(robot, true);
+    const auto sweepBound = oc::CertifiedMotionValidator::planarSweepBound(w.si, robot.boundingRadius());
+    const double rho = w.si->getStateSpace()->as<ompl_ext::spaces::DubinsStateSpace>()->getTurningRadius();
+    const std::array<Eigen::Vector2d, 4> corners{{{0.5, 0.25}, {0.5, -0.25}, {-0.5, 0.25}, {-0.5, -0.25}}};
+    auto corner = [&](const ob::State *s, const Eigen::Vector2d &c) {
+        const Eigen::Vector3d pose = poseOf(s);
+        return Eigen::Vector2d(pose.x() + std::cos(pose.z()) * c.x() - std::sin(pose.z()) * c.y(),
+                               pose.y() + std::sin(pose.z()) * c.x() + std::cos(pose.z()) * c.y());
+    };
+    ompl::RNG rng(17);
+    ob::ScopedState<ob::SE2StateSpace> a(w.si->getStateSpace()), b(w.si->getStateSpace()), x(w.si->getStateSpace()),
+        y(w.si->getStateSpace());
+    unsigned int exceeded = 0, tighter = 0;
+    const int motions = 500, samples = 400;
+    for (int k = 0; k < motions; ++k)
+    {
+        a->setXY(rng.uniformReal(0.0, 10.0), rng.uniformReal(0.0, 10.0));
+        a->setYaw(rng.uniformReal(-M_PI, M_PI));
+        b->setXY(rng.uniformReal(0.0, 10.0), rng.uniformReal(0.0, 10.0));
+        b->setYaw(rng.uniformReal(-M_PI, M_PI));
+        const oc::SweepProfile profile = sweepBound(a.get(), b.get());
+        const double length = w.si->distance(a.get(), b.get());
+        ASSERT_NEAR(profile.t[0], 0.0, 0.0);
+        ASSERT_NEAR(profile.t[profile.knots - 1], 1.0, 0.0);
+        EXPECT_GE(profile.total(), length * (1.0 - 1e-12));
+        EXPECT_LE(profile.total(), length * (1.0 + robot.boundingRadius() / rho) * (1.0 + 1e-12));
+        tighter += profile.total() < 0.99 * length * (1.0 + robot.boundingRadius() / rho);
+        // s(t) at the samples: the inverse of parameterAt on a fine grid of sweeps.
+        w.si->copyState(x.get(), a.get());
+        double previousSweep = 0.0;
+        for (int j = 1; j <= samples; ++j)
+        {
+            const double sweep = profile.total() * j / samples;
+            w.si->getStateSpace()->interpolate(a.get(), b.get(), profile.parameterAt(sweep), y.get());
+            for (const Eigen::Vector2d &c : corners)
+                exceeded += (corner(y.get(), c) - corner(x.get(), c)).norm() > sweep - previousSweep + 1e-9;
+            w.si->copyState(x.get(), y.get());
+            previousSweep = sweep;
+        }
+    }
+    EXPECT_EQ(exceeded, 0u);
+    EXPECT_GT(tighter, static_cast<unsigned int>(motions / 2)) << "most curves drive straight part of the way";
+    a->setXY(1.0, 1.0);
+    a->setYaw(0.3);
+    b->setXY(1.0 + 4.0 * std::cos(0.3), 1.0 + 4.0 * std::sin(0.3));
+    b->setYaw(0.3);
+    EXPECT_NEAR(sweepBound(a.get(), b.get()).total(), 4.0, 1e-9);
+}
 
 TEST(CertifiedMotionValidator, ReportsWhyAMotionIsRejected)
 {

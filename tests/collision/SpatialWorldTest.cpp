@@ -290,7 +290,7 @@ TEST_P(SpatialCertifiedSoundness, SoundAndCompleteAtTheMarginWithinItsBudget)
         if (!w.si->isValid(b.get()))
             continue;
         const oc::MotionCertificate result = w.validator->certify(a.get(), b.get());
-        const double sweep = sweepBound(a.get(), b.get());
+        const double sweep = sweepBound(a.get(), b.get()).total();
         const int samples = std::max(2, static_cast<int>(std::ceil(sweep / 0.002)));
         double closest = std::numeric_limits<double>::infinity();
         for (int j = 0; j <= samples; ++j)

@@ -35,18 +35,47 @@ namespace ompl_ext::collision
     /** \brief Name of a certificate status, e.g. "CONTACT". */
     const char *toString(MotionCertificate::Status status);
 
+    /** \brief A bound on how far the robot's points move along a motion, piecewise linear in the motion's parameter
+        t: knots (t_k, s_k) with t from 0 to 1 and s non-decreasing from 0 to total(). Between t and t' > t no point
+        of the robot moves more than s(t') − s(t). One piece is a uniform bound B·t; a Dubins curve has one per arc
+        and straight line, as a body turning on an arc sweeps more than one driving straight. */
+    struct SweepProfile
+    {
+        /** \brief The profile B·t. */
+        static SweepProfile uniform(double total);
+
+        /** \brief Appends the knot (t, s): t and s at least the last knot's, t at most 1. */
+        void append(double t, double s);
+
+        /** \brief s(1), the sweep of the whole motion. */
+        double total() const
+        {
+            return s[knots - 1];
+        }
+
+        /** \brief The smallest t with s(t) = \e sweep (in [0, total()]). */
+        double parameterAt(double sweep) const;
+
+        static constexpr std::size_t kMaxKnots = 4;
+        std::array<double, kMaxKnots> t{};
+        std::array<double, kMaxKnots> s{};
+        std::size_t knots{0};
+    };
+
     OMPL_CLASS_FORWARD(CertifiedMotionValidator);
 
     /** \brief Sound continuous collision checking by the endpoint-clearance bisection rule of Schwarzer, Saha and
-        Latombe (IEEE T-RO 2005). With c(t) the contact distance along the space's own interpolation curve and B
-        the sweep bound (no point of the robot moves more than B·Δt), a sub-motion [t₀, t₁] is free when
-        c(t₀) + c(t₁) > B·(t₁ − t₀); otherwise it is split in the middle of the part neither end certifies,
-        [t₀ + c(t₀)/B, t₁ − c(t₁)/B]. The validity checker must be a
-        MarginValidityChecker whose contactDistance() is a lower bound on the true distance to contact.
+        Latombe (IEEE T-RO 2005). With c(t) the contact distance along the space's own interpolation curve and s(t)
+        the sweep bound (no point of the robot moves more than s(t₁) − s(t₀) from t₀ to t₁; B·t for a uniform
+        bound B), a sub-motion [t₀, t₁] is free when c(t₀) + c(t₁) > s(t₁) − s(t₀); otherwise it is split in the
+        middle of the part neither end certifies, where s runs over [s(t₀) + c(t₀), s(t₁) − c(t₁)]. The validity
+        checker must be a MarginValidityChecker whose contactDistance() is a lower bound on the true distance to
+        contact.
 
         An accepted motion is collision-free (its end state valid at the margin δ); interior states are only guaranteed
         free of contact, not δ away. A sample closer than δ/2 rejects the motion (CONTACT), so every motion whose
-        contact distance stays above δ/2 is certified, within budgetFactor·⌈B/δ⌉ + 16 queries (δ > 0; 1024 when δ = 0,
+        contact distance stays above δ/2 is certified, with B = s(1) the total sweep, within 2⌈B/δ⌉ + 3 queries
+        (samples stay δ/2 apart in s) and a budget of budgetFactor·⌈B/δ⌉ + 16 (δ > 0; 1024 when δ = 0,
         where a motion that passes too close is rejected as BUDGET). The contact distance includes the distance to the
         bounds, so motions within δ/2 of the edge of the bounds are rejected too. checkMotion() searches breadth-first
         (midpoints first, so contact is found early); the lastValid overload certifies from the start, so its fraction
@@ -58,8 +87,8 @@ namespace ompl_ext::collision
     class CertifiedMotionValidator : public ompl::base::MotionValidator
     {
     public:
-        /** \brief Upper bound on how far any point of the robot moves per unit of t on the motion s1 → s2. */
-        using SweepBound = std::function<double(const ompl::base::State *s1, const ompl::base::State *s2)>;
+        /** \brief Upper bound on how far any point of the robot moves along the motion s1 → s2. */
+        using SweepBound = std::function<SweepProfile(const ompl::base::State *s1, const ompl::base::State *s2)>;
 
         /** \brief Throws std::invalid_argument if the validity checker is not a MarginValidityChecker, no sweep bound
            is given, or budgetFactor is 0. */
@@ -76,11 +105,12 @@ namespace ompl_ext::collision
         MotionCertificate certify(const ompl::base::State *s1, const ompl::base::State *s2,
                                   bool fromStart = false) const;
 
-        /** \brief The query budget of a motion with sweep bound \e sweep. */
+        /** \brief The query budget of a motion whose total sweep is \e sweep. */
         unsigned int budget(double sweep) const;
 
         /** \brief The sweep bound for a planar robot whose points lie within \e boundingRadius of its origin: on
-            R² |Δp|; on SE(2) |Δp| + r·|Δθ|; on ompl_ext::spaces::DubinsStateSpace L·(1 + r/ρ) with L the curve length.
+            R² |Δp|; on SE(2) |Δp| + r·|Δθ|, both uniform; on ompl_ext::spaces::DubinsStateSpace, per piece of the
+            curve, its length L on a straight line and L·(1 + r/ρ) on an arc of radius ρ.
             Throws std::invalid_argument for other spaces (Reeds-Shepp: OMPL 1.5.2's distance is not always the length
             of its own curves, so no bound is known). */
         static SweepBound planarSweepBound(const ompl::base::SpaceInformationPtr &si, double boundingRadius);

@@ -5,6 +5,8 @@
 #include <ompl/base/spaces/ReedsSheppStateSpace.h>
 #include <ompl/util/ClassForward.h>
 
+#include <array>
+
 namespace ompl_ext::spaces
 {
     OMPL_CLASS_FORWARD(DubinsStateSpace);
@@ -47,6 +49,17 @@ namespace ompl_ext::spaces
         /** \brief Shortest Dubins path from \e state1 to \e state2 (lengths in turning radii). Hides the
             non-virtual base version, which can abort. */
         DubinsPath dubins(const ompl::base::State *state1, const ompl::base::State *state2) const;
+
+        /** \brief One piece of a Dubins curve: its length, in the units of distance(), and whether it is an arc. */
+        struct CurvePiece
+        {
+            double length{0.0};
+            bool turns{false};
+        };
+
+        /** \brief The three pieces of the curve interpolate() follows from \e from to \e to, in the order it follows
+            them (a piece may have length 0). */
+        std::array<CurvePiece, 3> curvePieces(const ompl::base::State *from, const ompl::base::State *to) const;
 
         /** \brief The turning radius. */
         double getTurningRadius() const
