@@ -319,7 +319,7 @@ TEST_F(LocalPursuitWallWorld, InvalidSegmentFoundWhereThePursuitReliesOnIt)
 }
 
 // Random inputs of valid states, many with motions through the wall, on several seeds. Checking all input motions
-// rejects exactly the paths with an invalid motion, naming the first. By default a run either rejects the path,
+// rejects exactly the paths with an invalid motion, naming the first. Otherwise a run either rejects the path,
 // naming a motion that is invalid, and leaves it unchanged, or returns a path whose every motion is valid (the
 // invalid input motions replaced), with the input's endpoints and no longer than it.
 TEST_F(LocalPursuitWallWorld, InvalidInputMotionsAreRejectedOrReplacedNeverKept)
@@ -359,8 +359,14 @@ TEST_F(LocalPursuitWallWorld, InvalidInputMotionsAreRejectedOrReplacedNeverKept)
             else
                 EXPECT_TRUE(checkedAll.isSolutionUsable()) << checkedAll.message;
 
+            // The default schedule, a fixed separation (trips that walk and splice onto the trail) and shuttling
+            // (reversed trips, whose trail motions are the input's taken backwards).
+            LocalPursuit::Options options;
+            if (run % 3 == 1)
+                options.separation = 0.2 * input.length();
+            options.alternateDirection = run % 3 == 2;
             p = input;
-            const auto summary = LocalPursuit(si_).optimize(p);
+            const auto summary = LocalPursuit(si_, options).optimize(p);
             if (!summary.isSolutionUsable())
             {
                 ++rejected;
