@@ -298,8 +298,8 @@ namespace ompl_ext
                     if (arc >= blocked)
                         break;
                     // From a trail vertex, the next one is in sight by the trail's own motion.
-                    if (!(standingOn != Trail::kNoVertex && k == standingOn + 1) ? !inSight(arc) :
-                                                                                   !trailMotionValid(standingOn))
+                    const bool alongOwnMotion = standingOn != Trail::kNoVertex && k == standingOn + 1;
+                    if (alongOwnMotion ? !trailMotionValid(standingOn) : !inSight(arc))
                     {
                         blocked = arc;
                         hiddenVertex_.resize(follower_.getStateCount(), Trail::kNoVertex);
