@@ -714,9 +714,22 @@ namespace ompl_ext
                    " is invalid";
         }
 
-        /** Empty string if \e path can be optimised, else the reason. Checks its motions too if \e allMotions. */
-        std::string checkInput(const ob::SpaceInformationPtr &si, const og::PathGeometric &path, bool allMotions,
-                               MotionChecker &checkMotion)
+        /** Checks the motions of \e path that \e motionChecked does not mark as passed, marking them. Empty string if
+            all pass, else the reason naming the first that fails. */
+        std::string checkUncheckedMotions(const og::PathGeometric &path, std::vector<char> &motionChecked,
+                                          MotionChecker &checkMotion)
+        {
+            for (std::size_t i = 0; i < motionChecked.size(); ++i)
+            {
+                if (motionChecked[i] == 0 && !checkMotion(path.getState(i), path.getState(i + 1)))
+                    return invalidMotionMessage(i);
+                motionChecked[i] = 1;
+            }
+            return {};
+        }
+
+        /** Empty string if the states of \e path can be optimised, else the reason. */
+        std::string checkInputStates(const ob::SpaceInformationPtr &si, const og::PathGeometric &path)
         {
             if (path.getStateCount() < 2)
                 return "the path has " + std::to_string(path.getStateCount()) + " state(s); at least 2 are needed";
@@ -735,9 +748,6 @@ namespace ompl_ext
                 if (!si->isValid(state))
                     return "state " + std::to_string(i) + " is invalid (rejected by the state validity checker)";
             }
-            for (std::size_t i = 0; allMotions && i + 1 < path.getStateCount(); ++i)
-                if (!checkMotion(path.getState(i), path.getState(i + 1)))
-                    return invalidMotionMessage(i);
             return {};
         }
     }  // namespace
@@ -887,11 +897,11 @@ namespace ompl_ext
         std::vector<char> motionChecked;  // per motion of path: has it passed checkMotion?
         auto finish = [&](Termination termination, std::string message) {
             // The path returned is valid: the input's motions not checked yet (no trip was accepted) are checked now.
-            for (std::size_t i = 0; termination != Termination::INVALID_INPUT && i < motionChecked.size(); ++i)
-                if (motionChecked[i] == 0 && !checkMotion(path.getState(i), path.getState(i + 1)))
+            if (termination != Termination::INVALID_INPUT)
+                if (std::string why = checkUncheckedMotions(path, motionChecked, checkMotion); !why.empty())
                 {
                     termination = Termination::INVALID_INPUT;
-                    message = invalidMotionMessage(i);
+                    message = std::move(why);
                 }
             summary.termination = termination;
             summary.message = std::move(message);
@@ -909,11 +919,16 @@ namespace ompl_ext
         if (options_.alternateDirection && !si_->getStateSpace()->hasSymmetricDistance())
             return finish(Termination::INVALID_INPUT, "alternateDirection needs a symmetric distance; space '" +
                                                           si_->getStateSpace()->getName() + "' has none");
-        const std::string why = checkInput(si_, path, options_.checkAllInputMotions, checkMotion);
+        std::string why = checkInputStates(si_, path);
+        if (why.empty())
+        {
+            motionChecked.assign(path.getStateCount() - 1, 0);
+            if (options_.checkAllInputMotions)
+                why = checkUncheckedMotions(path, motionChecked, checkMotion);
+        }
         summary.inputCheckSeconds = ompl::time::seconds(ompl::time::now() - start);
         if (!why.empty())
             return finish(Termination::INVALID_INPUT, why);
-        motionChecked.assign(path.getStateCount() - 1, options_.checkAllInputMotions ? 1 : 0);
 
         summary.initialLength = path.length();
         SeparationSchedule schedule(options_, summary.initialLength);

@@ -122,8 +122,8 @@ namespace ompl_ext
         /** \brief Motion checks by the step of the pursuit that asked for them (their sum is Summary::motionChecks). */
         struct MotionCheckCounts
         {
-            unsigned long input{0};   ///< validating the input's motions (up front, or where the run relies on one)
-            unsigned long leader{0};  ///< is the leader in sight?
+            unsigned long input{0};         ///< validating the input's motions (up front or where relied on)
+            unsigned long leader{0};        ///< is the leader in sight?
             unsigned long sightSearch{0};   ///< the search for the farthest trail point in sight
             unsigned long cornerSearch{0};  ///< the search for the corner where the trail beyond comes into view
             unsigned long move{0};          ///< the follower's moves

@@ -200,8 +200,7 @@ namespace ompl_ext::collision
             }
         }
         si_->freeState(work);
-        result.certifiedFraction =
-            result.certified() ? 1.0 : (fromStart && certifiedUpTo > 0.0 ? profile.parameterAt(certifiedUpTo) : 0.0);
+        result.certifiedFraction = result.certified() ? 1.0 : (fromStart ? profile.parameterAt(certifiedUpTo) : 0.0);
         return result;
     }
 
