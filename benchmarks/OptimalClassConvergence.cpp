@@ -38,8 +38,9 @@ namespace
     /** The independent re-check's samples per resolution step of a motion. */
     constexpr unsigned int kFineSamplesPerStep = ompl_ext::benchmarks::FineCollisionCheck::kDefaultSamplesPerSegment;
     /** LocalPursuit(tight) runs with this relative tolerance (the default, 10⁻³, stops once an iteration gains less
-        than 0.1%: from a path this close to the optimum, about where it starts). */
-    constexpr double kTightRelativeTolerance = 1e-6;
+        than 0.1%: from a path this close to the optimum, about where it starts) and search resolution (the
+        default, 1, cannot resolve some views that open just past a vertex, which then stays put). */
+    constexpr double kTightRelativeTolerance = 1e-5, kTightSearchResolution = 1e-2;
 
     /** \e base with kBoxesPerWorld random axis-aligned boxes in place of its obstacles, away from start and goal. */
     oe::Environment randomBoxWorld(const oe::Environment &base, ompl::RNG &rng)
@@ -121,6 +122,7 @@ int main(int argc, char **argv)
         .set("sideways_shift", kSidewaysShift)
         .set("fine_samples_per_step", kFineSamplesPerStep)
         .set("tight_relative_tolerance", kTightRelativeTolerance)
+        .set("tight_search_resolution", kTightSearchResolution)
         .writeBeside(out);
     std::ofstream csv(out);
     csv << std::setprecision(12)
@@ -149,6 +151,7 @@ int main(int argc, char **argv)
         const ompl_ext::LocalPursuit pursuit(si);
         ompl_ext::LocalPursuit::Options tight;
         tight.relativeTolerance = kTightRelativeTolerance;
+        tight.searchResolution = kTightSearchResolution;
         const ompl_ext::LocalPursuit tightPursuit(si, tight);
         for (const std::string method : {"simplifyMax", "LocalPursuit", "LocalPursuit(tight)"})
         {

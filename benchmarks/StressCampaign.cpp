@@ -99,6 +99,8 @@ namespace
         o.maxIterations = static_cast<unsigned int>(std::pow(10.0, rng.uniformReal(0.0, 2.0)));
         if (rng.uniformBool())
             o.relativeTolerance = rng.uniformReal(0.0, 0.05);
+        if (rng.uniformBool())
+            o.searchResolution = std::pow(10.0, rng.uniformReal(-2.0, 0.0));
         o.alternateDirection = symmetric && rng.uniformReal(0.0, 1.0) < 0.3;
         o.checkAllInputMotions = rng.uniformBool();
         return o;

@@ -23,9 +23,10 @@ namespace ompl_ext
     namespace
     {
         /** The pursuit's tuning constants, in one place as ompl::magic keeps OMPL's. None is in Options: they set
-            how finely one step is resolved and when a stuck trip gives up, not what a run converges to or what it
-            may spend (Options::step, separation, relativeTolerance, maxIterations and the termination condition
-            do that), and no measured case has needed another value. */
+            how finely one step is resolved (Options::searchResolution scales the three search tolerances) and when
+            a stuck trip gives up, not what a run converges to or what it may spend (Options::step, separation,
+            relativeTolerance, maxIterations and the termination condition do that), and no measured case has
+            needed another value. */
         namespace magic
         {
             /** The search for the farthest trail point in sight stops at this fraction of a step: it sets where the
@@ -141,16 +142,16 @@ namespace ompl_ext
         {
         public:
             Pursuit(const ob::SpaceInformationPtr &si, const og::PathGeometric &leaderPath, double separation,
-                    double step, bool placeCorners, MotionChecker &checkMotion, std::vector<char> &trailMotionChecked,
-                    og::PathGeometric &follower)
+                    double step, double searchResolution, bool placeCorners, MotionChecker &checkMotion,
+                    std::vector<char> &trailMotionChecked, og::PathGeometric &follower)
               : si_(si)
               , leaderPath_(leaderPath)
               , trail_(si, leaderPath)
               , length_(trail_.length())
               , step_(step)
-              , searchTolerance_(step * magic::kSightSearchFraction)
-              , cornerTolerance_(step * magic::kCornerSearchFraction)
-              , cornerLengthTolerance_(length_ * magic::kCornerLengthFraction)
+              , searchTolerance_(step * magic::kSightSearchFraction * searchResolution)
+              , cornerTolerance_(step * magic::kCornerSearchFraction * searchResolution)
+              , cornerLengthTolerance_(length_ * magic::kCornerLengthFraction * searchResolution)
               , placeCorners_(placeCorners)
               , checkMotion_(checkMotion)
               , trailMotionChecked_(trailMotionChecked)
@@ -598,6 +599,11 @@ namespace ompl_ext
                 return options_.step > 0.0 ? std::min(options_.step, separation_) : separation_;
             }
 
+            double searchResolution() const
+            {
+                return options_.searchResolution;
+            }
+
             /** After a trip that shortened the path by the fraction \e improvement (0 if not \e accepted) and was
                 \e clean (reached the goal, not blocked): true to go on, perhaps at a halved separation; false to
                 stop, with the reason in \e why. A trip keeps its separation while it pays 0.1% (or the tolerance, if
@@ -676,8 +682,8 @@ namespace ompl_ext
             record.placedCorners = !schedule.automatic() || record.iteration > 1;
             if (reversed)
                 std::reverse(motionChecked.begin(), motionChecked.end());
-            Pursuit pursuit(si, reversed ? leader : path, record.separation, record.step, record.placedCorners,
-                            checkMotion, motionChecked, follower);
+            Pursuit pursuit(si, reversed ? leader : path, record.separation, record.step, schedule.searchResolution(),
+                            record.placedCorners, checkMotion, motionChecked, follower);
             const PursuitOutcome outcome = pursuit.run(ptc);
             if (reversed)
                 std::reverse(motionChecked.begin(), motionChecked.end());
@@ -765,6 +771,8 @@ namespace ompl_ext
             error << "maxIterations must be >= 1, got " << maxIterations;
         else if (!(relativeTolerance >= 0.0 && relativeTolerance < 1.0))
             error << "relativeTolerance must be in [0, 1), got " << relativeTolerance;
+        else if (!(searchResolution > 0.0 && searchResolution <= 1.0))
+            error << "searchResolution must be in (0, 1], got " << searchResolution;
         if (why != nullptr)
             *why = error.str();
         return error.str().empty();
@@ -872,6 +880,9 @@ namespace ompl_ext
         params_.declareParam<double>("relative_tolerance", setter(&Options::relativeTolerance),
                                      [this] { return options_.relativeTolerance; });
         params_["relative_tolerance"].setRangeSuggestion("0.:0.000001:0.1");
+        params_.declareParam<double>("search_resolution", setter(&Options::searchResolution),
+                                     [this] { return options_.searchResolution; });
+        params_["search_resolution"].setRangeSuggestion("0.001:0.001:1.");
         params_.declareParam<bool>("alternate_direction", setter(&Options::alternateDirection),
                                    [this] { return options_.alternateDirection; });
         params_["alternate_direction"].setRangeSuggestion("0,1");

@@ -192,6 +192,37 @@ TEST(LocalPursuitAmongObstacles, ReachesTheVisibilityGraphOptimumOnBoxWorlds)
     }
 }
 
+// At a relative tolerance of 1e-5 and a search resolution of 1e-2 no box world stops at a fixed point of the
+// searches' resolution: from a path in the optimal homotopy class every run ends within 0.1% of the optimum (at
+// the defaults some stop above it, as the report's optimal-class table shows; seeds 5 and 6 do here at the
+// default resolution).
+TEST(LocalPursuitAmongObstacles, AFinerSearchReachesTheOptimumOnEveryBoxWorld)
+{
+    const oe::Environment base = bundled("boxes_r2");
+    LocalPursuit::Options options;
+    options.relativeTolerance = 1e-5;
+    options.searchResolution = 1e-2;
+    for (unsigned int seed = 0; seed < 12; ++seed)
+    {
+        ompl::RNG rng(200 + seed);
+        const oe::Environment env = randomBoxWorld(base, rng);
+        const Eigen::Vector2d start(env.start[0], env.start[1]), goal(env.goal[0], env.goal[1]);
+        const double optimum = oc::VisibilityGraph::length(
+            oc::VisibilityGraph(env.obstacles, env.low, env.high, 1e-9, env.clearance).shortestPath(start, goal));
+        auto setup = env.makeSimpleSetup();
+        const ob::SpaceInformationPtr &si = setup->getSpaceInformation();
+        og::PathGeometric path =
+            perturbedOptimalClassPath(si, env.obstacles, env.low, env.high, start, goal, env.clearance, rng);
+        ASSERT_GE(path.getStateCount(), 2u);
+        const LocalPursuit::Summary summary =
+            LocalPursuit(si, options).optimize(path, ob::timedPlannerTerminationCondition(20.0));
+        ASSERT_TRUE(summary.isSolutionUsable()) << summary.message;
+        EXPECT_GE(path.length(), optimum * (1 - 1e-5)) << "a valid path cannot beat the optimum";
+        EXPECT_LT(path.length(), 1.001 * optimum) << "seed " << seed << ": " << summary.briefReport();
+        expectValid(si, path);
+    }
+}
+
 // A taut path costs a trip few checks: from each vertex the next is in sight by the path's own checked motion, so
 // is the corner search's look-ahead along it, and the vertex after it, found hidden there, is not checked again
 // when the trip's trail drops redundant states. Counted on the visibility-graph optimum of box worlds at the

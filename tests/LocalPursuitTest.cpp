@@ -425,6 +425,16 @@ TEST_F(LocalPursuitWallWorld, InvalidOptions)
     EXPECT_TRUE(lp.options().checkAllInputMotions);
     EXPECT_TRUE(lp.params().setParam("separation", "0.25"));
     EXPECT_DOUBLE_EQ(lp.options().separation, 0.25);
+    for (const double resolution : {0.0, -0.5, 1.5, std::nan("")})
+    {
+        LocalPursuit::Options bad;
+        bad.searchResolution = resolution;
+        EXPECT_FALSE(bad.isValid(&why)) << resolution;
+        EXPECT_NE(why.find("searchResolution"), std::string::npos) << why;
+    }
+    EXPECT_FALSE(lp.params().setParam("search_resolution", "0"));
+    EXPECT_TRUE(lp.params().setParam("search_resolution", "0.01"));
+    EXPECT_DOUBLE_EQ(lp.options().searchResolution, 0.01);
 }
 
 TEST(LocalPursuitOptions, ShuttlingNeedsASymmetricDistance)

@@ -229,7 +229,8 @@ def optimal_class(out, figures, settings):
                f"point moved up to {settings['sideways_shift']:g} sideways) is shortened under the "
                f"{figures['check']} check. Optimum: the visibility-graph path at δ, an upper bound on the true "
                f"optimum within 10⁻⁵ relative. LocalPursuit runs with its defaults, LocalPursuit(tight) with "
-               f"relative_tolerance {settings['tight_relative_tolerance']:g}. 'valid (fine)': the independent re-check "
+               f"relative_tolerance {settings['tight_relative_tolerance']:g} and search_resolution "
+               f"{settings['tight_search_resolution']:g}. 'valid (fine)': the independent re-check "
                f"at {settings['fine_samples_per_step']:g} samples per resolution step.\n")
     out.append(f"| method | within {100 * figures['tolerance']:g}% of the optimum | median length / optimum | max | "
                "valid (check) | valid (fine) | median time [ms] | time / simplifyMax |")

@@ -72,6 +72,14 @@ namespace ompl_ext
                 [0, 1). */
             double relativeTolerance{1e-3};
 
+            /** \brief Scales how finely a trip's searches resolve: the farthest trail point in sight (to 1/128 of
+                a step), the corner (to 1/1024 of a step) and the length at stake in a bend (to 10⁻⁴ of the path's
+                length). With Δ = ε = L the sight search cannot resolve a view that opens just past a vertex, so the
+                vertex stays put trip after trip and a lower relativeTolerance alone cannot move it: to converge
+                further, lower both (the report's LocalPursuit(tight) row sets 10⁻² with relativeTolerance 10⁻⁵).
+                Each halving costs about one more motion check per search. In (0, 1]. */
+            double searchResolution{1.0};
+
             /** \brief Shuttle: pursue the reversed path every other iteration, as the paper's robots drive back
                 and forth. Only for spaces with a symmetric distance. The result is returned in the input's
                 direction. */
