@@ -157,38 +157,47 @@ namespace
         }
         return path;
     }
-}  // namespace
-
-// boxes_r2 and random box worlds at the file's clearance margin: from a path in the optimal homotopy class,
-// pursuit ends within 0.1% of the visibility-graph optimum of the inflated obstacles (an upper bound on the
-// optimum at the margin, above it by at most 1e-5 relative here).
-TEST(LocalPursuitAmongObstacles, ReachesTheVisibilityGraphOptimumOnBoxWorlds)
-{
-    const oe::Environment base = bundled("boxes_r2");
-    for (unsigned int seed : {0u, 1u, 2u, 3u})
+    /** The visibility-graph optimum of \e env's obstacles inflated by its margin: an upper bound on the optimum at
+        the margin, above it by at most 1e-5 relative on these worlds. */
+    double visibilityGraphOptimum(const oe::Environment &env)
     {
-        ompl::RNG rng(100 + seed);
-        const oe::Environment env = seed > 0 ? randomBoxWorld(base, rng) : base;
-        const Eigen::Vector2d start(env.start[0], env.start[1]), goal(env.goal[0], env.goal[1]);
-        const double optimum = oc::VisibilityGraph::length(
-            oc::VisibilityGraph(env.obstacles, env.low, env.high, 1e-9, env.clearance).shortestPath(start, goal));
-        ASSERT_GT(env.clearance, 0.0);
-        if (seed == 0)
-        {
-            EXPECT_NEAR(optimum, *env.optimum, 1e-6);
-        }
+        return oc::VisibilityGraph::length(oc::VisibilityGraph(env.obstacles, env.low, env.high, 1e-9, env.clearance)
+                                               .shortestPath({env.start[0], env.start[1]}, {env.goal[0], env.goal[1]}));
+    }
+
+    /** Pursues a valid path in the optimal homotopy class of \e env (drawn from \e rng) with \e options: it must
+        end valid, within 0.1% of the visibility-graph optimum and not below it. */
+    void expectPursuitReachesTheOptimum(const oe::Environment &env, ompl::RNG &rng,
+                                        const LocalPursuit::Options &options, unsigned int seed)
+    {
+        const double optimum = visibilityGraphOptimum(env);
         auto setup = env.makeSimpleSetup();
         const ob::SpaceInformationPtr &si = setup->getSpaceInformation();
         og::PathGeometric path =
-            perturbedOptimalClassPath(si, env.obstacles, env.low, env.high, start, goal, env.clearance, rng);
+            perturbedOptimalClassPath(si, env.obstacles, env.low, env.high, {env.start[0], env.start[1]},
+                                      {env.goal[0], env.goal[1]}, env.clearance, rng);
         ASSERT_GE(path.getStateCount(), 2u);
         expectValid(si, path);
         const LocalPursuit::Summary summary =
-            LocalPursuit(si).optimize(path, ob::timedPlannerTerminationCondition(20.0));
+            LocalPursuit(si, options).optimize(path, ob::timedPlannerTerminationCondition(20.0));
         ASSERT_TRUE(summary.isSolutionUsable()) << summary.message;
         EXPECT_GE(path.length(), optimum * (1 - 1e-5)) << "a valid path cannot beat the optimum";
         EXPECT_LT(path.length(), 1.001 * optimum) << "seed " << seed << ": " << summary.briefReport();
         expectValid(si, path);
+    }
+}  // namespace
+
+// boxes_r2 and random box worlds at the file's clearance margin: from a path in the optimal homotopy class,
+// pursuit ends within 0.1% of the visibility-graph optimum of the inflated obstacles.
+TEST(LocalPursuitAmongObstacles, ReachesTheVisibilityGraphOptimumOnBoxWorlds)
+{
+    const oe::Environment base = bundled("boxes_r2");
+    ASSERT_GT(base.clearance, 0.0);
+    EXPECT_NEAR(visibilityGraphOptimum(base), *base.optimum, 1e-6);
+    for (unsigned int seed : {0u, 1u, 2u, 3u})
+    {
+        ompl::RNG rng(100 + seed);
+        expectPursuitReachesTheOptimum(seed > 0 ? randomBoxWorld(base, rng) : base, rng, LocalPursuit::Options(), seed);
     }
 }
 
@@ -205,21 +214,7 @@ TEST(LocalPursuitAmongObstacles, AFinerSearchReachesTheOptimumOnEveryBoxWorld)
     for (unsigned int seed = 0; seed < 12; ++seed)
     {
         ompl::RNG rng(200 + seed);
-        const oe::Environment env = randomBoxWorld(base, rng);
-        const Eigen::Vector2d start(env.start[0], env.start[1]), goal(env.goal[0], env.goal[1]);
-        const double optimum = oc::VisibilityGraph::length(
-            oc::VisibilityGraph(env.obstacles, env.low, env.high, 1e-9, env.clearance).shortestPath(start, goal));
-        auto setup = env.makeSimpleSetup();
-        const ob::SpaceInformationPtr &si = setup->getSpaceInformation();
-        og::PathGeometric path =
-            perturbedOptimalClassPath(si, env.obstacles, env.low, env.high, start, goal, env.clearance, rng);
-        ASSERT_GE(path.getStateCount(), 2u);
-        const LocalPursuit::Summary summary =
-            LocalPursuit(si, options).optimize(path, ob::timedPlannerTerminationCondition(20.0));
-        ASSERT_TRUE(summary.isSolutionUsable()) << summary.message;
-        EXPECT_GE(path.length(), optimum * (1 - 1e-5)) << "a valid path cannot beat the optimum";
-        EXPECT_LT(path.length(), 1.001 * optimum) << "seed " << seed << ": " << summary.briefReport();
-        expectValid(si, path);
+        expectPursuitReachesTheOptimum(randomBoxWorld(base, rng), rng, options, seed);
     }
 }
 
