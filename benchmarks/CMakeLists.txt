@@ -72,4 +72,10 @@ if(OMPL_EXT_BUILD_TESTS)
   target_include_directories(ompl_ext_benchmark_log_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_link_libraries(ompl_ext_benchmark_log_tests PRIVATE ompl_ext_benchmark_log GTest::gtest ompl_ext_warnings)
   gtest_discover_tests(ompl_ext_benchmark_log_tests DISCOVERY_TIMEOUT 60)
+  # The user-space problems of ompl_ext_compare, and pursuit's guarantees on them.
+  add_executable(ompl_ext_benchmark_problem_tests ${PROJECT_SOURCE_DIR}/tests/main.cpp
+                                                  ${PROJECT_SOURCE_DIR}/tests/benchmarks/UserSpaceProblemsTest.cpp)
+  target_link_libraries(ompl_ext_benchmark_problem_tests PRIVATE ompl_ext_benchmark_problems GTest::gtest
+                                                                 ompl_ext_warnings)
+  gtest_discover_tests(ompl_ext_benchmark_problem_tests DISCOVERY_TIMEOUT 60)
 endif()

@@ -6,6 +6,7 @@
 // discrete checks let paths cut corners, and by an independent fine check (FineCollisionCheck: FCL collision of solid
 // primitives at 50 samples per resolution step). For LocalPursuit it also records when its anytime iterates first
 // reached simplifyMax's length on the same raw path. Writes obstacle_comparison.csv.
+#include "CountingMotionValidator.h"
 #include "FineCollisionCheck.h"
 #include "RunSettings.h"
 
@@ -44,30 +45,6 @@ namespace
     constexpr unsigned int kFineSamplesPerStep = ompl_ext::benchmarks::FineCollisionCheck::kDefaultSamplesPerSegment;
     /** clearance_cost.csv: the margins, as multiples of the environment's, at which the optimum is computed. */
     const std::vector<double> kClearanceCostFactors{0.0, 0.5, 1.0, 2.0, 5.0};
-
-    /** Counts the motion checks an optimiser makes (PathSimplifier does not report them). */
-    class CountingMotionValidator : public ob::MotionValidator
-    {
-    public:
-        CountingMotionValidator(const ob::SpaceInformationPtr &si, ob::MotionValidatorPtr inner)
-          : ob::MotionValidator(si), inner_(std::move(inner))
-        {
-        }
-        bool checkMotion(const ob::State *s1, const ob::State *s2) const override
-        {
-            ++count;
-            return inner_->checkMotion(s1, s2);
-        }
-        bool checkMotion(const ob::State *s1, const ob::State *s2, std::pair<ob::State *, double> &last) const override
-        {
-            ++count;
-            return inner_->checkMotion(s1, s2, last);
-        }
-        mutable unsigned long count{0};
-
-    private:
-        ob::MotionValidatorPtr inner_;
-    };
 
     using Optimizer = std::function<void(og::PathGeometric &)>;
 
@@ -135,7 +112,7 @@ namespace
     {
         const og::SimpleSetupPtr setup = env.makeSimpleSetup();
         const ob::SpaceInformationPtr &si = setup->getSpaceInformation();
-        auto counter = std::make_shared<CountingMotionValidator>(si, si->getMotionValidator());
+        auto counter = std::make_shared<benchmarks::CountingMotionValidator>(si, si->getMotionValidator());
         si->setMotionValidator(counter);
 
         // The strictest check this problem has, on its own SpaceInformation (same state layout).

@@ -1,6 +1,9 @@
 // Optimiser comparison v1 (the open-space half of the optimiser comparison): the same raw RRTConnect paths on the
-// obstacle-free problems, each shortened by PathSimplifier's methods and by LocalPursuit, side by side in one run; plus
-// the cost of each optimiser against the input path's size. Writes optimizer_comparison.csv and scaling.csv.
+// obstacle-free problems, each shortened by PathSimplifier's methods and by LocalPursuit, side by side in one run; the
+// same on spaces an OMPL user brings (R³, R⁷ and a compound space among balls, OMPL's discrete motion check), with an
+// independent re-check; plus the cost of each optimiser against the input path's size. Writes
+// optimizer_comparison.csv, spaces_comparison.csv and scaling.csv.
+#include "CountingMotionValidator.h"
 #include "Problems.h"
 
 #include "ompl_ext/LocalPursuit.h"
@@ -97,8 +100,9 @@ namespace
 
     struct Timing
     {
-        double seconds;            ///< median wall time
-        double inputCheckSeconds;  ///< median time the optimiser spent validating its input
+        double seconds;              ///< median wall time
+        double inputCheckSeconds;    ///< median time the optimiser spent validating its input
+        unsigned long motionChecks;  ///< motion checks of the first run (with a counter; else 0)
     };
 
     double median(std::vector<double> values)
@@ -107,29 +111,36 @@ namespace
         return values[values.size() / 2];
     }
 
-    /** Times \e repeats runs of \e optimize on copies of \e input; \e result gets the first run's path. */
+    /** Times \e repeats runs of \e optimize on copies of \e input; \e result gets the first run's path, and
+        \e counter (if given, the space's motion validator) counts that run's motion checks. */
     Timing timeOptimizer(const Optimizer &optimize, const og::PathGeometric &input, unsigned int repeats,
-                         og::PathGeometric &result)
+                         og::PathGeometric &result, const benchmarks::CountingMotionValidator *counter = nullptr)
     {
         std::vector<double> seconds, checking;
+        unsigned long motionChecks = 0;
         for (unsigned int r = 0; r < repeats; ++r)
         {
             og::PathGeometric path = input;
+            const unsigned long checksBefore = counter != nullptr ? counter->count : 0;
             const ompl::time::point start = ompl::time::now();
             checking.push_back(optimize(path));
             seconds.push_back(ompl::time::seconds(ompl::time::now() - start));
             if (r == 0)
+            {
                 result = path;
+                motionChecks = counter != nullptr ? counter->count - checksBefore : 0;
+            }
         }
-        return {median(seconds), median(checking)};
+        return {median(seconds), median(checking), motionChecks};
     }
 
-    /** A raw (unsimplified) RRTConnect path for \e problem. */
-    bool planRaw(const benchmarks::Problem &problem, og::PathGeometric &path)
+    /** A raw (unsimplified) RRTConnect path from \e start to \e goal. */
+    bool planRaw(const ob::SpaceInformationPtr &si, const ob::ScopedState<> &start, const ob::ScopedState<> &goal,
+                 og::PathGeometric &path)
     {
-        og::SimpleSetup ss(problem.si);
-        ss.setStartAndGoalStates(problem.start, problem.goal);
-        ss.setPlanner(std::make_shared<og::RRTConnect>(problem.si));
+        og::SimpleSetup ss(si);
+        ss.setStartAndGoalStates(start, goal);
+        ss.setPlanner(std::make_shared<og::RRTConnect>(si));
         if (ss.solve(kRawPlanningSeconds) != ob::PlannerStatus::EXACT_SOLUTION)
             return false;
         path = ss.getSolutionPath();
@@ -150,6 +161,36 @@ namespace
         }
         return path;
     }
+
+    /** Gets one row of the comparison: the run, the optimiser's name, the raw path, its result and the timing. */
+    using RowWriter = std::function<void(unsigned int run, const std::string &method, const og::PathGeometric &raw,
+                                         const og::PathGeometric &result, const Timing &timing)>;
+
+    /** On \e runs raw RRTConnect paths from \e start to \e goal, times every optimiser (counting motion checks with
+        \e counter, if given) and hands each result to \e write; false, naming \e problem, if RRTConnect finds none. */
+    bool compareOnRawPaths(const std::string &problem, const ob::SpaceInformationPtr &si,
+                           const ob::ScopedState<> &start, const ob::ScopedState<> &goal,
+                           const std::vector<std::pair<std::string, Optimizer>> &optimizers, unsigned int runs,
+                           unsigned int repeats, const benchmarks::CountingMotionValidator *counter,
+                           const RowWriter &write)
+    {
+        for (unsigned int run = 0; run < runs; ++run)
+        {
+            og::PathGeometric raw(si);
+            if (!planRaw(si, start, goal, raw))
+            {
+                std::cerr << problem << ": RRTConnect found no path in run " << run << std::endl;
+                return false;
+            }
+            for (const auto &[name, optimize] : optimizers)
+            {
+                og::PathGeometric result(si);
+                write(run, name, raw, result, timeOptimizer(optimize, raw, repeats, result, counter));
+            }
+        }
+        std::cout << problem << ": " << runs << " raw paths compared" << std::endl;
+        return true;
+    }
 }  // namespace
 
 int main(int argc, char **argv)
@@ -160,7 +201,7 @@ int main(int argc, char **argv)
     unsigned int runs = 20;
     unsigned int repeats = 5;
     std::uint_fast32_t seed = 1;
-    app.add_option("--out", outDir, "directory for optimizer_comparison.csv and scaling.csv");
+    app.add_option("--out", outDir, "directory for optimizer_comparison.csv, spaces_comparison.csv and scaling.csv");
     app.add_option("--runs", runs, "raw paths per problem")->check(CLI::PositiveNumber);
     app.add_option("--repeats", repeats, "timed repetitions of each optimiser on each path (median kept)")
         ->check(CLI::PositiveNumber);
@@ -178,6 +219,9 @@ int main(int argc, char **argv)
         .set("single_repetition_states", kSingleRepetitionStates);
     settings.writeBeside(outDir + "/optimizer_comparison.csv");
     settings.writeBeside(outDir + "/scaling.csv");
+    settings.set("user_space_margin", benchmarks::kUserSpaceMargin)
+        .set("user_space_check_step", benchmarks::kUserSpaceCheckStep);
+    settings.writeBeside(outDir + "/spaces_comparison.csv");
 
     std::ofstream out(outDir + "/optimizer_comparison.csv");
     out << std::setprecision(10)
@@ -188,24 +232,15 @@ int main(int argc, char **argv)
         std::vector<std::pair<std::string, Optimizer>> optimizers;
         for (const Method &m : methods())
             optimizers.emplace_back(m.name, m.make(problem.si));
-        for (unsigned int run = 0; run < runs; ++run)
-        {
-            og::PathGeometric raw(problem.si);
-            if (!planRaw(problem, raw))
-            {
-                std::cerr << problem.name << ": RRTConnect found no path in run " << run << std::endl;
-                return 1;
-            }
-            for (const auto &[name, optimize] : optimizers)
-            {
-                og::PathGeometric result(problem.si);
-                const Timing timing = timeOptimizer(optimize, raw, repeats, result);
-                out << problem.name << ',' << run << ',' << name << ',' << raw.length() << ',' << raw.getStateCount()
-                    << ',' << result.length() << ',' << result.getStateCount() << ',' << problem.optimum << ','
-                    << timing.seconds << ',' << timing.inputCheckSeconds << ',' << result.check() << '\n';
-            }
-        }
-        std::cout << problem.name << ": " << runs << " raw paths compared" << std::endl;
+        const auto write = [&](unsigned int run, const std::string &name, const og::PathGeometric &raw,
+                               const og::PathGeometric &result, const Timing &timing) {
+            out << problem.name << ',' << run << ',' << name << ',' << raw.length() << ',' << raw.getStateCount() << ','
+                << result.length() << ',' << result.getStateCount() << ',' << problem.optimum << ',' << timing.seconds
+                << ',' << timing.inputCheckSeconds << ',' << result.check() << '\n';
+        };
+        if (!compareOnRawPaths(problem.name, problem.si, problem.start, problem.goal, optimizers, runs, repeats,
+                               nullptr, write))
+            return 1;
     }
 
     // Cost against input size, on R² without obstacles.
@@ -226,5 +261,30 @@ int main(int argc, char **argv)
         }
     }
     std::cout << "scaling written" << std::endl;
+
+    // Spaces a user brings: simplifyMax and LocalPursuit under the user's own discrete check, re-checked independently.
+    std::ofstream spaces(outDir + "/spaces_comparison.csv");
+    spaces << std::setprecision(10)
+           << "problem,run,method,initial_length,initial_states,final_length,final_states,seconds,motion_checks,valid,"
+              "valid_independent\n";
+    for (const benchmarks::UserSpaceProblem &problem : benchmarks::userSpaceProblems(seed))
+    {
+        auto counter =
+            std::make_shared<benchmarks::CountingMotionValidator>(problem.si, problem.si->getMotionValidator());
+        problem.si->setMotionValidator(counter);
+        std::vector<std::pair<std::string, Optimizer>> optimizers;
+        for (const Method &m : methods())
+            if (m.name == "simplifyMax" || m.name == "LocalPursuit")
+                optimizers.emplace_back(m.name, m.make(problem.si));
+        const auto write = [&](unsigned int run, const std::string &name, const og::PathGeometric &raw,
+                               const og::PathGeometric &result, const Timing &timing) {
+            spaces << problem.name << ',' << run << ',' << name << ',' << raw.length() << ',' << raw.getStateCount()
+                   << ',' << result.length() << ',' << result.getStateCount() << ',' << timing.seconds << ','
+                   << timing.motionChecks << ',' << result.check() << ',' << problem.independentlyValid(result) << '\n';
+        };
+        if (!compareOnRawPaths(problem.name, problem.si, problem.start, problem.goal, optimizers, runs, repeats,
+                               counter.get(), write))
+            return 1;
+    }
     return 0;
 }

@@ -5,6 +5,8 @@
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/geometric/PathGeometric.h>
 
+#include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -39,6 +41,38 @@ namespace ompl_ext::benchmarks
 
     /** The four problems above, in that order. */
     std::vector<Problem> openSpaceProblems();
+
+    /** A problem on a space an OMPL user brings, set up as such a user would: a validity checker of their own (a
+        margin kept from ball obstacles) and OMPL's DiscreteMotionValidator at a fixed resolution; with an independent
+        check of a path by exact geometry at margin 0. */
+    struct UserSpaceProblem
+    {
+        std::string name;
+        ob::SpaceInformationPtr si;
+        ob::ScopedState<> start;
+        ob::ScopedState<> goal;
+        std::function<bool(const og::PathGeometric &)> independentlyValid;  ///< false for an empty path
+    };
+
+    /** Margin every user-space problem keeps from its obstacles, and its discrete check's largest step (in the
+        space's distance). A chord of that step cannot cross a ball of radius R ≥ 1 inflated by the margin m (its
+        sagitta s²/(8(R + m)) is below m), so the discrete check is sound for the point robot of ballsRn. */
+    constexpr double kUserSpaceMargin = 0.05;
+    constexpr double kUserSpaceCheckStep = 0.2;
+
+    /** R^n, a point robot among 12 balls (radius 1 to 2) near the diagonal of [0, 10]^n, from near the origin to
+        near (10, ..., 10); the world, start and goal drawn from \e seed. Independent check: closed-form distance of
+        every segment to every ball. */
+    UserSpaceProblem ballsRn(unsigned int n, std::uint_fast32_t seed);
+
+    /** R² × SO(2) × R (an ompl::base::CompoundStateSpace, weights 1, 0.5, 1): a disc robot (radius 0.3) at (x, y)
+        with an arm from its centre, at angle θ and of length 0.5 + h for h in [0, 1], among 12 discs (radius 1 to 2)
+        near the diagonal of [0, 10]²; drawn from \e seed. Independent check: exact disc and arm distances at 16
+        samples per discrete-check step of every motion. */
+    UserSpaceProblem armAmongDiscs(std::uint_fast32_t seed);
+
+    /** ballsRn(3), ballsRn(7) and armAmongDiscs, each from its own seed derived from \e seed. */
+    std::vector<UserSpaceProblem> userSpaceProblems(std::uint_fast32_t seed);
 }  // namespace ompl_ext::benchmarks
 
 #endif

@@ -8,6 +8,7 @@
 // (with the runs it took down) instead of ending the campaign. Writes one CSV row per space.
 #include "FineCollisionCheck.h"
 #include "RunSettings.h"
+#include "SegmentPointDistance.h"
 
 #include "ompl_ext/LocalPursuit.h"
 #include "ompl_ext/environment/Environment.h"
@@ -355,14 +356,6 @@ namespace
         double radius;
     };
 
-    /** Distance from the segment a-b to \e c (closed form). */
-    double segmentPointDistance(const Eigen::VectorXd &a, const Eigen::VectorXd &b, const Eigen::VectorXd &c)
-    {
-        const Eigen::VectorXd ab = b - a;
-        const double t = ab.squaredNorm() > 0.0 ? std::clamp((c - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0) : 0.0;
-        return (a + t * ab - c).norm();
-    }
-
     /** R^n (position = the state) or SE(3) (position = its translation; a ball robot of radius \e body). Valid
         states keep the robot at least \e margin from every ball; motions are checked at steps of at most
         \e sampleStep, which a chord of a ball inflated by the margin cannot cross: its sagitta s²/(8(R+m)) is below
@@ -439,7 +432,7 @@ namespace
             {
                 const Eigen::VectorXd a = position(p.getState(i)), b = position(p.getState(i + 1));
                 for (const Ball &ball : *balls)
-                    if (segmentPointDistance(a, b, ball.center) <= ball.radius + body)
+                    if (benchmarks::segmentPointDistance(a, b, ball.center) <= ball.radius + body)
                         return false;
             }
             return true;

@@ -32,6 +32,13 @@ def open_space_section(results, out):
                                  load.settings(results, "optimizer_comparison.csv"))
 
 
+def spaces_section(results, out):
+    if not load.exists(results, "spaces_comparison.csv"):
+        return
+    render.spaces_comparison(out, compute.spaces_comparison(load.rows(results, "spaces_comparison.csv")),
+                             load.settings(results, "spaces_comparison.csv"))
+
+
 def obstacle_section(results, out):
     files = sorted(f for f in os.listdir(results) if f.startswith("obstacle_comparison") and f.endswith(".csv"))
     if not files:
@@ -146,8 +153,8 @@ def fuzz_section(results, out):
     render.fuzz(out, load.rows(results, "fuzz.csv"), settings)
 
 
-SECTIONS = (paper_section, open_space_section, obstacle_section, planner_section, spatial_planner_section,
-            scaling_section, terrain_section, formation_section, stress_section, fuzz_section)
+SECTIONS = (paper_section, open_space_section, obstacle_section, spaces_section, planner_section,
+            spatial_planner_section, scaling_section, terrain_section, formation_section, stress_section, fuzz_section)
 
 
 def main():

@@ -75,6 +75,29 @@ def open_space_comparison(rows):
     return {"runs": runs, "rows": table}
 
 
+def spaces_comparison(rows):
+    """One figure row per problem and method, against simplifyMax on the same raw path: the median per-path length
+    and time ratios, how many paths came out shorter, valid counts under the problem's own check and the independent
+    one, the median time and the median motion checks per output motion."""
+    groups, problems, methods, runs = by_problem_and_method(rows)
+    table = []
+    for p in problems:
+        base = {r["run"]: r for r in groups[(p, "simplifyMax")]}
+        for m in methods:
+            g = groups[(p, m)]
+            table.append({
+                "problem": p, "method": m, "count": len(g),
+                "length_ratio": median(float(r["final_length"]) / float(base[r["run"]]["final_length"]) for r in g),
+                "shorter": sum(float(r["final_length"]) < float(base[r["run"]]["final_length"]) for r in g),
+                "time_ratio": median(float(r["seconds"]) / float(base[r["run"]]["seconds"]) for r in g),
+                "median_seconds": median(float(r["seconds"]) for r in g),
+                "valid": sum(int(r["valid"]) for r in g),
+                "valid_independent": sum(int(r["valid_independent"]) for r in g),
+                "checks_per_motion": median(int(r["motion_checks"]) / (int(r["final_states"]) - 1) for r in g),
+            })
+    return {"runs": runs, "rows": table}
+
+
 def obstacle_comparison(rows):
     """Rows of every obstacle_comparison*.csv (their 'problem' becomes 'problem [check]'): the reference of each
     problem (its optimum, else the shortest output that passes the strict check), and per problem and method the

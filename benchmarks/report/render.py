@@ -155,6 +155,28 @@ def open_space_comparison(out, figures, settings):
     out.append("")
 
 
+def spaces_comparison(out, figures, settings):
+    out.append("## Optimiser comparison on spaces a user brings\n")
+    out.append(f"{figures['runs']} raw {settings['raw_planner']} paths per problem, set up as an OMPL user would: "
+               "their own state validity checker (a point, or a disc robot with an arm, kept "
+               f"{settings['user_space_margin']:g} from ball obstacles) and OMPL's DiscreteMotionValidator at steps of "
+               f"{settings['user_space_check_step']:g}. r3_balls and r7_balls are R³ and R⁷ "
+               "(RealVectorStateSpace) among 12 balls; r2_so2_r_arm is a CompoundStateSpace R² × SO(2) × R (position, "
+               "arm angle, arm extension). Each problem's direct start–goal motion is blocked. Ratios are to "
+               "simplifyMax on the same path (median over paths); time = median wall time of "
+               f"{settings['repeats']:g} repetitions. 'valid' counts paths that pass the problem's own check, "
+               "'independent' those that pass exact geometry at margin 0 (closed-form segment–ball distances on R^n, "
+               "16 samples per check step on the compound space).\n")
+    out.append("| problem | method | length / simplifyMax | shorter | valid | independent | median time [µs] "
+               "| time / simplifyMax | checks / output motion |")
+    out.append("|---|---|---:|---:|---:|---:|---:|---:|---:|")
+    for r in figures["rows"]:
+        out.append(f"| {r['problem']} | {r['method']} | {r['length_ratio']:.4f} | {r['shorter']}/{r['count']} | "
+                   f"{r['valid']}/{r['count']} | {r['valid_independent']}/{r['count']} | "
+                   f"{1e6 * r['median_seconds']:.1f} | {r['time_ratio']:.2f} | {r['checks_per_motion']:.1f} |")
+    out.append("")
+
+
 def obstacle_comparison(out, results, figures, settings_by_file, cost, optimal=None):
     """\settings_by_file: {CSV name: what the run that wrote it ran with}; \\cost and \\optimal: the clearance-cost
     and optimal-class tables with their settings, or None."""

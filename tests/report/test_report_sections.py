@@ -102,6 +102,22 @@ class OpenSpace(Section):
         self.assertIn("Δ = L₀/10 with ε = Δ/8", text)
 
 
+class Spaces(Section):
+    def test_ratios_to_simplify_max_counts_and_settings(self):
+        rows = compute.spaces_comparison(load.rows(self.results, "spaces_comparison.csv"))["rows"]
+        lp = next(r for r in rows if r["method"] == "LocalPursuit")
+        self.assertAlmostEqual(lp["length_ratio"], (0.98 + 1.05) / 2)  # 9.8/10 and 12.6/12
+        self.assertEqual(lp["shorter"], 1)
+        self.assertAlmostEqual(lp["time_ratio"], 1.25)  # per-path ratios 2 and 0.5
+        self.assertAlmostEqual(lp["checks_per_motion"], 16.0)  # 60/3 and 48/4
+        self.assertEqual((lp["valid"], lp["valid_independent"], lp["count"]), (2, 1, 2))
+        text = self.rendered(make_report.spaces_section)
+        self.assertIn("kept 0.07 from ball obstacles", text)
+        self.assertIn("at steps of 0.3", text)
+        self.assertIn("median wall time of 7 repetitions", text)
+        self.assertIn("| r3_balls | LocalPursuit | 1.0150 | 1/2 | 2/2 | 1/2 | 1500.0 | 1.25 | 16.0 |", text)
+
+
 class Obstacles(Section):
     def test_reference_is_the_shortest_strictly_valid_output(self):
         figures = compute.obstacle_comparison(load.rows(self.results, "obstacle_comparison.csv"))
@@ -302,8 +318,8 @@ class WholeReport(Section):
         with open(os.path.join(self.results, "REPORT.md")) as f:
             report = f.read()
         for heading in ("## The paper's experiments", "## Optimiser comparison v1", "## Optimiser comparison among "
-                        "obstacles", "## Cost against input size", "## Uneven terrain", "## The robot formation",
-                        "## Reliability at scale", "## Fuzzing"):
+                        "obstacles", "## Optimiser comparison on spaces a user brings", "## Cost against input size",
+                        "## Uneven terrain", "## The robot formation", "## Reliability at scale", "## Fuzzing"):
             self.assertIn(heading, report)
 
 

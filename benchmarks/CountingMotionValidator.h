@@ -1,0 +1,39 @@
+#ifndef OMPL_EXT_BENCHMARKS_COUNTING_MOTION_VALIDATOR_
+#define OMPL_EXT_BENCHMARKS_COUNTING_MOTION_VALIDATOR_
+
+#include <ompl/base/MotionValidator.h>
+
+#include <utility>
+
+namespace ompl_ext::benchmarks
+{
+    /** Counts the motion checks an optimiser makes (PathSimplifier does not report them), passing each on. */
+    class CountingMotionValidator : public ompl::base::MotionValidator
+    {
+    public:
+        CountingMotionValidator(const ompl::base::SpaceInformationPtr &si, ompl::base::MotionValidatorPtr inner)
+          : ompl::base::MotionValidator(si), inner_(std::move(inner))
+        {
+        }
+
+        bool checkMotion(const ompl::base::State *s1, const ompl::base::State *s2) const override
+        {
+            ++count;
+            return inner_->checkMotion(s1, s2);
+        }
+
+        bool checkMotion(const ompl::base::State *s1, const ompl::base::State *s2,
+                         std::pair<ompl::base::State *, double> &last) const override
+        {
+            ++count;
+            return inner_->checkMotion(s1, s2, last);
+        }
+
+        mutable unsigned long count{0};
+
+    private:
+        ompl::base::MotionValidatorPtr inner_;
+    };
+}  // namespace ompl_ext::benchmarks
+
+#endif
