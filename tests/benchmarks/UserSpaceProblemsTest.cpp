@@ -9,7 +9,6 @@
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/geometric/SimpleSetup.h>
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
-#include <ompl/util/RandomNumbers.h>
 
 #include <gtest/gtest.h>
 
@@ -83,7 +82,6 @@ TEST(UserSpaceProblems, PursuitNeverLengthensAndStaysValidUnderBothChecks)
         for (const bm::UserSpaceProblem &problem : bm::userSpaceProblems(seed))
         {
             SCOPED_TRACE(problem.name + " seed " + std::to_string(seed));
-            ompl::RNG::setSeed(seed);
             og::PathGeometric path = rawPath(problem);
             const double before = path.length();
             const bool independentBefore = problem.independentlyValid(path);
