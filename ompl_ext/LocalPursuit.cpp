@@ -141,12 +141,13 @@ namespace ompl_ext
         class Pursuit
         {
         public:
-            Pursuit(const ob::SpaceInformationPtr &si, const og::PathGeometric &leaderPath, double separation,
-                    double step, double searchResolution, bool placeCorners, MotionChecker &checkMotion,
-                    std::vector<char> &trailMotionChecked, og::PathGeometric &follower)
+            Pursuit(const ob::SpaceInformationPtr &si, const og::PathGeometric &leaderPath,
+                    std::vector<double> leaderArcs, double separation, double step, double searchResolution,
+                    bool placeCorners, MotionChecker &checkMotion, std::vector<char> &trailMotionChecked,
+                    og::PathGeometric &follower)
               : si_(si)
               , leaderPath_(leaderPath)
-              , trail_(si, leaderPath)
+              , trail_(si, leaderPath, std::move(leaderArcs))
               , length_(trail_.length())
               , step_(step)
               , searchTolerance_(step * magic::kSightSearchFraction * searchResolution)
@@ -658,15 +659,17 @@ namespace ompl_ext
         };
 
         /** One iteration: a follower's trip behind \e path (behind it reversed when \e reversed, the follower's
-            trail then reversed back), its redundant states dropped, into \e follower; \e record gets its figures,
-            accepted if no longer than \e length. \e motionChecked says which of \e path's motions have passed
-            checkMotion (updated with those the trip checks; on INVALID_TRAIL_MOTION, \e invalidMotion is the
-            path's motion that failed). \e leader is scratch for the reversed path. */
-        PursuitOutcome runIteration(const ob::SpaceInformationPtr &si, const og::PathGeometric &path, double length,
-                                    bool reversed, const SeparationSchedule &schedule, MotionChecker &checkMotion,
-                                    std::vector<char> &motionChecked, std::size_t &invalidMotion,
-                                    const ob::PlannerTerminationCondition &ptc, og::PathGeometric &leader,
-                                    og::PathGeometric &follower, LocalPursuit::IterationSummary &record)
+            trail then reversed back), its redundant states dropped, into \e follower, and its arc lengths
+            (Trail::arcLengths) into \e followerArcs; \e record gets its figures, accepted if no longer than \e path,
+            whose arc lengths are \e arcs. \e motionChecked says which of \e path's motions have passed checkMotion
+            (updated with those the trip checks; on INVALID_TRAIL_MOTION, \e invalidMotion is the path's motion that
+            failed). \e leader is scratch for the reversed path. */
+        PursuitOutcome runIteration(const ob::SpaceInformationPtr &si, const og::PathGeometric &path,
+                                    const std::vector<double> &arcs, bool reversed, const SeparationSchedule &schedule,
+                                    MotionChecker &checkMotion, std::vector<char> &motionChecked,
+                                    std::size_t &invalidMotion, const ob::PlannerTerminationCondition &ptc,
+                                    og::PathGeometric &leader, og::PathGeometric &follower,
+                                    std::vector<double> &followerArcs, LocalPursuit::IterationSummary &record)
         {
             const ompl::time::point start = ompl::time::now();
             checkMotion.reversed = reversed;
@@ -682,8 +685,10 @@ namespace ompl_ext
             record.placedCorners = !schedule.automatic() || record.iteration > 1;
             if (reversed)
                 std::reverse(motionChecked.begin(), motionChecked.end());
-            Pursuit pursuit(si, reversed ? leader : path, record.separation, record.step, schedule.searchResolution(),
-                            record.placedCorners, checkMotion, motionChecked, follower);
+            // The reversed path's arcs are summed anew: the space's distance backwards may round differently.
+            Pursuit pursuit(si, reversed ? leader : path, reversed ? Trail::arcLengths(*si, leader) : arcs,
+                            record.separation, record.step, schedule.searchResolution(), record.placedCorners,
+                            checkMotion, motionChecked, follower);
             const PursuitOutcome outcome = pursuit.run(ptc);
             if (reversed)
                 std::reverse(motionChecked.begin(), motionChecked.end());
@@ -698,9 +703,10 @@ namespace ompl_ext
                     [&pursuit](std::size_t from, const ob::State *to) { return pursuit.knownHidden(from, to); });
                 if (reversed)
                     follower.reverse();
-                record.length = follower.length();
+                followerArcs = Trail::arcLengths(*si, follower);
+                record.length = followerArcs.back();
                 record.states = follower.getStateCount();
-                record.accepted = record.length <= length;
+                record.accepted = record.length <= arcs.back();
             }
             checkMotion.reversed = false;
             record.seconds = ompl::time::seconds(ompl::time::now() - start);
@@ -906,6 +912,7 @@ namespace ompl_ext
             si_->setup();
         MotionChecker checkMotion(si_);
         std::vector<char> motionChecked;  // per motion of path: has it passed checkMotion?
+        std::vector<double> arcs;         // per state of path: its arc length (Trail::arcLengths)
         auto finish = [&](Termination termination, std::string message) {
             // The path returned is valid: the input's motions not checked yet (no trip was accepted) are checked now.
             if (termination != Termination::INVALID_INPUT)
@@ -918,7 +925,7 @@ namespace ompl_ext
             summary.message = std::move(message);
             if (termination == Termination::INVALID_INPUT)
                 OMPL_ERROR("LocalPursuit: %s; the path is left unchanged", summary.message.c_str());
-            summary.finalLength = termination == Termination::INVALID_INPUT ? summary.initialLength : path.length();
+            summary.finalLength = termination == Termination::INVALID_INPUT ? summary.initialLength : arcs.back();
             summary.finalStates = path.getStateCount();
             summary.motionChecks = checkMotion.count;
             summary.motionChecksByStep = checkMotion.byStep;
@@ -941,15 +948,17 @@ namespace ompl_ext
         if (!why.empty())
             return finish(Termination::INVALID_INPUT, why);
 
-        summary.initialLength = path.length();
+        arcs = Trail::arcLengths(*si_, path);
+        summary.initialLength = arcs.back();
         SeparationSchedule schedule(options_, summary.initialLength);
-        double length = summary.initialLength;
         og::PathGeometric leader(si_);
         og::PathGeometric follower(si_);
+        std::vector<double> followerArcs;
         for (unsigned int iteration = 1; iteration <= options_.maxIterations; ++iteration)
         {
             if (path.getStateCount() == 2)
                 return finish(Termination::CONVERGED, "the path is a single valid motion, no path is shorter");
+            const double length = arcs.back();
             if (length <= 0.0)
                 return finish(Termination::CONVERGED, "the path has zero length");
             if (ptc)
@@ -959,8 +968,8 @@ namespace ompl_ext
             record.iteration = iteration;
             const bool reversed = options_.alternateDirection && iteration % 2 == 0;
             std::size_t invalidMotion = 0;
-            const PursuitOutcome outcome = runIteration(si_, path, length, reversed, schedule, checkMotion,
-                                                        motionChecked, invalidMotion, ptc, leader, follower, record);
+            const PursuitOutcome outcome = runIteration(si_, path, arcs, reversed, schedule, checkMotion, motionChecked,
+                                                        invalidMotion, ptc, leader, follower, followerArcs, record);
             if (outcome == PursuitOutcome::INVALID_TRAIL_MOTION)
                 return finish(Termination::INVALID_INPUT, invalidMotionMessage(invalidMotion));
             if (outcome == PursuitOutcome::INTERRUPTED)
@@ -973,7 +982,7 @@ namespace ompl_ext
             {
                 improvement = (length - record.length) / length;
                 path.getStates().swap(follower.getStates());  // the follower's states become the path (no copies)
-                length = record.length;
+                arcs.swap(followerArcs);
                 motionChecked.assign(path.getStateCount() - 1, 1);  // the follower's motions, and those spliced on
                 if (options_.iterationCallback && options_.iterationCallback(path) == CallbackReturn::STOP)
                     return finish(Termination::CALLBACK_STOP, "the iteration callback asked to stop");

@@ -1,16 +1,36 @@
 #include "ompl_ext/Trail.h"
 
 #include <algorithm>
+#include <stdexcept>
+#include <string>
 
 namespace ompl_ext
 {
     Trail::Trail(ompl::base::SpaceInformationPtr si, const ompl::geometric::PathGeometric &path)
-      : si_(std::move(si)), states_(path.getStateCount()), arc_(states_.size(), 0.0)
+      : Trail(si, path, arcLengths(*si, path))
+    {
+    }
+
+    Trail::Trail(ompl::base::SpaceInformationPtr si, const ompl::geometric::PathGeometric &path,
+                 std::vector<double> arcs)
+      : si_(std::move(si)), states_(path.getStateCount()), arc_(std::move(arcs))
     {
         for (std::size_t i = 0; i < states_.size(); ++i)
             states_[i] = path.getState(i);
-        for (std::size_t i = 1; i < states_.size(); ++i)
-            arc_[i] = arc_[i - 1] + si_->distance(states_[i - 1], states_[i]);
+        if (states_.empty() || arc_.size() != states_.size())
+            throw std::invalid_argument("Trail: a path of " + std::to_string(states_.size()) + " state(s) with " +
+                                        std::to_string(arc_.size()) +
+                                        " arc length(s); at least one state, an arc "
+                                        "length per state");
+    }
+
+    std::vector<double> Trail::arcLengths(const ompl::base::SpaceInformation &si,
+                                          const ompl::geometric::PathGeometric &path)
+    {
+        std::vector<double> arcs(path.getStateCount(), 0.0);
+        for (std::size_t i = 1; i < arcs.size(); ++i)
+            arcs[i] = arcs[i - 1] + si.distance(path.getState(i - 1), path.getState(i));
+        return arcs;
     }
 
     void Trail::pointAt(double s, ompl::base::State *out) const

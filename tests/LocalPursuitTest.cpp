@@ -42,7 +42,7 @@ namespace
             si->equalStates(input.getState(input.getStateCount() - 1), output.getState(output.getStateCount() - 1)));
         EXPECT_TRUE(output.check());
         EXPECT_LE(output.length(), input.length());
-        EXPECT_NEAR(summary.finalLength, output.length(), 1e-12);
+        EXPECT_EQ(summary.finalLength, output.length());
         // Theorem 1, not the safety net: every follower's trail is no longer than its leader's.
         double previous = summary.initialLength;
         for (const auto &it : summary.iterations)

@@ -7,6 +7,10 @@
 
 #include <gtest/gtest.h>
 
+#include <stdexcept>
+#include <string>
+#include <vector>
+
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
 using ompl_ext::Trail;
@@ -40,4 +44,33 @@ TEST(Trail, FindsVerticesAndPointsByArcLength)
     trail.pointAt(5.0, s.get());
     EXPECT_DOUBLE_EQ(s[0], 3.0);
     EXPECT_DOUBLE_EQ(s[1], 2.0);
+}
+
+// LocalPursuit hands a path's arc lengths from one trip to the next and reports the last as the path's length: on
+// every test space it must be exactly PathGeometric::length(), and a trail given arcs must take them as they are.
+TEST(Trail, ArcLengthsSumTheSpacesDistancesAsPathLengthDoes)
+{
+    for (const std::string &name : ompl_ext::test::spaceNames())
+        for (std::uint_fast32_t seed : {1u, 2u, 3u})
+        {
+            const auto si = ompl_ext::test::makeSpaceInformation(name);
+            ompl::RNG rng(seed);
+            const og::PathGeometric path = ompl_ext::test::randomPath(si, rng, 6);
+            const std::vector<double> arcs = Trail::arcLengths(*si, path);
+            ASSERT_EQ(arcs.size(), path.getStateCount());
+            EXPECT_EQ(arcs.front(), 0.0);
+            EXPECT_EQ(arcs.back(), path.length()) << name << ", seed " << seed;
+            const Trail trail(si, path, arcs);
+            for (std::size_t i = 0; i < arcs.size(); ++i)
+                EXPECT_EQ(trail.vertexArc(i), arcs[i]);
+        }
+}
+
+TEST(Trail, RejectsArcsThatDoNotMatchThePath)
+{
+    const auto si = ompl_ext::test::makeSpaceInformation("r2");
+    ompl::RNG rng(1);
+    const og::PathGeometric path = ompl_ext::test::randomPath(si, rng, 3);
+    EXPECT_THROW(Trail(si, path, {0.0, 1.0}), std::invalid_argument);
+    EXPECT_THROW(Trail(si, og::PathGeometric(si), {}), std::invalid_argument);
 }

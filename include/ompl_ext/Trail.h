@@ -21,6 +21,12 @@ namespace ompl_ext
 
         /** \brief The trail of \e path (at least one state) in \e si's space. */
         Trail(ompl::base::SpaceInformationPtr si, const ompl::geometric::PathGeometric &path);
+        /** \brief The trail of \e path whose arc lengths are known: \e arcs as arcLengths() gives them. */
+        Trail(ompl::base::SpaceInformationPtr si, const ompl::geometric::PathGeometric &path, std::vector<double> arcs);
+        /** \brief Arc length from the start to each state of \e path (at least one state): the space's distances
+            summed in order, so the last is exactly PathGeometric::length(). */
+        static std::vector<double> arcLengths(const ompl::base::SpaceInformation &si,
+                                              const ompl::geometric::PathGeometric &path);
 
         /** \brief The total arc length. */
         double length() const
