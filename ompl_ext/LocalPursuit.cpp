@@ -256,22 +256,36 @@ namespace ompl_ext
             }
 
             /** The leader if visible, else the farthest trail point in sight, else (standing on the trail with
-                nothing farther in sight) a walk along the trail. False if the follower can go nowhere. */
+                nothing farther in sight) a walk along the trail. False if the follower can go nowhere. The follower
+                looks for the leader first while it saw it at its last look (in open space, always). Once the leader
+                is hidden (behind obstacles), it gallops along the trail first and looks for the leader only if no
+                trail vertex it probed on the way is hidden: a leader hidden behind a hidden vertex is the rule
+                there, and one in sight past it an exception this passes over for a shorter step. */
             bool retarget()
             {
                 targetBehindCorner_ = false;
                 trail_.pointAt(leaderArc_, leader_.get());
-                if (StepScope scope(checkMotion_, &Counts::leader); checkMotion_(q_.get(), leader_.get()))
+                const bool leaderFirst = leaderInSight_;
+                if (leaderFirst)
+                    leaderInSight_ = leaderVisible();
+                const double reachable = leaderInSight_ ? leaderArc_ : farthestVisibleArc(!leaderFirst);
+                if (leaderInSight_)
                 {
                     aimAt(leaderArc_, false);
                     return true;
                 }
-                const double reachable = farthestVisibleArc();
                 if (reachable > targetArc_)
                     aimAt(reachable, true);
                 else if (followerAtTarget_)
                     return walkTrail();
                 return true;
+            }
+
+            /** True if checkMotion passes the motion from the follower to the leader (in leader_). */
+            bool leaderVisible()
+            {
+                const StepScope scope(checkMotion_, &Counts::leader);
+                return checkMotion_(q_.get(), leader_.get());
             }
 
             /** True if checkMotion passes the motion from the follower to the trail point at \e arc. */
@@ -281,13 +295,15 @@ namespace ompl_ext
                 return checkMotion_(q_.get(), probe_.get());
             }
 
-            /** The farthest trail point in [target, leader] that checkMotion passes from the follower (the leader is
-                not), to within the search tolerance; the target's arc if none beyond it. Gallops forward from the
-                target, then bisects: the next trail vertex, then every 2nd, 4th, ... one after it while in sight;
+            /** The farthest trail point in [target, leader) that checkMotion passes from the follower, to within the
+                search tolerance; the target's arc if none beyond it. With \e lookForLeader (the leader not checked
+                yet), the leader itself if every trail vertex probed before it is in sight and it is too (then
+                leaderInSight_ is set). Gallops forward from the target, then bisects: the next trail vertex, then
+                every 2nd, 4th, ... one after it while in sight;
                 from the last point in sight, strides doubling from the tolerance while in sight; then bisection
                 between the last point in sight and the first one not. Behind a taut leader the farthest point in
                 sight lies just beyond the next vertex, which this finds in three probes. */
-            double farthestVisibleArc()
+            double farthestVisibleArc(bool lookForLeader)
             {
                 const StepScope scope(checkMotion_, &Counts::sightSearch);
                 double reachable = targetArc_;
@@ -309,6 +325,11 @@ namespace ompl_ext
                         break;
                     }
                     reachable = arc;
+                }
+                if (lookForLeader && blocked == leaderArc_ && leaderVisible())
+                {
+                    leaderInSight_ = true;
+                    return leaderArc_;
                 }
                 for (double stride = searchTolerance_; blocked - reachable > searchTolerance_; stride *= 2)
                 {
@@ -530,6 +551,7 @@ namespace ompl_ext
             std::size_t targetCheckedFrom_{0};  ///< index of the follower state from which checkMotion passed to the
                                                 ///< target
             bool followerAtTarget_{true};
+            bool leaderInSight_{true};        ///< at the follower's last look for the leader
             bool targetBehindCorner_{false};  ///< the target is the farthest trail point in sight, the leader is not
             // The last time the follower stood on a trail vertex: its trail's size then, and the vertex.
             std::size_t spliceStates_{1};
