@@ -29,10 +29,11 @@ namespace ompl_ext
         when the leader is \e separation (Δ) along the trail, and at every \e step (ε) the leader advances ε and
         the follower moves ε along the space's own interpolation curve toward the leader's new position. If
         that motion is invalid, the follower pursues the farthest point of the leader's trail that it can reach
-        by a valid motion. The follower's trail is the next path. By the triangle inequality the new path is
-        never longer (Theorem 1 of the paper); this holds for quasi-metrics too, so Dubins and Reeds-Shepp
-        spaces work through the same code. Only SpaceInformation is used: distance, interpolate, checkMotion,
-        state allocation.
+        by a valid motion (once the leader is hidden, the follower looks along the trail first and checks the
+        leader only if the trail vertices it probed are in sight). The follower's trail is the next path. By the
+        triangle inequality the new path is never longer (Theorem 1 of the paper); this holds for quasi-metrics
+        too, so Dubins and Reeds-Shepp spaces work through the same code. Only SpaceInformation is used: distance,
+        interpolate, checkMotion, state allocation.
 
         Guarantees: the result starts and ends at the input's states, every segment passes checkMotion, and
         it is never longer than the input. An iteration that would lengthen the path is rejected. Invalid input
