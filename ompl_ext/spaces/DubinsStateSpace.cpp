@@ -56,6 +56,12 @@ namespace ompl_ext::spaces
             std::size_t next_{0};
         };
 
+        CurveCache &threadCurveCache()
+        {
+            thread_local CurveCache cache;
+            return cache;
+        }
+
         /** A piece of a car's curve: its turn (+1 left, -1 right, 0 straight, signed by the gear) and length. */
         struct Piece
         {
@@ -151,11 +157,28 @@ namespace ompl_ext::spaces
             return std::abs(x - d) < kEndTolerance && std::abs(y) < kEndTolerance && headingError < kEndTolerance;
         }
 
+        /** The normalised input of the solver: the distance \e d in turning radii, the headings \e alpha and \e beta
+            relative to the line joining the positions, and their cosines and sines (computed once for all words). */
+        struct WordInput
+        {
+            WordInput(double d, double alpha, double beta)
+              : d(d)
+              , alpha(alpha)
+              , beta(beta)
+              , ca(std::cos(alpha))
+              , sa(std::sin(alpha))
+              , cb(std::cos(beta))
+              , sb(std::sin(beta))
+            {
+            }
+            double d, alpha, beta, ca, sa, cb, sb;
+        };
+
         /** One word's segment lengths (t, p, q), or nothing where the word does not exist. Formulas of Shkel &
             Lumelsky as in OMPL 1.5.2, so lengths agree with OMPL's bit for bit. */
-        std::optional<Path> word(int index, double d, double alpha, double beta)
+        std::optional<Path> word(int index, const WordInput &in)
         {
-            const double ca = std::cos(alpha), sa = std::sin(alpha), cb = std::cos(beta), sb = std::sin(beta);
+            const double d = in.d, alpha = in.alpha, beta = in.beta, ca = in.ca, sa = in.sa, cb = in.cb, sb = in.sb;
             const Segment *type = ob::DubinsStateSpace::dubinsPathType[index];
             double t = 0.0, p = 0.0, q = 0.0;
             switch (index)
@@ -236,18 +259,21 @@ namespace ompl_ext::spaces
         if (d < kEndTolerance && std::abs(alpha - beta) < kEndTolerance)
             return Path(ob::DubinsStateSpace::dubinsPathType[0], 0, d, 0);
 
-        Path best;
+        // The words that exist, shortest first (equal ones in OMPL's order): the answer is the first that reaches
+        // the goal, so the longer ones need not be integrated.
+        const WordInput in(d, alpha, beta);
+        const double none = Path().length();
+        std::array<Path, 6> candidates;
+        std::size_t count = 0;
         for (int index = 0; index < 6; ++index)
-        {
-            const std::optional<Path> candidate = word(index, d, alpha, beta);
-            if (!candidate)
-                continue;
-            if (!reachesGoal(candidate->type_, candidate->length_, d, alpha, beta))
-                continue;
-            if (candidate->length() < best.length())
-                best = *candidate;
-        }
-        return best;
+            if (const std::optional<Path> candidate = word(index, in); candidate && candidate->length() < none)
+                candidates[count++] = *candidate;
+        std::stable_sort(candidates.begin(), candidates.begin() + count,
+                         [](const Path &a, const Path &b) { return a.length() < b.length(); });
+        for (std::size_t k = 0; k < count; ++k)
+            if (reachesGoal(candidates[k].type_, candidates[k].length_, d, alpha, beta))
+                return candidates[k];
+        return Path();
     }
 
     DubinsStateSpace::DubinsStateSpace(double turningRadius, bool isSymmetric)
@@ -307,7 +333,7 @@ namespace ompl_ext::spaces
 
     DubinsStateSpace::DubinsPath DubinsStateSpace::curve(const ob::State *from, const ob::State *to) const
     {
-        thread_local CurveCache cache;
+        CurveCache &cache = threadCurveCache();
         const auto *a = from->as<StateType>();
         const auto *b = to->as<StateType>();
         const CurveCache::Key key{
@@ -325,6 +351,11 @@ namespace ompl_ext::spaces
             }
         }
         return cache.insert(this, key, path);
+    }
+
+    void DubinsStateSpace::clearCurveCache()
+    {
+        threadCurveCache() = CurveCache();
     }
 
     std::array<DubinsStateSpace::CurvePiece, 3> DubinsStateSpace::curvePieces(const ob::State *from,
