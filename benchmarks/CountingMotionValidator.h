@@ -29,6 +29,12 @@ namespace ompl_ext::benchmarks
             return inner_->checkMotion(s1, s2, last);
         }
 
+        /** The check counted. */
+        const ompl::base::MotionValidatorPtr &inner() const
+        {
+            return inner_;
+        }
+
         mutable unsigned long count{0};
 
     private:

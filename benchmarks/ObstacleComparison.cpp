@@ -6,6 +6,7 @@
 // discrete checks let paths cut corners, and by an independent fine check (FineCollisionCheck: FCL collision of solid
 // primitives at 50 samples per resolution step). For LocalPursuit it also records when its anytime iterates first
 // reached simplifyMax's length on the same raw path. Writes obstacle_comparison.csv.
+#include "ColdCaches.h"
 #include "CountingMotionValidator.h"
 #include "FineCollisionCheck.h"
 #include "RunSettings.h"
@@ -153,6 +154,7 @@ namespace
                 og::PathGeometric path = raw;
                 counter->count = 0;
                 secondsToSimplifyMax = std::nan("");
+                benchmarks::clearCaches(*si);
                 const ompl::time::point start = ompl::time::now();
                 pursuitStart = start;
                 optimize(path);

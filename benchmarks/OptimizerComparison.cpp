@@ -3,6 +3,7 @@
 // same on spaces an OMPL user brings (R³, R⁷ and a compound space among balls, OMPL's discrete motion check), with an
 // independent re-check; plus the cost of each optimiser against the input path's size. Writes
 // optimizer_comparison.csv, spaces_comparison.csv and scaling.csv.
+#include "ColdCaches.h"
 #include "CountingMotionValidator.h"
 #include "Problems.h"
 
@@ -122,6 +123,7 @@ namespace
         {
             og::PathGeometric path = input;
             const unsigned long checksBefore = counter != nullptr ? counter->count : 0;
+            benchmarks::clearCaches(*input.getSpaceInformation());
             const ompl::time::point start = ompl::time::now();
             checking.push_back(optimize(path));
             seconds.push_back(ompl::time::seconds(ompl::time::now() - start));

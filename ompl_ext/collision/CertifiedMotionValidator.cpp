@@ -103,6 +103,18 @@ namespace ompl_ext::collision
                 si_->freeState(entry.state);
     }
 
+    void CertifiedMotionValidator::clearCache() const
+    {
+        std::lock_guard<std::mutex> lock(cacheMutex_);
+        for (CacheEntry &entry : cache_)
+            if (entry.state != nullptr)
+            {
+                si_->freeState(entry.state);
+                entry.state = nullptr;
+            }
+        cacheNext_ = 0;
+    }
+
     double CertifiedMotionValidator::cachedContactDistance(const ob::State *state) const
     {
         {

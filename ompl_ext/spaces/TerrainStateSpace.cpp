@@ -58,12 +58,23 @@ namespace ompl_ext::spaces
     {
     }
 
+    TerrainStateSpace::Curve &TerrainStateSpace::threadCache()
+    {
+        thread_local Curve cache;
+        return cache;
+    }
+
+    void TerrainStateSpace::clearGeodesicCache()
+    {
+        threadCache().space = nullptr;  // matches no space
+    }
+
     const TerrainStateSpace::Curve &TerrainStateSpace::solve(const Eigen::Vector2d &a, const Eigen::Vector2d &b,
                                                              bool *reversed) const
     {
         *reversed = !canonical(a, b);
         const Eigen::Vector2d &from = *reversed ? b : a, &to = *reversed ? a : b;
-        static thread_local Curve cache;
+        Curve &cache = threadCache();
         if (cache.space == this && cache.from == from && cache.to == to)
             return cache;
         const double chart = (to - from).norm();

@@ -351,7 +351,8 @@ TEST(CertifiedMotionValidator, ReportsWhyAMotionIsRejected)
 
 // The validator remembers the contact distances of recent motion ends; answers must be those of a validator that
 // has seen nothing: motions among a small pool of states (so ends repeat, as when a follower checks many motions
-// from where it stands), compared with a fresh validator per motion.
+// from where it stands), compared with a fresh validator per motion. Forgetting them now and then (clearCache(), as
+// the benchmarks do before each timed run) changes no answer either.
 TEST(CertifiedMotionValidator, RememberedContactDistancesNeverChangeAnAnswer)
 {
     const CertifiedWorld w = certifiedWorld(oc::PlanarRobot::box(1.0, 0.5), false);
@@ -372,6 +373,8 @@ TEST(CertifiedMotionValidator, RememberedContactDistancesNeverChangeAnAnswer)
         const auto &a = pool[rng.uniformInt(0, 7)];
         const auto &b = pool[rng.uniformInt(0, 7)];
         const bool fromStart = rng.uniformBool();
+        if (k % 7 == 0)
+            w.validator->clearCache();
         const oc::MotionCertificate remembered = w.validator->certify(a.get(), b.get(), fromStart);
         const oc::MotionCertificate fresh =
             oc::CertifiedMotionValidator(w.si, sweep).certify(a.get(), b.get(), fromStart);

@@ -165,7 +165,8 @@ TEST(DubinsStateSpace, OmplMotionValidatorIsSafeWithThisSpace)
 }
 
 // The space remembers its last curves (per thread); a remembered curve must be the one a fresh solve gives, for
-// every space and direction asked, whatever was asked in between.
+// every space and direction asked, whatever was asked in between, and whether or not the curves were forgotten
+// (clearCurveCache(), as the benchmarks do before each timed run).
 TEST(DubinsStateSpace, RememberedCurvesEqualFreshSolves)
 {
     for (const bool symmetric : {false, true})
@@ -178,9 +179,11 @@ TEST(DubinsStateSpace, RememberedCurvesEqualFreshSolves)
         {
             setPose(a.get(), {rng.uniformReal(-5, 5), rng.uniformReal(-5, 5), rng.uniformReal(-M_PI, M_PI)});
             setPose(b.get(), {rng.uniformReal(-5, 5), rng.uniformReal(-5, 5), rng.uniformReal(-M_PI, M_PI)});
-            for (int repeat = 0; repeat < 3; ++repeat)  // the second and third calls hit the cache
+            for (int repeat = 0; repeat < 3; ++repeat)  // the second call hits the cache, the third follows a clear
                 for (const auto &space : {narrow, wide})
                 {
+                    if (repeat == 2 && space == narrow)
+                        ompl_ext::spaces::DubinsStateSpace::clearCurveCache();
                     const double ab = space->dubins(a.get(), b.get()).length();
                     const double ba = space->dubins(b.get(), a.get()).length();
                     const double expected = space->getTurningRadius() * (symmetric ? std::min(ab, ba) : ab);

@@ -156,6 +156,26 @@ TEST_P(TerrainSeeds, InterpolateTracesACurveOfLengthDistance)
     }
 }
 
+// The space remembers the last curve it solved (per thread); forgetting it (clearGeodesicCache(), as the benchmarks
+// do before each timed run) and solving again gives the same curve, to the last bit.
+TEST_P(TerrainSeeds, ForgettingTheRememberedCurveChangesNoValue)
+{
+    const ob::SpaceInformationPtr si = openTerrain(terrain::HeightFieldPtr(hills()));
+    ob::ScopedState<> a(si), b(si), remembered(si), fresh(si);
+    for (int i = 0; i < 20; ++i)
+    {
+        set(a.get(), randomPoint(rng_));
+        set(b.get(), randomPoint(rng_));
+        const double d = si->distance(a.get(), b.get());
+        si->getStateSpace()->interpolate(a.get(), b.get(), 0.4, remembered.get());
+        spaces::TerrainStateSpace::clearGeodesicCache();
+        si->getStateSpace()->interpolate(a.get(), b.get(), 0.4, fresh.get());
+        EXPECT_EQ(point(fresh.get()), point(remembered.get()));
+        spaces::TerrainStateSpace::clearGeodesicCache();
+        EXPECT_EQ(si->distance(b.get(), a.get()), d);
+    }
+}
+
 TEST_P(TerrainSeeds, SymmetricAndTriangleInequalityOnRandomTriples)
 {
     // Symmetry and the distance bound for any pair; the triangle inequality for triples within two feature

@@ -125,6 +125,10 @@ namespace ompl_ext::collision
          */
         static SweepBound sphereSweepBound(const ompl::base::SpaceInformationPtr &si);
 
+        /** \brief Forgets the cached contact distances: a benchmark that times methods one after another calls it so
+            that none starts with the end states the one before it checked. */
+        void clearCache() const;
+
         ~CertifiedMotionValidator() override;
 
     private:

@@ -61,6 +61,10 @@ namespace ompl_ext::spaces
             them (a piece may have length 0). */
         std::array<CurvePiece, 3> curvePieces(const ompl::base::State *from, const ompl::base::State *to) const;
 
+        /** \brief Forgets the curves this thread has cached (for every instance): a benchmark that times methods one
+            after another on one space calls it so that none reuses the curves the one before it solved. */
+        static void clearCurveCache();
+
         /** \brief The turning radius. */
         double getTurningRadius() const
         {

@@ -94,8 +94,14 @@ namespace ompl_ext::spaces
             return options_;
         }
 
+        /** \brief Forgets the curve this thread has cached (for every instance): a benchmark that times methods one
+            after another on one space calls it so that none reuses the curve the one before it solved. */
+        static void clearGeodesicCache();
+
     private:
         struct Curve;
+        /** This thread's cached curve. */
+        static Curve &threadCache();
         /** The curve from a to b in canonical direction; sets *reversed if it runs from b to a. */
         const Curve &solve(const Eigen::Vector2d &a, const Eigen::Vector2d &b, bool *reversed) const;
 
