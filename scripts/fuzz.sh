@@ -10,7 +10,9 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-60}
 runs=${2:--1}
-bash scripts/install-deps.sh clang-14 libfuzzer-14-dev
+# libclang-rt-14-dev has libclang_rt.fuzzer (only recommended by clang-14, and install-deps.sh installs no
+# recommends).
+bash scripts/install-deps.sh clang-14 libfuzzer-14-dev libclang-rt-14-dev
 jobs=${JOBS:-2}
 hang_seconds=20 rss_limit_mb=4096   # an input that runs longer, or a process that grows larger, fails the target
 all_targets=(FuzzEnvironmentYaml FuzzOmplAppConfig FuzzInitialPath FuzzHeightMap)
