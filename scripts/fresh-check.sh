@@ -51,6 +51,7 @@ failed=0
 summary=()
 for name in "${commands[@]}"; do
   root=$(mktemp -d /var/tmp/ompl_ext-fresh.XXXXXX)
+  chmod 755 "$root"   # mktemp makes it 0700: the root directory of the system, where other users must pass
   tar -C "$root" -xf "$base"
   mkdir -p "$root/work"
   git clone -q "$repo" "$root/work/main"
