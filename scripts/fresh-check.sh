@@ -31,6 +31,7 @@ mkdir -p "$cache" "$logs"
 if [ ! -f "$base" ]; then
   echo "fresh-check: making the minimal Debian 12 root (once; cached in $base)"
   staging=$(mktemp -d "$cache/staging.XXXXXX")
+  chmod 755 "$staging"
   debootstrap --variant=minbase bookworm "$staging" "$mirror" > "$logs/debootstrap.log" 2>&1 \
     || { echo "fresh-check: debootstrap failed; see $logs/debootstrap.log" >&2; rm -rf "$staging"; exit 1; }
   tar -C "$staging" -cf "$base.partial" . && mv "$base.partial" "$base"
@@ -51,8 +52,8 @@ failed=0
 summary=()
 for name in "${commands[@]}"; do
   root=$(mktemp -d /var/tmp/ompl_ext-fresh.XXXXXX)
-  chmod 755 "$root"   # mktemp makes it 0700: the root directory of the system, where other users must pass
   tar -C "$root" -xf "$base"
+  chmod 755 "$root"   # mktemp made it (and the tarball's ".") 0700: other users (munge, _apt) must pass through /
   mkdir -p "$root/work"
   git clone -q "$repo" "$root/work/main"
   git -C "$root/work/main" checkout -q "$(git rev-parse HEAD)"
