@@ -168,9 +168,33 @@ namespace ompl_ext::benchmarks
         return planar(s->values[0], s->values[1], 0.0);
     }
 
+    bool FineCollisionCheck::inBounds(const ob::State *state) const
+    {
+        // Written out here, not through the library's satisfiesPoseBounds, so that the re-check shares no code.
+        if (env_.spaceType == environment::SpaceType::SE3)
+        {
+            const auto *s = state->as<ob::SE3StateSpace::StateType>();
+            const auto &q = s->rotation();
+            const ob::RealVectorBounds &b = si_->getStateSpace()->as<ob::SE3StateSpace>()->getBounds();
+            const double position[3] = {s->getX(), s->getY(), s->getZ()};
+            for (int i = 0; i < 3; ++i)
+                if (!(position[i] >= b.low[i] && position[i] <= b.high[i]))
+                    return false;
+            return std::abs(std::sqrt(q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z) - 1.0) <= 1e-9;
+        }
+        if (const auto *se2 = dynamic_cast<const ob::SE2StateSpace *>(si_->getStateSpace().get()))
+        {
+            const auto *s = state->as<ob::SE2StateSpace::StateType>();
+            const ob::RealVectorBounds &b = se2->getBounds();
+            return s->getX() >= b.low[0] && s->getX() <= b.high[0] && s->getY() >= b.low[1] && s->getY() <= b.high[1] &&
+                   std::isfinite(s->getYaw());
+        }
+        return si_->satisfiesBounds(state);
+    }
+
     bool FineCollisionCheck::stateIsFree(const ob::State *state) const
     {
-        if (!si_->satisfiesBounds(state))
+        if (!inBounds(state))
             return false;
         if (env_.spaceType == environment::SpaceType::S2)
         {

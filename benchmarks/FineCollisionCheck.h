@@ -38,6 +38,9 @@ namespace ompl_ext::benchmarks
         /** Obstacles and robot of an SE(3) environment as FCL solids (cuboids as boxes, spheres) or BVHs. */
         void addSpatialGeometry();
 
+        /** Positions in the space's bounds; an angle is a pose at any finite value (yaw +π and −π are one). */
+        bool inBounds(const ompl::base::State *state) const;
+
         /** Where \e state places the robot. */
         fcl::Transform3d transform(const ompl::base::State *state) const;
 

@@ -1,6 +1,7 @@
 #include "ompl_ext/LocalPursuit.h"
 
 #include "ompl_ext/Trail.h"
+#include "ompl_ext/spaces/PoseBounds.h"
 
 #include "ExtrapolatedGain.h"
 
@@ -777,10 +778,13 @@ namespace ompl_ext
                 const ob::State *state = path.getState(i);
                 if (!allFinite(space, state, reals))
                     return "state " + std::to_string(i) + " has a NaN or infinite coordinate";
-                if (!si->satisfiesBounds(state))
-                    return "state " + std::to_string(i) + " is out of the space's bounds";
+                // The validity checker is the judge, as in OMPL's simplifier: a state outside the bounds that it
+                // accepts is optimised, except on a space that has no geometry there.
                 if (!si->isValid(state))
                     return "state " + std::to_string(i) + " is invalid (rejected by the state validity checker)";
+                if (spaces::definedOnlyWithinBounds(*space) && !si->satisfiesBounds(state))
+                    return "state " + std::to_string(i) + " is out of the bounds of space '" + space->getName() +
+                           "', which is defined only within them";
             }
             return {};
         }

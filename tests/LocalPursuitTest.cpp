@@ -293,9 +293,39 @@ TEST_F(LocalPursuitWallWorld, NaNAndInfinity)
     expectRejected(path({{1, 1}, {2, std::numeric_limits<double>::infinity()}}), "state 1 has a NaN or infinite");
 }
 
-TEST_F(LocalPursuitWallWorld, OutOfBounds)
+// This world's checker rejects states outside the bounds, so the optimiser does too; see the next test for one that
+// does not.
+TEST_F(LocalPursuitWallWorld, OutOfBoundsStateTheCheckerRejects)
 {
-    expectRejected(path({{1, 1}, {2, 12}, {3, 1}}), "state 1 is out of the space's bounds");
+    expectRejected(path({{1, 1}, {2, 12}, {3, 1}}), "state 1 is invalid");
+}
+
+// The validity checker is the judge, as in OMPL's simplifier: a path over the wall whose top states lie outside the
+// space's bounds [0, 10]², which the user's checker accepts, is shortened toward the tangent path over the wall's
+// top corners (4, 8) and (6, 8).
+TEST_F(LocalPursuitWallWorld, StatesOutsideTheBoundsThatTheCheckerAcceptsAreOptimised)
+{
+    si_->setStateValidityChecker([](const ob::State *s) {
+        const double *v = s->as<ob::RealVectorStateSpace::StateType>()->values;
+        return !(v[0] >= 4 && v[0] <= 6 && v[1] < 8);
+    });
+    si_->setup();
+    for (const double top : {12.0, 15.0})
+    {
+        og::PathGeometric p = path({{1, 1}, {3, top}, {7, top}, {9, 1}});
+        ASSERT_FALSE(si_->satisfiesBounds(p.getState(1)));
+        const og::PathGeometric input = p;
+        const auto summary = LocalPursuit(si_).optimize(p);
+        EXPECT_TRUE(summary.isSolutionUsable()) << summary.message;
+        EXPECT_NE(summary.termination, LocalPursuit::Termination::INVALID_INPUT);
+        EXPECT_TRUE(p.check());
+        EXPECT_TRUE(si_->equalStates(p.getState(0), input.getState(0)));
+        EXPECT_TRUE(si_->equalStates(p.getState(p.getStateCount() - 1), input.getState(input.getStateCount() - 1)));
+        const double optimum = 2.0 * std::hypot(3.0, 7.0) + 2.0;
+        EXPECT_LT(p.length(), input.length() - 1.0);
+        EXPECT_LT(p.length(), 1.02 * optimum) << summary.fullReport();
+        EXPECT_GE(p.length(), optimum - 1e-9);
+    }
 }
 
 TEST_F(LocalPursuitWallWorld, InvalidState)

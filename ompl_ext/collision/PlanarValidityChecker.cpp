@@ -1,5 +1,7 @@
 #include "ompl_ext/collision/PlanarValidityChecker.h"
 
+#include "ompl_ext/spaces/PoseBounds.h"
+
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/base/spaces/SE2StateSpace.h>
@@ -42,7 +44,7 @@ namespace ompl_ext::collision
 
     bool PlanarValidityChecker::isValid(const ob::State *state) const
     {
-        if (!si_->satisfiesBounds(state))
+        if (!spaces::satisfiesPoseBounds(*si_->getStateSpace(), state))
             return false;
         const Eigen::Vector3d p = pose(state);
         if (!p.allFinite())
@@ -54,7 +56,7 @@ namespace ompl_ext::collision
     double PlanarValidityChecker::contactDistance(const ob::State *state) const
     {
         const Eigen::Vector3d p = pose(state);
-        if (!p.allFinite() || !si_->satisfiesBounds(state))
+        if (!p.allFinite() || !spaces::satisfiesPoseBounds(*si_->getStateSpace(), state))
             return 0.0;
         const double toBounds = std::min(
             {p.x() - bounds_.low[0], bounds_.high[0] - p.x(), p.y() - bounds_.low[1], bounds_.high[1] - p.y()});

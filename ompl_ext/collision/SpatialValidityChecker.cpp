@@ -1,5 +1,7 @@
 #include "ompl_ext/collision/SpatialValidityChecker.h"
 
+#include "ompl_ext/spaces/PoseBounds.h"
+
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/spaces/SE3StateSpace.h>
 
@@ -38,7 +40,7 @@ namespace ompl_ext::collision
 
     bool SpatialValidityChecker::isValid(const ob::State *state) const
     {
-        if (!si_->satisfiesBounds(state))
+        if (!spaces::satisfiesPoseBounds(*si_->getStateSpace(), state))
             return false;
         const Eigen::Isometry3d p = pose(state);
         if (!p.matrix().allFinite())
@@ -50,7 +52,7 @@ namespace ompl_ext::collision
     double SpatialValidityChecker::contactDistance(const ob::State *state) const
     {
         const Eigen::Isometry3d p = pose(state);
-        if (!p.matrix().allFinite() || !si_->satisfiesBounds(state))
+        if (!p.matrix().allFinite() || !spaces::satisfiesPoseBounds(*si_->getStateSpace(), state))
             return 0.0;
         double toBounds = std::numeric_limits<double>::infinity();
         for (int i = 0; i < 3; ++i)

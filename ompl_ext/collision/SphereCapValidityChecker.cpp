@@ -1,6 +1,7 @@
 #include "ompl_ext/collision/SphereCapValidityChecker.h"
 
 #include "ompl_ext/spaces/SphereStateSpace.h"
+#include "ompl_ext/spaces/PoseBounds.h"
 
 #include <fcl/geometry/shape/sphere.h>
 #include <fcl/narrowphase/collision.h>
@@ -69,7 +70,7 @@ namespace ompl_ext::collision
 
     bool SphereCapValidityChecker::isValid(const ob::State *state) const
     {
-        if (!si_->satisfiesBounds(state))
+        if (!spaces::satisfiesPoseBounds(*si_->getStateSpace(), state))
             return false;
         const double distance = contactDistance(state);
         return distance > 0.0 && distance >= margin();

@@ -1,6 +1,7 @@
 #include "ompl_ext/formation/FormationSimulator.h"
 
 #include "ompl_ext/Trail.h"
+#include "ompl_ext/spaces/PoseBounds.h"
 
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 
@@ -231,7 +232,8 @@ namespace ompl_ext::formation
                     si_->getStateSpace()->interpolate(r.state, aim, dt / d, candidate_);
                 else
                     driveAlongHeading(r, speed);
-                if (!si_->satisfiesBounds(candidate_) || !si_->checkMotion(r.state, candidate_))
+                if (!spaces::satisfiesPoseBounds(*si_->getStateSpace(), candidate_) ||
+                    !si_->checkMotion(r.state, candidate_))
                     si_->copyState(candidate_, r.state);  // blocked: stay (a unicycle keeps its new heading)
                 const double moved = si_->distance(r.state, candidate_);
                 r.arrived = p.arrived &&
@@ -342,9 +344,9 @@ namespace ompl_ext::formation
             throw std::invalid_argument("FormationSimulator: the initial trail needs at least 2 states");
         const ob::State *start = initialTrail.getState(0);
         const ob::State *target = initialTrail.getState(initialTrail.getStateCount() - 1);
-        if (!si_->isValid(start) || !si_->satisfiesBounds(start))
+        if (!si_->isValid(start) || !spaces::satisfiesPoseBounds(*si_->getStateSpace(), start))
             throw std::invalid_argument("FormationSimulator: the start is in collision or out of bounds");
-        if (!si_->isValid(target) || !si_->satisfiesBounds(target))
+        if (!si_->isValid(target) || !spaces::satisfiesPoseBounds(*si_->getStateSpace(), target))
             throw std::invalid_argument("FormationSimulator: the target is in collision or out of bounds");
         Summary summary;
         summary.trails.push_back(initialTrail);

@@ -1,5 +1,7 @@
 #include "ompl_ext/spaces/DubinsStateSpace.h"
 
+#include "ompl_ext/spaces/PoseBounds.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -394,7 +396,7 @@ namespace ompl_ext::spaces
                 interpolate(from, path, t, state);
                 return state;
             },
-            [this](const ob::State *s) { return satisfiesBounds(s); }, lastInside);
+            [this](const ob::State *s) { return satisfiesPoseBounds(*this, s); }, lastInside);
         freeState(state);
         return inside;
     }
@@ -421,7 +423,7 @@ namespace ompl_ext::spaces
                 ob::ReedsSheppStateSpace::interpolate(from, path, t, state);
                 return state;
             },
-            [this](const ob::State *s) { return satisfiesBounds(s); }, lastInside);
+            [this](const ob::State *s) { return satisfiesPoseBounds(*this, s); }, lastInside);
         freeState(state);
         return inside;
     }

@@ -357,3 +357,28 @@ TEST(TerrainStateSpace, BadHeightMapsGiveClearErrors)
     EXPECT_NEAR(map->height({0.5, 0.5}), 2.56, 1e-12);
     EXPECT_THROW(spaces::TerrainStateSpace(nullptr), std::invalid_argument);
 }
+
+// The height field is charted only over the space's bounds: a state outside them is refused whatever the validity
+// checker says, and the path is returned unchanged.
+TEST(TerrainBounds, StatesOutsideTheChartAreRefusedEvenIfTheCheckerAcceptsThem)
+{
+    ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+    auto si = std::make_shared<ob::SpaceInformation>(std::make_shared<spaces::TerrainStateSpace>(corrugated()));
+    si->setStateValidityChecker([](const ob::State *) { return true; });
+    si->setup();
+    og::PathGeometric path(si);
+    ob::ScopedState<> s(si->getStateSpace());
+    for (const Eigen::Vector2d &p : {Eigen::Vector2d(1.0, 1.0), Eigen::Vector2d(5.0, 11.0), Eigen::Vector2d(9.0, 1.0)})
+    {
+        set(s.get(), p);
+        path.append(s.get());
+    }
+    const og::PathGeometric input = path;
+    const LocalPursuit::Summary summary = LocalPursuit(si).optimize(path);
+    EXPECT_EQ(summary.termination, LocalPursuit::Termination::INVALID_INPUT);
+    EXPECT_NE(summary.message.find("state 1 is out of the bounds of space"), std::string::npos) << summary.message;
+    EXPECT_NE(summary.message.find("defined only within them"), std::string::npos) << summary.message;
+    ASSERT_EQ(path.getStateCount(), input.getStateCount());
+    for (std::size_t i = 0; i < path.getStateCount(); ++i)
+        EXPECT_EQ(point(path.getState(i)), point(input.getState(i)));
+}
