@@ -60,6 +60,7 @@ ompl_ext_component(core
     ompl_ext/formation/FormationSimulator.cpp
     ompl_ext/spaces/CurveBoundsMotionValidator.cpp
     ompl_ext/spaces/DubinsStateSpace.cpp
+    ompl_ext/spaces/PoseBounds.cpp
     ompl_ext/spaces/SphereStateSpace.cpp
     ompl_ext/spaces/TerrainStateSpace.cpp
     ompl_ext/terrain/Geodesic.cpp
@@ -71,6 +72,7 @@ ompl_ext_component(collision
   SOURCES
     ompl_ext/collision/BvhModel.cpp
     ompl_ext/collision/CertifiedMotionValidator.cpp
+    ompl_ext/collision/ClearanceMotionValidator.cpp
     ompl_ext/collision/ExactPlanarMotionValidator.cpp
     ompl_ext/collision/Geometry2D.cpp
     ompl_ext/collision/MarginValidityChecker.cpp

@@ -249,10 +249,7 @@ namespace
         ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
         ompl::RNG::setSeed(settings.seed * 1000003u + static_cast<unsigned int>(unit.index));
         oe::Environment env = oe::loadEnvironment(file);
-        if (settings.clearance >= 0.0)
-            env.setClearance(settings.clearance);
-        if (settings.check == "strict")
-            env.motionCheck = oe::strictestMotionCheck(env);
+        oe::chooseMotionCheck(env, settings.check, settings.clearance);
         og::SimpleSetupPtr setup = env.makeSimpleSetup();
         ompl::tools::Benchmark benchmark(*setup, problem);
         // The settings the report states, stored in the log (and by ompl_benchmark_statistics in the experiments
@@ -437,9 +434,9 @@ int main(int argc, char **argv)
     app.add_option("--clearance", settings.clearance, "clearance margin δ (default: the environment file's)")
         ->check(CLI::NonNegativeNumber);
     app.add_option("--motion-check", settings.check,
-                   "motion check for every planner: the file's own, or the strictest the problem has (exact for "
-                   "point/disc robots among primitives, else certified; Reeds-Shepp keeps discrete)")
-        ->check(CLI::IsMember({"file", "strict"}))
+                   "motion check for every planner: the file's own, one by name, or the strictest the problem "
+                   "has (exact for point/disc robots among primitives, else certified; Reeds-Shepp keeps discrete)")
+        ->check(CLI::IsMember(oe::motionCheckChoices()))
         ->capture_default_str();
     CLI11_PARSE(app, argc, argv);
 
@@ -447,7 +444,10 @@ int main(int argc, char **argv)
     for (const std::string &file : settings.files)
         try
         {
-            oe::loadEnvironment(file);
+            oe::Environment env = oe::loadEnvironment(file);
+            oe::chooseMotionCheck(env, settings.check, settings.clearance);
+            if (const std::string warning = oe::unsoundCheckWarning(env); !warning.empty())
+                std::cerr << "ompl_ext_benchmark: " << env.name << ": " << warning << std::endl;
         }
         catch (const std::exception &e)
         {

@@ -98,10 +98,9 @@ namespace
         oe::Environment env = oe::loadEnvironment(file);
         if (hasVisibilityGraphOptimum(env) && env.clearance > 0.0)
             writeClearanceCost(env, cost);
-        if (settings.check != "file")
-            oe::fromString(settings.check, &env.motionCheck);  // CLI11 has checked the name
-        if (settings.clearance >= 0.0)
-            env.setClearance(settings.clearance);
+        oe::chooseMotionCheck(env, settings.check, settings.clearance);
+        if (const std::string warning = oe::unsoundCheckWarning(env); !warning.empty())
+            std::cerr << "ompl_ext_compare_obstacles: " << env.name << ": " << warning << std::endl;
         return env;
     }
 
@@ -222,8 +221,9 @@ int main(int argc, char **argv)
         ->capture_default_str();
     app.add_option("--clearance", settings.clearance, "clearance margin δ (default: the environment file's)")
         ->check(CLI::NonNegativeNumber);
-    app.add_option("--motion-check", settings.check, "motion check for the optimisers: the file's own, or one for all")
-        ->check(CLI::IsMember({"file", "discrete", "exact", "certified"}))
+    app.add_option("--motion-check", settings.check,
+                   "motion check for the optimisers: the file's own, one for all, or the strictest the problem has")
+        ->check(CLI::IsMember(oe::motionCheckChoices()))
         ->capture_default_str();
     app.add_option("--initial", settings.initial,
                    "start every run from this path (printAsMatrix rows) instead of an RRTConnect path; one environment")

@@ -13,9 +13,11 @@ endfunction()
 
 ompl_ext_test_binary(ompl_ext_pursuit_tests ompl_ext::ompl_ext
   LocalPursuitObstacleTest.cpp LocalPursuitPlannerTest.cpp LocalPursuitTest.cpp PlannerRegistryTest.cpp TrailTest.cpp)
-ompl_ext_test_binary(ompl_ext_collision_tests ompl_ext::collision collision/ClearanceTest.cpp collision/PlanarCheckerTest.cpp
+ompl_ext_test_binary(ompl_ext_collision_tests ompl_ext::collision collision/ClearanceMotionValidatorTest.cpp
+  collision/ClearanceTest.cpp collision/PlanarCheckerTest.cpp
   collision/SpatialWorldTest.cpp)
-ompl_ext_test_binary(ompl_ext_environment_tests ompl_ext::environment environment/EnvironmentLoaderTest.cpp)
+ompl_ext_test_binary(ompl_ext_environment_tests ompl_ext::environment environment/EnvironmentLoaderTest.cpp
+  environment/PoseEdgesTest.cpp)
 ompl_ext_test_binary(ompl_ext_formation_tests ompl_ext::ompl_ext formation/FormationSimulatorTest.cpp)
 ompl_ext_test_binary(ompl_ext_spaces_tests ompl_ext::core spaces/DubinsStateSpaceTest.cpp spaces/SphereStateSpaceTest.cpp)
 ompl_ext_test_binary(ompl_ext_terrain_tests ompl_ext::core terrain/TerrainTest.cpp)
@@ -45,3 +47,20 @@ endif()
 add_test(NAME Style.ClangFormatAndColumns
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_style.py ${PROJECT_SOURCE_DIR})
 set_tests_properties(Style.ClangFormatAndColumns PROPERTIES SKIP_RETURN_CODE 77)
+
+# ompl_ext_optimize on every solution OMPL.app ships (skipped unless OMPL_APP_RESOURCES names its resources folder).
+add_test(NAME Tools.OptimizesOmplAppsShippedSolutions
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_omplapp_solutions.py
+                 $<TARGET_FILE:ompl_ext_optimize>)
+set_tests_properties(Tools.OptimizesOmplAppsShippedSolutions PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
+
+# Every tool says, in one line, when the motion check it runs is not sound: OMPL.app's own check (discrete at 1%,
+# δ = 0) is not; boxes_r2's exact check is.
+add_test(NAME Tools.SaysWhenTheCheckIsNotSound
+         COMMAND ompl_ext_optimize ${PROJECT_SOURCE_DIR}/tests/data/tiny.cfg --seed 1 --time 1
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/tiny_optimized.path)
+set_tests_properties(Tools.SaysWhenTheCheckIsNotSound PROPERTIES PASS_REGULAR_EXPRESSION "discrete at resolution 0.01, clearance 0\\) is not sound")
+add_test(NAME Tools.SaysNothingWhenTheCheckIsSound
+         COMMAND ompl_ext_optimize ${PROJECT_SOURCE_DIR}/environments/boxes_r2.yaml --seed 1 --time 1
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/boxes_optimized.path)
+set_tests_properties(Tools.SaysNothingWhenTheCheckIsSound PROPERTIES FAIL_REGULAR_EXPRESSION "not sound")

@@ -2,6 +2,7 @@
 
 #include "ompl_ext/spaces/DubinsStateSpace.h"
 #include "ompl_ext/spaces/SphereStateSpace.h"
+#include "ompl_ext/spaces/PoseBounds.h"
 
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/spaces/DubinsStateSpace.h>
@@ -82,9 +83,17 @@ namespace ompl_ext::collision
 
     CertifiedMotionValidator::CertifiedMotionValidator(const ob::SpaceInformationPtr &si, SweepBound sweepBound,
                                                        unsigned int budgetFactor)
+      : CertifiedMotionValidator(si, std::dynamic_pointer_cast<MarginValidityChecker>(si->getStateValidityChecker()),
+                                 std::move(sweepBound), budgetFactor)
+    {
+    }
+
+    CertifiedMotionValidator::CertifiedMotionValidator(const ob::SpaceInformationPtr &si,
+                                                       MarginValidityCheckerPtr checker, SweepBound sweepBound,
+                                                       unsigned int budgetFactor)
       : ob::MotionValidator(si)
       , sweepBound_(std::move(sweepBound))
-      , checker_(std::dynamic_pointer_cast<MarginValidityChecker>(si->getStateValidityChecker()))
+      , checker_(std::move(checker))
       , budgetFactor_(budgetFactor)
     {
         if (!checker_)
@@ -137,9 +146,9 @@ namespace ompl_ext::collision
     bool CertifiedMotionValidator::isValidEnd(const ob::State *state, double contact) const
     {
         // A MarginValidityChecker's states are valid iff in bounds with contact distance >= δ and > 0.
-        if (contact > 0.0 && contact >= checker_->margin() && si_->satisfiesBounds(state))
+        if (contact > 0.0 && contact >= checker_->margin() && spaces::satisfiesPoseBounds(*si_->getStateSpace(), state))
             return true;
-        return si_->isValid(state);
+        return checker_->isValid(state);
     }
 
     unsigned int CertifiedMotionValidator::budget(double sweep) const

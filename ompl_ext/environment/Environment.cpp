@@ -12,6 +12,7 @@
 #include "ompl_ext/spaces/SphereStateSpace.h"
 #include "ompl_ext/spaces/TerrainStateSpace.h"
 #include "ompl_ext/terrain/GridHeightMap.h"
+#include "ompl_ext/spaces/PoseBounds.h"
 
 #include <ompl/base/ScopedState.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
@@ -278,6 +279,39 @@ namespace ompl_ext::environment
         return env.motionCheck != MotionCheck::DISCRETE || (env.clearance > 0.0 && env.resolution <= 0.0);
     }
 
+    const std::vector<std::string> &motionCheckChoices()
+    {
+        static const std::vector<std::string> choices{"file", "discrete", "exact", "certified", "strict"};
+        return choices;
+    }
+
+    void chooseMotionCheck(Environment &env, const std::string &choice, double clearance)
+    {
+        const auto &choices = motionCheckChoices();
+        if (std::find(choices.begin(), choices.end(), choice) == choices.end())
+            throw std::invalid_argument("unknown motion check '" + choice +
+                                        "' (file, discrete, exact, certified, strict)");
+        if (choice == "strict")
+            env.motionCheck = strictestMotionCheck(env);
+        else if (choice != "file")
+            fromString(choice, &env.motionCheck);
+        if (clearance >= 0.0)
+            env.setClearance(clearance);
+    }
+
+    std::string unsoundCheckWarning(const Environment &env)
+    {
+        if (motionCheckIsSound(env))
+            return {};
+        std::ostringstream out;
+        out << "warning: the motion check (" << toString(env.motionCheck);
+        if (env.resolution > 0.0)
+            out << " at resolution " << env.resolution;
+        out << ", clearance " << env.clearance
+            << ") is not sound: a motion it accepts may touch an obstacle between the states it checks";
+        return out.str();
+    }
+
     collision::PlanarWorldPtr makeWorld(const Environment &environment)
     {
         auto world = std::make_shared<collision::PlanarWorld>();
@@ -490,7 +524,7 @@ namespace ompl_ext::environment
             for (const auto &[key, state] :
                  {std::pair<std::string, const ob::ScopedState<> *>{"start", &s}, {"goal", &g}})
             {
-                if (!si->satisfiesBounds(state->get()))
+                if (!spaces::satisfiesPoseBounds(*si->getStateSpace(), state->get()))
                     throw EnvironmentError(env.file, lineOf(env, key), key, "out of the space's bounds");
                 if (!si->isValid(state->get()))
                     throw EnvironmentError(env.file, lineOf(env, key), key,
@@ -558,6 +592,7 @@ namespace ompl_ext::environment
                         reals[i] /= norm;
                 }
                 space->copyFromReals(state, reals);
+                spaces::wrapAngles(*space, state);  // OMPL writes yaw +π; OMPL 1.5's SO(2) distance needs [−π, π)
                 if (!si->isValid(state))
                     throw EnvironmentError(file, line, "initial_path", where + " is out of bounds or in collision");
                 if (path.getStateCount() > 0 && !si->checkMotion(path.getStates().back(), state))

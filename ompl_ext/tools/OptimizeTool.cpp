@@ -1,5 +1,6 @@
-// ompl_ext_optimize ENV [--initial PATH] [--planner NAME] [--seed N] [--out FILE]: plan (or read) an initial path
-// in an environment file, shorten it by local pursuit, print the Summary and write the path (printAsMatrix).
+// ompl_ext_optimize ENV [--initial PATH] [--planner NAME] [--motion-check NAME] [--seed N] [--out FILE]: plan (or read)
+// an initial path in an environment file, shorten it by local pursuit, print the Summary and write the path
+// (printAsMatrix).
 #include "ompl_ext/LocalPursuit.h"
 #include "ompl_ext/PlannerRegistry.h"
 #include "ompl_ext/environment/EnvironmentLoader.h"
@@ -22,7 +23,7 @@ namespace
 int main(int argc, char **argv)
 {
     CLI::App app{"Shorten a path by local pursuit in an environment (YAML or OMPL.app .cfg)"};
-    std::string environmentFile, initialFile, plannerName = "rrtconnect", outFile;
+    std::string environmentFile, initialFile, plannerName = "rrtconnect", outFile, motionCheck = "file";
     unsigned int seed = 1;
     double planTime = 5.0, optimizeTime = 10.0, clearance = -1.0;
     bool verbose = false;
@@ -45,6 +46,11 @@ int main(int argc, char **argv)
     app.add_option("--out", outFile, "write the optimised path here (default: standard output)");
     app.add_option("--clearance", clearance, "clearance margin δ (default: the environment file's)")
         ->check(CLI::NonNegativeNumber);
+    app.add_option("--motion-check", motionCheck,
+                   "motion check: the file's own (an OMPL.app .cfg's is OMPL's discrete check at 1%, "
+                   "not sound), one by name, or the strictest the problem has")
+        ->check(CLI::IsMember(oe::motionCheckChoices()))
+        ->capture_default_str();
     app.add_flag("--verbose", verbose, "show OMPL's log messages");
     CLI11_PARSE(app, argc, argv);
 
@@ -55,8 +61,11 @@ int main(int argc, char **argv)
         oe::Environment env = oe::loadEnvironment(environmentFile);
         if (!initialFile.empty())
             env.initialPath = initialFile;
-        if (clearance >= 0.0)
-            env.setClearance(clearance);
+        oe::chooseMotionCheck(env, motionCheck, clearance);
+        std::cerr << "ompl_ext_optimize: motion check " << oe::toString(env.motionCheck) << ", clearance "
+                  << env.clearance << "\n";
+        if (const std::string warning = oe::unsoundCheckWarning(env); !warning.empty())
+            std::cerr << "ompl_ext_optimize: " << warning << "\n";
         og::SimpleSetupPtr setup = env.makeSimpleSetup();
         const ob::SpaceInformationPtr &si = setup->getSpaceInformation();
 

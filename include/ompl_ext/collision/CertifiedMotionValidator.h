@@ -95,6 +95,12 @@ namespace ompl_ext::collision
         CertifiedMotionValidator(const ompl::base::SpaceInformationPtr &si, SweepBound sweepBound,
                                  unsigned int budgetFactor = 4);
 
+        /** \brief Certifies with \e checker's contact distances and validity instead of the space information's
+            validity checker (ClearanceMotionValidator's view of a user's checker). Throws std::invalid_argument if
+            \e checker is null, no sweep bound is given, or budgetFactor is 0. */
+        CertifiedMotionValidator(const ompl::base::SpaceInformationPtr &si, MarginValidityCheckerPtr checker,
+                                 SweepBound sweepBound, unsigned int budgetFactor = 4);
+
         bool checkMotion(const ompl::base::State *s1, const ompl::base::State *s2) const override;
 
         bool checkMotion(const ompl::base::State *s1, const ompl::base::State *s2,
@@ -135,7 +141,7 @@ namespace ompl_ext::collision
         /** The contact distance of \e state, from the cache if it holds an equal state. */
         double cachedContactDistance(const ompl::base::State *state) const;
 
-        /** True if a state with contact distance \e contact is valid; asks the validity checker only when the
+        /** True if a state with contact distance \e contact is valid; asks checker_ only when the
             contact distance alone does not decide (it is below the margin, or the state is out of bounds). */
         bool isValidEnd(const ompl::base::State *state, double contact) const;
 

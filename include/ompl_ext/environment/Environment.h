@@ -200,6 +200,20 @@ namespace ompl_ext::environment
         file sets: a taut path may then graze an obstacle between samples. */
     bool motionCheckIsSound(const Environment &environment);
 
+    /** \brief The motion check names the tools take (--motion-check): "file", "discrete", "exact", "certified" and
+        "strict". */
+    const std::vector<std::string> &motionCheckChoices();
+
+    /** \brief Sets the motion check a tool runs on \e environment. \e choice is one of motionCheckChoices():
+        "file" keeps the file's own check (an OMPL.app .cfg's is OMPL's discrete check at 1%, δ = 0, as OMPL.app
+        plans); "discrete", "exact" and "certified" name one; "strict" is strictestMotionCheck(). A \e clearance
+        >= 0 (a tool's --clearance) sets the margin δ. Throws std::invalid_argument for another name. */
+    void chooseMotionCheck(Environment &environment, const std::string &choice, double clearance = -1.0);
+
+    /** \brief One line for a tool to print before it runs: empty if \e environment's motion check is sound
+        (motionCheckIsSound), else a warning naming the check and what is not guaranteed. */
+    std::string unsoundCheckWarning(const Environment &environment);
+
     /** \brief The world of a planar environment (its obstacles in FCL). */
     collision::PlanarWorldPtr makeWorld(const Environment &environment);
 
