@@ -47,6 +47,7 @@ cleanup() {
 }
 trap cleanup EXIT
 
+commit=$(git rev-parse HEAD)
 declare -A quick_start=([main]="bash scripts/main.sh" [test]="bash scripts/test.sh")
 failed=0
 summary=()
@@ -56,7 +57,7 @@ for name in "${commands[@]}"; do
   chmod 755 "$root"   # mktemp made it (and the tarball's ".") 0700: other users (munge, _apt) must pass through /
   mkdir -p "$root/work"
   git clone -q "$repo" "$root/work/main"
-  git -C "$root/work/main" checkout -q "$(git rev-parse HEAD)"
+  git -C "$root/work/main" checkout -q "$commit"
   cp -r ../shared "$root/work/shared"
   cp /etc/resolv.conf "$root/etc/resolv.conf"
   mount -t proc proc "$root/proc"
@@ -73,6 +74,6 @@ for name in "${commands[@]}"; do
   [ "$status" = 0 ] || failed=1
   cleanup
 done
-echo "fresh-check at $(git rev-parse --short HEAD), minimal Debian 12 (debootstrap --variant=minbase bookworm):"
+echo "fresh-check at ${commit:0:7}, minimal Debian 12 (debootstrap --variant=minbase bookworm):"
 printf '  %s\n' "${summary[@]}"
 exit "$failed"
