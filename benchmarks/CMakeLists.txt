@@ -74,8 +74,15 @@ if(OMPL_EXT_BUILD_TESTS)
   gtest_discover_tests(ompl_ext_benchmark_log_tests DISCOVERY_TIMEOUT 60)
   # The user-space problems of ompl_ext_compare, and pursuit's guarantees on them.
   add_executable(ompl_ext_benchmark_problem_tests ${PROJECT_SOURCE_DIR}/tests/main.cpp
-                                                  ${PROJECT_SOURCE_DIR}/tests/benchmarks/UserSpaceProblemsTest.cpp)
+                                                  ${PROJECT_SOURCE_DIR}/tests/benchmarks/UserSpaceProblemsTest.cpp
+                                                  ${PROJECT_SOURCE_DIR}/tests/benchmarks/RopeShortcutTest.cpp
+                                                  RopeShortcut.cpp)
   target_link_libraries(ompl_ext_benchmark_problem_tests PRIVATE ompl_ext_benchmark_problems GTest::gtest
                                                                  ompl_ext_warnings)
   gtest_discover_tests(ompl_ext_benchmark_problem_tests DISCOVERY_TIMEOUT 60)
 endif()
+
+# The optimisers on the user's own checker, on problems set up as OMPL's tests and demos set them up.
+add_executable(ompl_ext_user_checker UserCheckerComparison.cpp RopeShortcut.cpp)
+target_include_directories(ompl_ext_user_checker SYSTEM PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/third_party/ompl)
+target_link_libraries(ompl_ext_user_checker PRIVATE ompl_ext_run_settings ompl_ext::ompl_ext CLI11::CLI11 ompl_ext_warnings)

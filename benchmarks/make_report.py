@@ -39,6 +39,14 @@ def spaces_section(results, out):
                              load.settings(results, "spaces_comparison.csv"))
 
 
+def user_checker_section(results, out):
+    if not load.exists(results, "user_checker_comparison.csv"):
+        return
+    name = "user_checker_comparison.csv"
+    render.user_checker_comparison(out, compute.user_checker_comparison(load.rows(results, name)),
+                                   load.settings(results, name))
+
+
 def obstacle_section(results, out):
     files = sorted(f for f in os.listdir(results) if f.startswith("obstacle_comparison") and f.endswith(".csv"))
     if not files:
@@ -153,7 +161,7 @@ def fuzz_section(results, out):
     render.fuzz(out, load.rows(results, "fuzz.csv"), settings)
 
 
-SECTIONS = (paper_section, open_space_section, obstacle_section, spaces_section, planner_section,
+SECTIONS = (paper_section, open_space_section, obstacle_section, spaces_section, user_checker_section, planner_section,
             spatial_planner_section, scaling_section, terrain_section, formation_section, stress_section, fuzz_section)
 
 

@@ -23,6 +23,7 @@ if [ "$mode" = full ]; then
   bench_runs=5 bench_time=10 terrain_bench_runs=5 terrain_bench_time=5
   terrain_bench_worlds=(environments/terrain_*.yaml)
   stress_runs=100000
+  user_checker_runs=10 user_checker_problems=(circles balls_r3 balls_r7 chain10 chain20 hypercube6 hypercube8)
 else
   out=build/results-quick command="bash scripts/main.sh"
   compare_runs=5 obstacle_runs=5 certified_runs=5 terrain_runs=3 optimal_class_worlds=5
@@ -30,6 +31,7 @@ else
   # Not the height map: ompl::tools::Benchmark's state-space property estimates take 20 s per run there.
   terrain_bench_worlds=(environments/terrain_corrugated.yaml environments/terrain_hills.yaml)
   stress_runs=2000
+  user_checker_runs=3 user_checker_problems=(circles balls_r3 balls_r7 chain10)
 fi
 bash scripts/install-deps.sh
 jobs=${JOBS:-2}
@@ -38,6 +40,10 @@ cmake --build build/release -j"$jobs"
 mkdir -p "$out"
 ./build/release/benchmarks/ompl_ext_paper --out "$out"
 ./build/release/benchmarks/ompl_ext_compare --out "$out" --runs "$compare_runs" --seed 1
+# On the user's own checker: problems set up as OMPL's tests and demos set them up (their checker, OMPL's discrete
+# motion check, no margin), every output re-checked independently.
+./build/release/benchmarks/ompl_ext_user_checker --out "$out/user_checker_comparison.csv" --runs "$user_checker_runs" \
+  --seed 1 --data benchmarks/data --problems "${user_checker_problems[@]}"
 ./build/release/benchmarks/ompl_ext_compare_obstacles --out "$out/obstacle_comparison.csv" --runs "$obstacle_runs" \
   --seed 1 environments/boxes_r2.yaml environments/maze_se2.yaml environments/bugtrap_se2.yaml \
   environments/random_polygons_se2.yaml environments/barriers_se2.yaml environments/dubins_barriers.yaml \

@@ -2,7 +2,8 @@
 """Usage: check_style.py SOURCE_DIR
 
 The repository's style: C++ formatted by its .clang-format (OMPL's style), and Python lines within the same
-120 columns. Exits 1 naming each file that is not, 77 (skipped) if clang-format is not installed."""
+120 columns. Code under a third_party/ folder keeps its authors' format. Exits 1 naming each file that is not, 77
+(skipped) if clang-format is not installed or the source tree is not a git work tree (it lists the tracked files)."""
 import pathlib
 import shutil
 import subprocess
@@ -13,7 +14,7 @@ COLUMN_LIMIT = 120
 
 def tracked(root, *patterns):
     out = subprocess.run(["git", "-C", root, "ls-files", *patterns], capture_output=True, text=True, check=True)
-    return [pathlib.Path(root) / f for f in out.stdout.split()]
+    return [pathlib.Path(root) / f for f in out.stdout.split() if "third_party/" not in f]
 
 
 def main():
@@ -23,6 +24,9 @@ def main():
     clang_format = shutil.which("clang-format-14") or shutil.which("clang-format")
     if clang_format is None:
         print("clang-format is not installed: skipped")
+        return 77
+    if subprocess.run(["git", "-C", root, "rev-parse", "--is-inside-work-tree"], capture_output=True).returncode != 0:
+        print("not a git work tree (a release tarball or git archive?): the tracked files are unknown; skipped")
         return 77
     problems = []
     for f in tracked(root, "*.cpp", "*.h"):

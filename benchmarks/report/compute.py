@@ -98,6 +98,35 @@ def spaces_comparison(rows):
     return {"runs": runs, "rows": table}
 
 
+def user_checker_comparison(rows):
+    """Per problem and method, on the raw-planner inputs: outputs that cut through an obstacle (by the independent
+    re-check) and the deepest cut, the median per-path length and time ratios to simplifyMax on the same path, the
+    median time and motion checks; and, separately, the rows of OMPL's own test paths."""
+    raw = [r for r in rows if r["input"] == "rrtconnect"]
+    groups, problems, methods, _ = by_problem_and_method(raw)
+    table = []
+    for p in problems:
+        base = {r["run"]: r for r in groups[(p, "simplifyMax")]}
+        for m in methods:
+            g = [r for r in groups[(p, m)] if r["run"] in base]
+            if not g:
+                continue
+            table.append({
+                "problem": p, "method": m, "count": len(g),
+                "cuts": sum(int(r["cuts"]) for r in g),
+                "deepest": max(float(r["depth"]) for r in g),
+                "length_ratio": median(float(r["final_length"]) / float(base[r["run"]]["final_length"]) for r in g),
+                "time_ratio": median(float(r["seconds"]) / float(base[r["run"]]["seconds"]) for r in g),
+                "median_seconds": median(float(r["seconds"]) for r in g),
+                "checks": median(int(r["motion_checks"]) for r in g),
+                "check": sum(int(r["check"]) for r in g),
+            })
+    given = [{"problem": r["problem"], "input": r["input"], "method": r["method"],
+              "initial": float(r["initial_length"]), "final": float(r["final_length"]), "cuts": int(r["cuts"]),
+              "check": int(r["check"])} for r in rows if r["input"] != "rrtconnect"]
+    return {"rows": table, "given": given}
+
+
 def obstacle_comparison(rows):
     """Rows of every obstacle_comparison*.csv (their 'problem' becomes 'problem [check]'): the reference of each
     problem (its optimum, else the shortest output that passes the strict check), and per problem and method the
@@ -371,5 +400,7 @@ STRESS_COUNTS = ("runs", "longer", "invalid", "endpoint_changed", "crashed", "ex
 def stress_totals(rows):
     """The sum of every count column and of the optimiser time."""
     totals = {k: sum(int(r[k]) for r in rows) for k in STRESS_COUNTS}
+    if rows and all("invalid_unsound_check_simplifymax" in r for r in rows):
+        totals["invalid_unsound_check_simplifymax"] = sum(int(r["invalid_unsound_check_simplifymax"]) for r in rows)
     totals["seconds"] = sum(float(r["seconds"]) for r in rows)
     return totals

@@ -179,6 +179,43 @@ def spaces_comparison(out, figures, settings):
     out.append("")
 
 
+def user_checker_comparison(out, figures, settings):
+    out.append("## On the user's own checker\n")
+    out.append("Problems set up as OMPL's own tests and demos set them up: their own state validity checker, OMPL's "
+               "DiscreteMotionValidator at their resolution, no margin. circles: a point among OMPL's 70 test circles "
+               "(resolution 0.002, as its path-simplifier test); balls_r3/r7: a point among 12 balls in [0, 10]^n "
+               "(steps of 0.2); chain10/20: OMPL's KinematicChain demo (workspace distance, per-joint interpolation, "
+               "its narrow horn); hypercube6/8: OMPL's Hypercube demo (valid within 0.1 of a path of edges, "
+               f"resolution 0.001). Up to {settings['runs']:g} raw RRTConnect paths per problem (at most "
+               f"{settings['raw_planning_seconds']:g} s each, {settings['hard_raw_planning_seconds']:g} s on "
+               "chain20 and hypercube8; problems where it found none in time have "
+               "fewer rows or none), every method on the same paths. Each output is re-checked by code that shares "
+               "nothing with the checker: closed-form segment distances among circles and balls, exact clipping "
+               "against the hypercube's valid boxes, and on the chain each motion at "
+               f"{settings['dense_factor']:g} times the check's samples. 'cuts' counts outputs that leave "
+               "the valid set anywhere; 'deepest' is the largest penetration (chain: the largest fraction of dense "
+               "samples that are invalid). rope is this project's rope shortcutting, after OMPL 1.7's "
+               f"ropeShortcutPath, at steps of {settings['rope_step_fraction']:g} of the input's length. "
+               "The discrete check is not sound: no method here is guaranteed free of cuts.\n")
+    out.append("| problem | method | cuts | deepest | length / simplifyMax | time / simplifyMax | median time [µs] "
+               "| motion checks | pass check() |")
+    out.append("|---|---|---:|---:|---:|---:|---:|---:|---:|")
+    for r in figures["rows"]:
+        out.append(f"| {r['problem']} | {r['method']} | {r['cuts']}/{r['count']} | {r['deepest']:.2g} | "
+                   f"{r['length_ratio']:.4f} | {r['time_ratio']:.2f} | {1e6 * r['median_seconds']:.0f} | "
+                   f"{r['checks']:.0f} | {r['check']}/{r['count']} |")
+    out.append("")
+    if figures["given"]:
+        out.append("OMPL's own two test paths on the circles (some of their states lie outside the circles' bounding "
+                   "box, which the checker accepts):\n")
+        out.append("| path | method | length in | length out | cuts | pass check() |")
+        out.append("|---|---|---:|---:|---:|---:|")
+        for r in figures["given"]:
+            out.append(f"| {r['input']} | {r['method']} | {r['initial']:.4f} | {r['final']:.4f} | {r['cuts']} | "
+                       f"{r['check']} |")
+        out.append("")
+
+
 def obstacle_comparison(out, results, figures, settings_by_file, cost, optimal=None):
     """\settings_by_file: {CSV name: what the run that wrote it ran with}; \\cost and \\optimal: the clearance-cost
     and optimal-class tables with their settings, or None."""
@@ -711,18 +748,25 @@ def stress(out, rows, totals, settings):
                "Reeds-Shepp, S², terrain), closed-form segment–ball distances (R^n, SE(3)). 'invalid' counts outputs "
                "that fail it under a sound check (exact, certified, or discrete at the automatic resolution for a "
                "margin δ > 0); 'invalid, unsound check' those under OMPL's discrete check with δ = 0, which "
-               "guarantees only its samples (a taut path may graze an obstacle between them), and 'of them, input "
+               "guarantees only its samples (a taut path may graze an obstacle between them), beside it "
+               "'simplifyMax, unsound check', the same count for OMPL's simplifyMax on the same inputs (the baseline "
+               "where no sound check exists; 'not run' in files written before it was counted), and 'of them, input "
                "invalid' how many of all invalid outputs had an input that already failed the independent check. "
                "'rejected input' counts valid inputs the optimiser refused.\n")
     out.append("| space | runs | longer | invalid | endpoint changed | crashed | exceptions | rejected input | "
-               "invalid, unsound check | of them, input invalid | optimiser time [s] |")
-    out.append("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
+               "invalid, unsound check | simplifyMax, unsound check | of them, input invalid | optimiser time [s] |")
+    out.append("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
     for r in rows:
         out.append(f"| {r['space']} | {r['runs']} | {r['longer']} | {r['invalid']} | {r['endpoint_changed']} | "
                    f"{r['crashed']} | {r['exceptions']} | {r['rejected_input']} | {r['invalid_unsound_check']} | "
-                   f"{r['invalid_inputs']} | {float(r['seconds']):.2f} |")
+                   f"{r.get('invalid_unsound_check_simplifymax', 'not run')} | {r['invalid_inputs']} | "
+                   f"{float(r['seconds']):.2f} |")
     from .compute import STRESS_COUNTS
-    out.append("| **all** | " + " | ".join(str(totals[k]) for k in STRESS_COUNTS) + f" | {totals['seconds']:.2f} |")
+    counts = [str(totals[k]) for k in STRESS_COUNTS]
+    counts.insert(STRESS_COUNTS.index("invalid_unsound_check") + 1,
+                  str(totals["invalid_unsound_check_simplifymax"]) if "invalid_unsound_check_simplifymax" in totals
+                  else "not run")
+    out.append("| **all** | " + " | ".join(counts) + f" | {totals['seconds']:.2f} |")
     out.append("")
 
 

@@ -299,9 +299,28 @@ class Stress(Section):
         self.assertEqual((totals["runs"], totals["invalid"], totals["invalid_unsound_check"]), (20, 1, 5))
         self.assertAlmostEqual(totals["seconds"], 1.75)
         text = self.rendered(make_report.stress_section)
-        self.assertIn("| **all** | 20 | 0 | 1 | 0 | 0 | 0 | 0 | 5 | 1 | 1.75 |", text)
+        self.assertIn("| **all** | 20 | 0 | 1 | 0 | 0 | 0 | 0 | 5 | 3 | 1 | 1.75 |", text)
+        self.assertIn("| se2 | 10 | 0 | 1 | 0 | 0 | 0 | 0 | 3 | 2 | 0 | 1.25 |", text)
         self.assertIn("at 6 samples per resolution step", text)
         self.assertIn("none within 0.75 s", text)
+
+
+class UserChecker(Section):
+    def test_cuts_ratios_and_given_paths(self):
+        # The table counts the raw (rrtconnect) inputs only: simplifyMax cuts in run 1 (0.25 deep), LocalPursuit in
+        # run 2 (0.125 deep, and fails check() there); OMPL's test path is listed on its own.
+        figures = compute.user_checker_comparison(load.rows(self.results, "user_checker_comparison.csv"))
+        rows = {r["method"]: r for r in figures["rows"]}
+        self.assertEqual((rows["simplifyMax"]["cuts"], rows["LocalPursuit"]["cuts"]), (1, 1))
+        self.assertEqual((rows["simplifyMax"]["deepest"], rows["LocalPursuit"]["deepest"]), (0.25, 0.125))
+        self.assertEqual(rows["LocalPursuit"]["check"], 1)
+        self.assertEqual(len(figures["given"]), 2)
+        text = self.rendered(make_report.user_checker_section)
+        self.assertIn("| circles | LocalPursuit | 1/2 | 0.12 |", text)
+        self.assertIn("| ompl_test_path_1 | LocalPursuit | 70.0000 | 50.0000 | 1 | 1 |", text)
+        self.assertIn("at most 7 s each, 70 s on chain20", text)
+        self.assertIn("at 30 times the check's samples", text)
+        self.assertIn("at steps of 0.02 of the input's length", text)
 
 
 class Fuzz(Section):
@@ -319,7 +338,8 @@ class WholeReport(Section):
             report = f.read()
         for heading in ("## The paper's experiments", "## Optimiser comparison v1", "## Optimiser comparison among "
                         "obstacles", "## Optimiser comparison on spaces a user brings", "## Cost against input size",
-                        "## Uneven terrain", "## The robot formation", "## Reliability at scale", "## Fuzzing"):
+                        "## Uneven terrain", "## The robot formation", "## Reliability at scale", "## Fuzzing",
+                        "## On the user's own checker"):
             self.assertIn(heading, report)
 
 
