@@ -1,10 +1,14 @@
 #include "ompl_ext/LocalPursuit.h"
 
 #include "ompl_ext/Trail.h"
+#include "ompl_ext/spaces/CurveBoundsMotionValidator.h"
 #include "ompl_ext/spaces/PoseBounds.h"
 
 #include "ExtrapolatedGain.h"
 
+#include <ompl/base/DiscreteMotionValidator.h>
+#include <ompl/base/spaces/DubinsStateSpace.h>
+#include <ompl/base/spaces/ReedsSheppStateSpace.h>
 #include <ompl/base/ScopedState.h>
 #include <ompl/util/Console.h>
 #include <ompl/util/Time.h>
@@ -54,6 +58,8 @@ namespace ompl_ext
             /** A vertex is on the motion between its neighbours if the detour through it is longer by at most this
                 fraction. */
             constexpr double kCollinearTolerance = 1e-12;
+            /** Under a refined discrete check, the automatic schedule's smallest separation in the check's steps. */
+            constexpr double kDiscreteFloorSteps = 2.0;
             /** The automatic schedule keeps a separation while an iteration shortens the path by this fraction. */
             constexpr double kKeepSeparationImprovement = 1e-3;
             /** The automatic schedule also ends a run once two corner-placing trips in a row at one separation gain
@@ -70,11 +76,20 @@ namespace ompl_ext
             from b to a the curve from a to b reversed (Reeds-Shepp words tie). */
         struct MotionChecker
         {
-            explicit MotionChecker(const ob::SpaceInformationPtr &si) : si(si)
+            MotionChecker(const ob::SpaceInformationPtr &si, unsigned int recheckFactor)
+              : si(si), recheckFactor(recheckFactor), sample(si->allocState())
             {
             }
+            ~MotionChecker()
+            {
+                si->freeState(sample);
+            }
+            MotionChecker(const MotionChecker &) = delete;
+            MotionChecker &operator=(const MotionChecker &) = delete;
 
             const ob::SpaceInformationPtr &si;
+            unsigned int recheckFactor;  ///< Options::discreteRecheckFactor, resolved (1: off)
+            ob::State *sample;
             unsigned long count{0};
             bool reversed{false};
             Counts byStep;
@@ -86,7 +101,48 @@ namespace ompl_ext
                 ++(byStep.*step);
                 return reversed ? si->checkMotion(b, a) : si->checkMotion(a, b);
             }
+
+            /** A motion that becomes part of the result: checkMotion, then refine(). */
+            bool forResult(const ob::State *a, const ob::State *b)
+            {
+                return (*this)(a, b) && refine(a, b);
+            }
+
+            /** The states of the motion at recheckFactor times the space's resolution (true if off). */
+            bool refine(const ob::State *a, const ob::State *b)
+            {
+                if (recheckFactor <= 1)
+                    return true;
+                const ob::State *from = reversed ? b : a, *to = reversed ? a : b;
+                const unsigned int samples = recheckFactor * si->getStateSpace()->validSegmentCount(from, to);
+                for (unsigned int k = 1; k < samples; ++k)
+                {
+                    si->getStateSpace()->interpolate(from, to, static_cast<double>(k) / samples, sample);
+                    if (!si->isValid(sample))
+                        return false;
+                }
+                return true;
+            }
         };
+
+        /** True for OMPL's checks of samples along a motion: DiscreteMotionValidator and the Dubins and Reeds-Shepp
+            validators, also inside this library's CurveBoundsMotionValidator. */
+        bool checksSamples(const ob::MotionValidator *validator)
+        {
+            if (const auto *bounds = dynamic_cast<const spaces::CurveBoundsMotionValidator *>(validator))
+                validator = bounds->inner().get();
+            return dynamic_cast<const ob::DiscreteMotionValidator *>(validator) != nullptr ||
+                   dynamic_cast<const ob::DubinsMotionValidator *>(validator) != nullptr ||
+                   dynamic_cast<const ob::ReedsSheppMotionValidator *>(validator) != nullptr;
+        }
+
+        /** Options::discreteRecheckFactor as it applies to \e si. */
+        unsigned int recheckFactor(const LocalPursuit::Options &options, const ob::SpaceInformation &si)
+        {
+            if (options.discreteRecheckFactor > 0)
+                return options.discreteRecheckFactor;
+            return checksSamples(si.getMotionValidator().get()) ? LocalPursuit::kDefaultDiscreteRecheckFactor : 1;
+        }
 
         /** Charges the motion checks made while it lives to one step of the pursuit (restores the previous one). */
         class StepScope
@@ -155,6 +211,7 @@ namespace ompl_ext
               , cornerTolerance_(step * magic::kCornerSearchFraction * searchResolution)
               , cornerLengthTolerance_(length_ * magic::kCornerLengthFraction * searchResolution)
               , placeCorners_(placeCorners)
+              , slack_(checkMotion.recheckFactor > 1 ? si->getStateSpace()->getLongestValidSegmentLength() : 0.0)
               , checkMotion_(checkMotion)
               , trailMotionChecked_(trailMotionChecked)
               , follower_(follower)
@@ -350,6 +407,9 @@ namespace ompl_ext
                     else
                         blocked = mid;
                 }
+                if (slack_ > 0.0 && blocked < leaderArc_ && reachable - slack_ > targetArc_ &&
+                    inSight(reachable - slack_))
+                    return reachable - slack_;
                 return reachable;
             }
 
@@ -472,6 +532,10 @@ namespace ompl_ext
                     else
                         hidden = mid;
                 }
+                const double slackFraction = slack_ / d;
+                if (slackFraction > 0.0 && visible + slackFraction < maxFraction &&
+                    seesBeyondTarget(visible + slackFraction))
+                    visible += slackFraction;
                 return std::max(visible, magic::kMinCornerFraction * maxFraction);
             }
 
@@ -505,7 +569,9 @@ namespace ompl_ext
                     si_->copyState(probe_.get(), target_.get());
                 else
                     si_->getStateSpace()->interpolate(q_.get(), target_.get(), fraction, probe_.get());
-                if (!(reachesTarget && targetCheckedFrom_ == current()) && !checkMotion_(q_.get(), probe_.get()))
+                const bool checked = reachesTarget && targetCheckedFrom_ == current();
+                if (!(checked ? checkMotion_.refine(q_.get(), probe_.get()) :
+                                checkMotion_.forResult(q_.get(), probe_.get())))
                     return false;
                 follower_.append(probe_.get());
                 si_->copyState(q_.get(), probe_.get());
@@ -540,6 +606,10 @@ namespace ompl_ext
             const double cornerTolerance_;
             const double cornerLengthTolerance_;
             const bool placeCorners_;
+            /** Under a discrete check, how far a bend keeps from where the view is just blocked: one resolution step
+                (0 otherwise). A motion that grazes an obstacle at the edge of sight passes the check's samples yet
+                cuts in between them; one that aims a step short of that edge passes the obstacle at a distance. */
+            const double slack_;
             MotionChecker &checkMotion_;
             std::vector<char> &trailMotionChecked_;
             og::PathGeometric &follower_;
@@ -581,7 +651,8 @@ namespace ompl_ext
                 const double direct = si->distance(kept.back(), states[i + 1]);
                 const bool redundant =
                     anyDetour ? direct <= viaState : viaState - direct <= magic::kCollinearTolerance * viaState;
-                if (redundant && !knownHidden(keptIndex, states[i + 1]) && checkMotion(kept.back(), states[i + 1]))
+                if (redundant && !knownHidden(keptIndex, states[i + 1]) &&
+                    checkMotion.forResult(kept.back(), states[i + 1]))
                     si->freeState(states[i]);
                 else
                 {
@@ -600,10 +671,15 @@ namespace ompl_ext
         class SeparationSchedule
         {
         public:
-            SeparationSchedule(const LocalPursuit::Options &options, double initialLength)
+            /** \e checkStep: the discrete check's step when it is refined (Options::discreteRecheckFactor), else 0.
+                Below a few of its steps a separation cannot gain what the check can tell (a motion shorter than
+                a step is checked at its ends only), so the automatic schedule's floor is at least
+                kDiscreteFloorSteps of them. */
+            SeparationSchedule(const LocalPursuit::Options &options, double initialLength, double checkStep)
               : options_(options)
               , automatic_(options.separation <= 0.0)
-              , floor_(options.minSeparationFraction * initialLength)
+              , floor_(std::min(initialLength, std::max(options.minSeparationFraction * initialLength,
+                                                        magic::kDiscreteFloorSteps * checkStep)))
               , separation_(automatic_ ? initialLength : options.separation)
             {
             }
@@ -921,6 +997,9 @@ namespace ompl_ext
         params_.declareParam<bool>("check_all_input_motions", setter(&Options::checkAllInputMotions),
                                    [this] { return options_.checkAllInputMotions; });
         params_["check_all_input_motions"].setRangeSuggestion("0,1");
+        params_.declareParam<unsigned int>("discrete_recheck_factor", setter(&Options::discreteRecheckFactor),
+                                           [this] { return options_.discreteRecheckFactor; });
+        params_["discrete_recheck_factor"].setRangeSuggestion("0:1:64");
     }
 
     LocalPursuit::Summary LocalPursuit::optimize(og::PathGeometric &path) const
@@ -936,7 +1015,7 @@ namespace ompl_ext
         summary.initialStates = path.getStateCount();
         if (!si_->isSetup())
             si_->setup();
-        MotionChecker checkMotion(si_);
+        MotionChecker checkMotion(si_, recheckFactor(options_, *si_));
         std::vector<char> motionChecked;  // per motion of path: has it passed checkMotion?
         std::vector<double> arcs;         // per state of path: its arc length (Trail::arcLengths)
         auto finish = [&](Termination termination, std::string message) {
@@ -974,9 +1053,16 @@ namespace ompl_ext
         if (!why.empty())
             return finish(Termination::INVALID_INPUT, why);
 
+        // The refined check keeps the result at least as valid as the input at the finer resolution; an input that
+        // fails it already (a check far too coarse for the obstacles) would only block every follower.
+        for (std::size_t i = 0; checkMotion.recheckFactor > 1 && i + 1 < path.getStateCount(); ++i)
+            if (!checkMotion.refine(path.getState(i), path.getState(i + 1)))
+                checkMotion.recheckFactor = 1;
         arcs = Trail::arcLengths(*si_, path);
         summary.initialLength = arcs.back();
-        SeparationSchedule schedule(options_, summary.initialLength);
+        SeparationSchedule schedule(
+            options_, summary.initialLength,
+            checkMotion.recheckFactor > 1 ? si_->getStateSpace()->getLongestValidSegmentLength() : 0.0);
         og::PathGeometric leader(si_);
         og::PathGeometric follower(si_);
         std::vector<double> followerArcs;

@@ -41,6 +41,9 @@ namespace ompl_ext
     class LocalPursuit
     {
     public:
+        /** \brief Options::discreteRecheckFactor's automatic value under a DiscreteMotionValidator. */
+        static constexpr unsigned int kDefaultDiscreteRecheckFactor = 4;
+
         /** \brief Parameters of a run. Lengths are in the units of the space's distance(). */
         struct Options
         {
@@ -93,6 +96,19 @@ namespace ompl_ext
                 motion of the result has passed checkMotion, and an invalid input motion found ends the run with
                 Termination::INVALID_INPUT and the path unchanged. */
             bool checkAllInputMotions{false};
+
+            /** \brief Under OMPL's discrete motion check, which tests samples only, a taut path lies against the
+                obstacles and can cut into them between the samples: so every motion that becomes part of the result
+                (a follower's move, a shortcut of the cleanup) must also pass a check of its states at this many
+                times the space's resolution. Searches keep the plain check, so the cost is a few percent. 0
+                (default) = automatic: kDefaultDiscreteRecheckFactor when the motion validator checks samples
+                (ompl::base::DiscreteMotionValidator, what SpaceInformation installs by default, or OMPL's Dubins
+                and Reeds-Shepp validators), else 1 (off: sound validators need none). Where the input's own motions
+                fail the refined check (a check far too coarse for the obstacles), it is off for that run. Under
+                it, a bend also keeps one resolution step from where the view is just blocked, and the automatic
+                schedule's separation stays above two resolution steps. This narrows what slips between samples; it does
+               not make a discrete check sound. */
+            unsigned int discreteRecheckFactor{0};
 
             /** \brief Called after each accepted iteration with the new, shorter path (in the input's
                 direction), as ceres::IterationCallback is: lets an anytime planner report progress, and stop the
@@ -191,8 +207,8 @@ namespace ompl_ext
         void setOptions(const Options &options);
 
         /** \brief The Options as named parameters ("separation", "step", "min_separation_fraction",
-            "max_iterations", "relative_tolerance", "alternate_direction", "check_all_input_motions"), as OMPL planners
-           expose theirs. */
+            "max_iterations", "relative_tolerance", "search_resolution", "alternate_direction",
+           "check_all_input_motions", "discrete_recheck_factor"), as OMPL planners expose theirs. */
         ompl::base::ParamSet &params()
         {
             return params_;
