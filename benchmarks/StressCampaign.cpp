@@ -18,6 +18,7 @@
 #include <ompl/base/goals/GoalState.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/base/spaces/SE3StateSpace.h>
+#include <ompl/geometric/PathSimplifier.h>
 #include <ompl/geometric/SimpleSetup.h>
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
 #include <ompl/util/Console.h>
@@ -52,6 +53,7 @@ namespace
         unsigned long runs{0}, longer{0}, invalid{0}, endpointChanged{0}, crashed{0}, exceptions{0}, rejected{0};
         unsigned long invalidInputs{0};   ///< of the invalid outputs, those whose input was already invalid
         unsigned long invalidUnsound{0};  ///< invalid outputs under a check that is not sound (discrete, δ = 0)
+        unsigned long invalidUnsoundSimplifyMax{0};  ///< the same count for simplifyMax on the same inputs
         double seconds{0.0};
 
         void add(const Tally &o)
@@ -65,6 +67,7 @@ namespace
             rejected += o.rejected;
             invalidInputs += o.invalidInputs;
             invalidUnsound += o.invalidUnsound;
+            invalidUnsoundSimplifyMax += o.invalidUnsoundSimplifyMax;
             seconds += o.seconds;
         }
     };
@@ -231,6 +234,13 @@ namespace
                                              !w.si->equalStates(path.getState(last), input.getState(inputLast)) ?
                                          1 :
                                          0;
+            if (!w.soundCheck)
+            {
+                // The baseline where no sound check exists: OMPL's simplifier on the same input.
+                og::PathGeometric simplified = input;
+                og::PathSimplifier(w.si).simplifyMax(simplified);
+                tally.invalidUnsoundSimplifyMax += w.independentlyValid(simplified) ? 0 : 1;
+            }
             if (!w.independentlyValid(path))
             {
                 ++(w.soundCheck ? tally.invalid : tally.invalidUnsound);
@@ -479,9 +489,9 @@ namespace
             if (made)
                 tally = runWorld(rng, world, runs);
             FILE *out = fdopen(fds[1], "w");
-            std::fprintf(out, "%lu %lu %lu %lu %lu %lu %lu %lu %.17g\n", tally.runs, tally.longer, tally.invalid,
+            std::fprintf(out, "%lu %lu %lu %lu %lu %lu %lu %lu %lu %.17g\n", tally.runs, tally.longer, tally.invalid,
                          tally.endpointChanged, tally.exceptions, tally.rejected, tally.invalidInputs,
-                         tally.invalidUnsound, tally.seconds);
+                         tally.invalidUnsound, tally.invalidUnsoundSimplifyMax, tally.seconds);
             std::fclose(out);
             _exit(0);
         }
@@ -493,13 +503,14 @@ namespace
     Tally finishWorld(const Child &child)
     {
         Tally tally;
-        const int read = std::fscanf(child.results, "%lu %lu %lu %lu %lu %lu %lu %lu %lg", &tally.runs, &tally.longer,
-                                     &tally.invalid, &tally.endpointChanged, &tally.exceptions, &tally.rejected,
-                                     &tally.invalidInputs, &tally.invalidUnsound, &tally.seconds);
+        const int read =
+            std::fscanf(child.results, "%lu %lu %lu %lu %lu %lu %lu %lu %lu %lg", &tally.runs, &tally.longer,
+                        &tally.invalid, &tally.endpointChanged, &tally.exceptions, &tally.rejected,
+                        &tally.invalidInputs, &tally.invalidUnsound, &tally.invalidUnsoundSimplifyMax, &tally.seconds);
         std::fclose(child.results);
         int status = 0;
         waitpid(child.pid, &status, 0);
-        if (read != 9 || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
+        if (read != 10 || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
         {
             tally = Tally();
             tally.runs = tally.crashed = child.runs;
@@ -568,7 +579,7 @@ int main(int argc, char **argv)
         .set("safety_seconds", kSafetySeconds)
         .writeBeside(out);
     csv << "space,runs,longer,invalid,endpoint_changed,crashed,exceptions,rejected_input,invalid_inputs,"
-           "invalid_unsound_check,seconds\n";
+           "invalid_unsound_check,invalid_unsound_check_simplifymax,seconds\n";
     Tally total;
     bool clean = true;
     for (std::size_t s = 0; s < spaces.size(); ++s)
@@ -586,11 +597,13 @@ int main(int argc, char **argv)
         }
         csv << space << ',' << tally.runs << ',' << tally.longer << ',' << tally.invalid << ',' << tally.endpointChanged
             << ',' << tally.crashed << ',' << tally.exceptions << ',' << tally.rejected << ',' << tally.invalidInputs
-            << ',' << tally.invalidUnsound << ',' << std::setprecision(6) << tally.seconds << '\n';
+            << ',' << tally.invalidUnsound << ',' << tally.invalidUnsoundSimplifyMax << ',' << std::setprecision(6)
+            << tally.seconds << '\n';
         std::cout << space << ": " << tally.runs << " runs, " << tally.longer << " longer, " << tally.invalid
                   << " invalid, " << tally.endpointChanged << " endpoints changed, " << tally.crashed << " crashed, "
                   << tally.exceptions << " exceptions, " << tally.rejected << " inputs rejected; "
-                  << tally.invalidUnsound << " invalid under an unsound check; " << tally.invalidInputs
+                  << tally.invalidUnsound << " invalid under an unsound check (simplifyMax on the same inputs: "
+                  << tally.invalidUnsoundSimplifyMax << "); " << tally.invalidInputs
                   << " of the invalid had an invalid input, " << std::setprecision(3)
                   << ompl::time::seconds(ompl::time::now() - spaceStart) << " s" << std::endl;
         clean = clean && tally.longer + tally.invalid + tally.endpointChanged + tally.crashed + tally.exceptions +
