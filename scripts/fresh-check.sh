@@ -63,13 +63,14 @@ for name in "${commands[@]}"; do
   mount -t proc proc "$root/proc"
   mount -t sysfs sysfs "$root/sys"
   mkdir -p "$root/dev/pts" && mount -t devpts devpts "$root/dev/pts"
-  echo "fresh-check: $name: ${quick_start[$name]} in $root (log: $logs/$name.log)"
+  log=$logs/$name-${commit:0:7}-$$.log   # a run of its own: two checks at once must not share a log
+  echo "fresh-check: $name: ${quick_start[$name]} in $root (log: $log)"
   start=$(date +%s)
   status=0
   chroot "$root" /usr/bin/env -i HOME=/root PATH=/usr/local/sbin:/usr/local/bin:/usr/sbin:/usr/bin:/sbin:/bin \
-    LANG=C.UTF-8 /bin/bash -c "cd /work/main && ${quick_start[$name]}" > "$logs/$name.log" 2>&1 || status=$?
+    LANG=C.UTF-8 /bin/bash -c "cd /work/main && ${quick_start[$name]}" > "$log" 2>&1 || status=$?
   seconds=$(($(date +%s) - start))
-  last=$(grep -v '^[[:space:]]*$' "$logs/$name.log" | tail -1)
+  last=$(grep -v '^[[:space:]]*$' "$log" | tail -1)
   summary+=("$name: '${quick_start[$name]}' exit $status, $((seconds / 60)) min $((seconds % 60)) s, last line: $last")
   [ "$status" = 0 ] || failed=1
   cleanup
