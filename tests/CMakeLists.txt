@@ -15,7 +15,7 @@ ompl_ext_test_binary(ompl_ext_pursuit_tests ompl_ext::ompl_ext
   DiscreteRecheckTest.cpp LocalPursuitObstacleTest.cpp LocalPursuitPlannerTest.cpp LocalPursuitTest.cpp
   PlannerRegistryTest.cpp TrailTest.cpp)
 ompl_ext_test_binary(ompl_ext_collision_tests ompl_ext::collision collision/ClearanceMotionValidatorTest.cpp
-  collision/ClearanceTest.cpp collision/PlanarCheckerTest.cpp
+  collision/ClearanceTest.cpp collision/PlanarCheckerTest.cpp collision/VisibilityGraphTest.cpp
   collision/SpatialWorldTest.cpp)
 ompl_ext_test_binary(ompl_ext_environment_tests ompl_ext::environment environment/EnvironmentLoaderTest.cpp
   environment/PoseEdgesTest.cpp)

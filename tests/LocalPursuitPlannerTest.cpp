@@ -58,10 +58,17 @@ namespace
             });
     }
 
+    const std::string kBoxesFile = (std::filesystem::path(OMPL_EXT_SOURCE_DIR) / "environments/boxes_r2.yaml").string();
+
     og::SimpleSetupPtr boxes()
     {
-        return oe::loadEnvironment((std::filesystem::path(OMPL_EXT_SOURCE_DIR) / "environments/boxes_r2.yaml").string())
-            .makeSimpleSetup();
+        return oe::loadEnvironment(kBoxesFile).makeSimpleSetup();
+    }
+
+    /** boxes_r2's exact optimum at its own margin, as its file records it (the visibility graph's). */
+    double boxesOptimum()
+    {
+        return oe::loadEnvironment(kBoxesFile).optimum.value();
     }
 }  // namespace
 
@@ -91,7 +98,7 @@ TEST(LocalPursuitPlanner, SolvesWithinTheTimeLimitAndImprovesOnItsSeeds)
         for (std::size_t i = 1; i < reported.size(); ++i)
             EXPECT_LT(reported[i], reported[i - 1]);
         EXPECT_NEAR(reported.back(), path.length(), 1e-9);
-        EXPECT_GE(path.length(), 12.884545 * (1 - 1e-9)) << "no valid path beats the exact optimum";
+        EXPECT_GE(path.length(), boxesOptimum() * (1 - 1e-9)) << "no valid path beats the exact optimum";
         setup->clear();
         EXPECT_EQ(planner->iterations(), 0u);
     }
@@ -140,7 +147,7 @@ TEST(LocalPursuitPlanner, GlobalSeedsNeverReportWorseThanTheirPlanner)
             const og::PathGeometric &path = setup->getSolutionPath();
             EXPECT_TRUE(path.check()) << seedPlanner;
             EXPECT_NEAR(path.length(), planner->bestCost(), 1e-9) << seedPlanner;
-            EXPECT_GE(path.length(), 12.884545 * (1 - 1e-9)) << "no valid path beats the exact optimum";
+            EXPECT_GE(path.length(), boxesOptimum() * (1 - 1e-9)) << "no valid path beats the exact optimum";
             setup->clear();
             EXPECT_EQ(planner->iterations(), 0u);
             EXPECT_TRUE(std::isinf(planner->seedCost()));
@@ -301,8 +308,8 @@ TEST(LocalPursuitPlanner, WorksInOmplBenchmark)
         ASSERT_EQ(run.at("solved BOOLEAN"), "1");
         ASSERT_EQ(run.count("solution length REAL"), 1u);
         // Quality against time is the benchmark's business; here only: a sane, valid-length solution.
-        EXPECT_LT(std::stod(run.at("solution length REAL")), 1.5 * 12.884545);
-        EXPECT_GE(std::stod(run.at("solution length REAL")), 12.884545 * (1 - 1e-9));
+        EXPECT_LT(std::stod(run.at("solution length REAL")), 1.5 * boxesOptimum());
+        EXPECT_GE(std::stod(run.at("solution length REAL")), boxesOptimum() * (1 - 1e-9));
     }
     EXPECT_FALSE(experiment.planners[0].runsProgressData.empty());
 }
