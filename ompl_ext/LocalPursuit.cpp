@@ -108,6 +108,13 @@ namespace ompl_ext
                 return (*this)(a, b) && refine(a, b);
             }
 
+            /** The discrete check's step (the space's longest valid segment) while the refinement is on, else 0:
+                how far a bend keeps from the edge of sight, and the unit of the schedule's floor. */
+            double refinedStep() const
+            {
+                return recheckFactor > 1 ? si->getStateSpace()->getLongestValidSegmentLength() : 0.0;
+            }
+
             /** The states of the motion at recheckFactor times the space's resolution (true if off). */
             bool refine(const ob::State *a, const ob::State *b)
             {
@@ -211,7 +218,7 @@ namespace ompl_ext
               , cornerTolerance_(step * magic::kCornerSearchFraction * searchResolution)
               , cornerLengthTolerance_(length_ * magic::kCornerLengthFraction * searchResolution)
               , placeCorners_(placeCorners)
-              , slack_(checkMotion.recheckFactor > 1 ? si->getStateSpace()->getLongestValidSegmentLength() : 0.0)
+              , slack_(checkMotion.refinedStep())
               , checkMotion_(checkMotion)
               , trailMotionChecked_(trailMotionChecked)
               , follower_(follower)
@@ -1060,9 +1067,7 @@ namespace ompl_ext
                 checkMotion.recheckFactor = 1;
         arcs = Trail::arcLengths(*si_, path);
         summary.initialLength = arcs.back();
-        SeparationSchedule schedule(
-            options_, summary.initialLength,
-            checkMotion.recheckFactor > 1 ? si_->getStateSpace()->getLongestValidSegmentLength() : 0.0);
+        SeparationSchedule schedule(options_, summary.initialLength, checkMotion.refinedStep());
         og::PathGeometric leader(si_);
         og::PathGeometric follower(si_);
         std::vector<double> followerArcs;

@@ -289,8 +289,7 @@ namespace ompl_ext::environment
     {
         const auto &choices = motionCheckChoices();
         if (std::find(choices.begin(), choices.end(), choice) == choices.end())
-            throw std::invalid_argument("unknown motion check '" + choice +
-                                        "' (file, discrete, exact, certified, strict)");
+            throw std::invalid_argument("unknown motion check '" + choice + "' (" + joinNames(choices) + ")");
         if (choice == "strict")
             env.motionCheck = strictestMotionCheck(env);
         else if (choice != "file")
