@@ -107,12 +107,16 @@ find_package(CLI11 REQUIRED)
 add_executable(ompl_ext_optimize ompl_ext/tools/OptimizeTool.cpp)
 target_link_libraries(ompl_ext_optimize PRIVATE ompl_ext CLI11::CLI11 ompl_ext_warnings)
 
+# The independent reference checks (reference/): built once for the experiments and tests, never installed.
 # The stress campaign (benchmarks/StressCampaign.cpp) is also a test, a seeded slice, so the tests build it too.
 if(OMPL_EXT_BUILD_BENCHMARKS OR OMPL_EXT_BUILD_TESTS)
+  add_library(ompl_ext_reference STATIC reference/FineCollisionCheck.cpp)
+  target_include_directories(ompl_ext_reference PUBLIC ${PROJECT_SOURCE_DIR}/reference)
+  target_link_libraries(ompl_ext_reference PUBLIC ompl_ext PRIVATE ompl_ext_warnings)
   find_package(nlohmann_json 3 REQUIRED)
-  add_executable(ompl_ext_stress benchmarks/StressCampaign.cpp benchmarks/FineCollisionCheck.cpp
-                                 benchmarks/RunSettings.cpp)
-  target_link_libraries(ompl_ext_stress PRIVATE ompl_ext CLI11::CLI11 nlohmann_json::nlohmann_json ompl_ext_warnings)
+  add_executable(ompl_ext_stress benchmarks/StressCampaign.cpp benchmarks/RunSettings.cpp)
+  target_link_libraries(ompl_ext_stress PRIVATE ompl_ext_reference CLI11::CLI11 nlohmann_json::nlohmann_json
+                                                ompl_ext_warnings)
 endif()
 if(OMPL_EXT_BUILD_TESTS)
   enable_testing()

@@ -7,7 +7,7 @@ target_link_libraries(ompl_ext_run_settings PUBLIC CLI11::CLI11 nlohmann_json::n
 
 add_library(ompl_ext_benchmark_problems STATIC Problems.cpp)
 target_include_directories(ompl_ext_benchmark_problems PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(ompl_ext_benchmark_problems PUBLIC ompl_ext::ompl_ext PRIVATE ompl_ext_warnings)
+target_link_libraries(ompl_ext_benchmark_problems PUBLIC ompl_ext_reference PRIVATE ompl_ext_warnings)
 
 add_executable(ompl_ext_paper PaperReproduction.cpp)
 target_link_libraries(ompl_ext_paper PRIVATE ompl_ext_run_settings ompl_ext_benchmark_problems CLI11::CLI11 ompl_ext_warnings)
@@ -18,11 +18,11 @@ target_link_libraries(ompl_ext_compare PRIVATE ompl_ext_run_settings ompl_ext_be
 add_executable(ompl_ext_make_environments MakeEnvironments.cpp)
 target_link_libraries(ompl_ext_make_environments PRIVATE ompl_ext::ompl_ext CLI11::CLI11 ompl_ext_warnings)
 
-add_executable(ompl_ext_compare_obstacles ObstacleComparison.cpp FineCollisionCheck.cpp)
-target_link_libraries(ompl_ext_compare_obstacles PRIVATE ompl_ext_run_settings ompl_ext::ompl_ext CLI11::CLI11 ompl_ext_warnings)
+add_executable(ompl_ext_compare_obstacles ObstacleComparison.cpp)
+target_link_libraries(ompl_ext_compare_obstacles PRIVATE ompl_ext_run_settings ompl_ext_reference CLI11::CLI11 ompl_ext_warnings)
 
-add_executable(ompl_ext_optimal_class OptimalClassConvergence.cpp FineCollisionCheck.cpp)
-target_link_libraries(ompl_ext_optimal_class PRIVATE ompl_ext_run_settings ompl_ext::ompl_ext CLI11::CLI11 ompl_ext_warnings)
+add_executable(ompl_ext_optimal_class OptimalClassConvergence.cpp)
+target_link_libraries(ompl_ext_optimal_class PRIVATE ompl_ext_run_settings ompl_ext_reference CLI11::CLI11 ompl_ext_warnings)
 
 add_library(ompl_ext_benchmark_log STATIC BenchmarkLog.cpp)
 target_include_directories(ompl_ext_benchmark_log PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -47,7 +47,7 @@ if(OMPL_EXT_BUILD_TESTS)
   add_test(NAME ObstacleComparison.GivenInitialPath
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_compare_obstacles.py
                    $<TARGET_FILE:ompl_ext_compare_obstacles> ${PROJECT_SOURCE_DIR}/environments/paper_r2.yaml
-                   ${PROJECT_SOURCE_DIR}/environments/paper_r2.path)
+                   ${PROJECT_SOURCE_DIR}/environments/paper_r2.path ${PROJECT_SOURCE_DIR}/environments/boxes_r2.yaml)
 endif()
 if(OMPL_EXT_BUILD_TESTS)
   add_test(NAME Report.SectionsOnFixtures
@@ -62,7 +62,7 @@ add_executable(ompl_ext_terrain_distance TerrainDistanceBenchmark.cpp)
 target_link_libraries(ompl_ext_terrain_distance PRIVATE ompl_ext::ompl_ext benchmark::benchmark ompl_ext_warnings)
 
 add_executable(ompl_ext_formation FormationExperiment.cpp)
-target_link_libraries(ompl_ext_formation PRIVATE ompl_ext_run_settings ompl_ext::ompl_ext CLI11::CLI11 ompl_ext_warnings)
+target_link_libraries(ompl_ext_formation PRIVATE ompl_ext_run_settings ompl_ext_reference CLI11::CLI11 ompl_ext_warnings)
 if(OMPL_EXT_BUILD_TESTS)
   # The harness's merge of one-planner logs, on logs ompl::tools::Benchmark writes.
   find_package(GTest REQUIRED)
@@ -85,4 +85,4 @@ endif()
 # The optimisers on the user's own checker, on problems set up as OMPL's tests and demos set them up.
 add_executable(ompl_ext_user_checker UserCheckerComparison.cpp RopeShortcut.cpp)
 target_include_directories(ompl_ext_user_checker SYSTEM PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/third_party/ompl)
-target_link_libraries(ompl_ext_user_checker PRIVATE ompl_ext_run_settings ompl_ext::ompl_ext CLI11::CLI11 ompl_ext_warnings)
+target_link_libraries(ompl_ext_user_checker PRIVATE ompl_ext_run_settings ompl_ext_reference CLI11::CLI11 ompl_ext_warnings)

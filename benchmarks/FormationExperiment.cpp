@@ -5,12 +5,14 @@
 //   formation_trail_points.csv  the trails' points, for the pictures
 // and the paper's future-work questions: formation_sweep.csv (trips to within 1% of the optimum against Δ and N,
 // holonomic and unicycles with several turn rates), and formation_obstacles.csv (a run among obstacles with a
-// limited sensing range).
+// limited sensing range). Each 'collisions' column counts the trails that the independent reference check
+// (reference/FineCollisionCheck) finds colliding.
+#include "FineCollisionCheck.h"
+#include "RunSettings.h"
+
 #include "ompl_ext/LocalPursuit.h"
 #include "ompl_ext/environment/EnvironmentLoader.h"
 #include "ompl_ext/formation/FormationSimulator.h"
-
-#include "RunSettings.h"
 
 #include <CLI/CLI.hpp>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
@@ -18,6 +20,7 @@
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -113,6 +116,17 @@ namespace
         return options;
     }
 
+    /** The trails of \e summary (the initial one included) that collide or leave the bounds under the independent
+        reference check, which shares no code with the validity checker the robots moved by. */
+    unsigned int collidingTrails(const oe::Environment &env, const ob::SpaceInformationPtr &si,
+                                 const of::FormationSimulator::Summary &summary)
+    {
+        const reference::FineCollisionCheck fine(env, si);
+        return static_cast<unsigned int>(
+            std::count_if(summary.trails.begin(), summary.trails.end(),
+                          [&](const og::PathGeometric &t) { return !fine.pathIsFree(t); }));
+    }
+
     /** The paper's run, unicycles and holonomic robots: formation_trajectories.csv, formation_trails.csv (with the
         path-level LocalPursuit beside each trail) and formation_trail_points.csv. */
     void runPaper(const oe::Environment &env, const PaperRun &run, double dt, const fs::path &outDir)
@@ -132,6 +146,7 @@ namespace
             const auto options =
                 simulatorOptions(run.robots, run.separation, dt, run.trips, kinematics, run.unicycleTurnRate);
             const auto summary = of::FormationSimulator(si, options).run(initial);
+            const unsigned int collisions = collidingTrails(env, si, summary);
             const std::vector<double> pathLevel =
                 pathLevelTrails(si, initial, options.robots, options.trips, options.separation, dt);
             for (const auto &s : summary.trajectory)
@@ -142,7 +157,7 @@ namespace
                 for (std::size_t k = 1; k < trip.order.size(); ++k, ++trail)
                     trails << name(kinematics) << ',' << trail << ',' << trip.trip << ',' << trip.order[k] << ','
                            << trip.trailLengths[k] << ',' << (trail <= pathLevel.size() ? pathLevel[trail - 1] : 0.0)
-                           << ',' << optimum << ',' << trip.minSeparation << ',' << summary.collisions << '\n';
+                           << ',' << optimum << ',' << trip.minSeparation << ',' << collisions << '\n';
             for (std::size_t t = 0; t < summary.trails.size(); ++t)
                 for (std::size_t i = 0; i < summary.trails[t].getStateCount(); i += kTrailPointStride)
                 {
@@ -150,8 +165,8 @@ namespace
                     points << name(kinematics) << ',' << t << ',' << v[0] << ',' << v[1] << '\n';
                 }
             std::cout << name(kinematics) << ": newest trail after " << run.trips << " trips "
-                      << summary.trails.back().length() / optimum << " of the optimum, collisions "
-                      << summary.collisions << "\n";
+                      << summary.trails.back().length() / optimum << " of the optimum, colliding trails " << collisions
+                      << "\n";
         }
     }
 
@@ -173,7 +188,8 @@ namespace
                                                summary.trips[paper.trips - 1].trailLengths.back() / optimum :
                                                0.0;
             csv << robots << ',' << separation << ',' << name(kinematics) << ',' << options.maxTurnRate << ','
-                << tripsToWithin(summary, optimum, 0.01) << ',' << afterPaperTrips << ',' << summary.collisions << '\n';
+                << tripsToWithin(summary, optimum, 0.01) << ',' << afterPaperTrips << ','
+                << collidingTrails(env, si, summary) << '\n';
         };
         for (const unsigned int robots : sweep.robots)
             for (const double separation : sweep.separations)
@@ -202,10 +218,11 @@ namespace
                 simulatorOptions(paper.robots, paper.separation, dt, run.trips, kinematics, run.unicycleTurnRate);
             options.sensingRange = run.sensingRange;
             const auto summary = of::FormationSimulator(ws->getSpaceInformation(), options).run(raw);
+            const unsigned int collisions = collidingTrails(world, ws->getSpaceInformation(), summary);
             for (const auto &trip : summary.trips)
                 out << world.name << ',' << name(kinematics) << ',' << options.sensingRange << ',' << trip.trip << ','
                     << trip.trailLengths.back() << ',' << world.referenceLength() << ',' << trip.lostSight << ','
-                    << trip.minSeparation << ',' << summary.collisions << '\n';
+                    << trip.minSeparation << ',' << collisions << '\n';
         }
         return true;
     }

@@ -43,7 +43,7 @@ namespace
     /** Seconds RRTConnect may take for a raw path. */
     constexpr double kRawPlanningSeconds = 10.0;
     /** The independent re-check's samples per resolution step of a motion. */
-    constexpr unsigned int kFineSamplesPerStep = ompl_ext::benchmarks::FineCollisionCheck::kDefaultSamplesPerSegment;
+    constexpr unsigned int kFineSamplesPerStep = ompl_ext::reference::FineCollisionCheck::kDefaultSamplesPerSegment;
     /** clearance_cost.csv: the margins, as multiples of the environment's, at which the optimum is computed. */
     const std::vector<double> kClearanceCostFactors{0.0, 0.5, 1.0, 2.0, 5.0};
 
@@ -124,7 +124,7 @@ namespace
         strictHalfEnv.setClearance(0.5 * env.clearance);
         const ob::SpaceInformationPtr strictHalf = strictHalfEnv.makeSimpleSetup()->getSpaceInformation();
 
-        const benchmarks::FineCollisionCheck fine(env, si, kFineSamplesPerStep);
+        const reference::FineCollisionCheck fine(env, si, kFineSamplesPerStep);
 
         og::PathSimplifier simplifier(si);
         // LocalPursuit's anytime iterates: when did one first reach simplifyMax's length on this raw path?

@@ -36,7 +36,7 @@ namespace
     /** The optimal-class path's corners keep this much more than the margin; its splits move up to this sideways. */
     constexpr double kLooseInflation = 0.02, kSidewaysShift = 0.3;
     /** The independent re-check's samples per resolution step of a motion. */
-    constexpr unsigned int kFineSamplesPerStep = ompl_ext::benchmarks::FineCollisionCheck::kDefaultSamplesPerSegment;
+    constexpr unsigned int kFineSamplesPerStep = ompl_ext::reference::FineCollisionCheck::kDefaultSamplesPerSegment;
     /** LocalPursuit(tight) runs with this relative tolerance (the default, 10⁻³, stops once an iteration gains less
         than 0.1%: from a path this close to the optimum, about where it starts) and search resolution (the
         default, 1, cannot resolve some views that open just past a vertex, which then stays put). */
@@ -146,7 +146,7 @@ int main(int argc, char **argv)
             }
             continue;  // a random world without a path, or whose optimum is straight: draw another
         }
-        const ompl_ext::benchmarks::FineCollisionCheck fine(env, si, kFineSamplesPerStep);
+        const ompl_ext::reference::FineCollisionCheck fine(env, si, kFineSamplesPerStep);
         og::PathSimplifier simplifier(si);
         const ompl_ext::LocalPursuit pursuit(si);
         ompl_ext::LocalPursuit::Options tight;

@@ -159,7 +159,7 @@ namespace ompl_ext::benchmarks
             double clearance = std::numeric_limits<double>::infinity();
             for (const Ball &disc : discs)
                 clearance = std::min({clearance, (body - disc.center).norm() - disc.radius - kBodyRadius,
-                                      segmentPointDistance(body, tip, disc.center) - disc.radius});
+                                      reference::segmentPointDistance(body, tip, disc.center) - disc.radius});
             return clearance;
         }
     }  // namespace
@@ -247,7 +247,7 @@ namespace ompl_ext::benchmarks
                     const Eigen::VectorXd a = position(path.getState(i)),
                                           b = position(path.getState(std::min(i + 1, path.getStateCount() - 1)));
                     for (const Ball &ball : *balls)
-                        if (segmentPointDistance(a, b, ball.center) <= ball.radius)
+                        if (reference::segmentPointDistance(a, b, ball.center) <= ball.radius)
                             return false;
                 }
                 return true;

@@ -4,8 +4,11 @@
 // in their documented ranges and random termination conditions (none, short time limits, and ones that fire after
 // a number of polls, mid-iteration). Every output is re-checked independently of the validator the optimiser used:
 // FineCollisionCheck (FCL solids, dense samples) on the planar, Dubins, Reeds-Shepp, S² and terrain worlds;
-// closed-form segment-ball distances on R^n and SE(3). Each world runs in its own process, so a crash is counted
-// (with the runs it took down) instead of ending the campaign. Writes one CSV row per space.
+// closed-form segment-ball distances on R^n and SE(3); and every output passes path.check() on its own
+// SpaceInformation. Where no sound check exists (Reeds-Shepp, a discrete check at δ = 0) the independent check's
+// count of invalid outputs from valid inputs is set beside simplifyMax's on the same inputs, and may not exceed it.
+// Each world runs in its own process, so a crash is counted (with the runs it took down) instead of ending the
+// campaign. Writes one CSV row per space; exits 1 if any guarantee failed.
 #include "FineCollisionCheck.h"
 #include "RunSettings.h"
 #include "SegmentPointDistance.h"
@@ -51,8 +54,11 @@ namespace
     struct Tally
     {
         unsigned long runs{0}, longer{0}, invalid{0}, endpointChanged{0}, crashed{0}, exceptions{0}, rejected{0};
-        unsigned long invalidInputs{0};   ///< of the invalid outputs, those whose input was already invalid
-        unsigned long invalidUnsound{0};  ///< invalid outputs under a check that is not sound (discrete, δ = 0)
+        unsigned long failsOwnCheck{0};  ///< outputs that fail path.check() on their own SpaceInformation
+        unsigned long invalidInputs{0};  ///< of the invalid outputs, those whose input was already invalid
+        /** Under a check that is not sound (discrete, δ = 0): outputs of independently valid inputs that the
+            independent check finds invalid. */
+        unsigned long invalidUnsound{0};
         unsigned long invalidUnsoundSimplifyMax{0};  ///< the same count for simplifyMax on the same inputs
         double seconds{0.0};
 
@@ -61,6 +67,7 @@ namespace
             runs += o.runs;
             longer += o.longer;
             invalid += o.invalid;
+            failsOwnCheck += o.failsOwnCheck;
             endpointChanged += o.endpointChanged;
             crashed += o.crashed;
             exceptions += o.exceptions;
@@ -87,8 +94,8 @@ namespace
         const oe::Environment *environment{nullptr};
     };
 
-    /** Set by --explain: a folder where every invalid output under a sound check is written, with its input and
-        (for worlds made from an environment) the world as YAML. */
+    /** Set by --explain: a folder where every invalid output (under an unsound check: of a valid input) is written,
+        with its input and (for worlds made from an environment) the world as YAML. */
     std::string explainFolder;
 
     /** Random Options in their documented ranges. */
@@ -234,18 +241,26 @@ namespace
                                              !w.si->equalStates(path.getState(last), input.getState(inputLast)) ?
                                          1 :
                                          0;
-            if (!w.soundCheck)
+            tally.failsOwnCheck += path.check() ? 0 : 1;
+            const bool outputValid = w.independentlyValid(path);
+            if (w.soundCheck)
             {
-                // The baseline where no sound check exists: OMPL's simplifier on the same input.
+                if (!outputValid)
+                {
+                    ++tally.invalid;
+                    tally.invalidInputs += w.independentlyValid(input) ? 0 : 1;
+                    if (!explainFolder.empty())
+                        explain(w, r, input, path);
+                }
+            }
+            else if (w.independentlyValid(input))
+            {
+                // No sound check exists: the baseline is OMPL's simplifier on the same valid inputs.
                 og::PathGeometric simplified = input;
                 og::PathSimplifier(w.si).simplifyMax(simplified);
                 tally.invalidUnsoundSimplifyMax += w.independentlyValid(simplified) ? 0 : 1;
-            }
-            if (!w.independentlyValid(path))
-            {
-                ++(w.soundCheck ? tally.invalid : tally.invalidUnsound);
-                tally.invalidInputs += w.independentlyValid(input) ? 0 : 1;
-                if (!explainFolder.empty() && w.soundCheck)
+                tally.invalidUnsound += outputValid ? 0 : 1;
+                if (!outputValid && !explainFolder.empty())
                     explain(w, r, input, path);
             }
         }
@@ -342,7 +357,7 @@ namespace
                 world.si = setup->getSpaceInformation();
                 world.pdef = setup->getProblemDefinition();
                 // 8 samples per resolution step of the validator: finer than it, and affordable at 10⁵ runs.
-                auto fine = std::make_shared<benchmarks::FineCollisionCheck>(env, world.si, kFineSamplesPerStep);
+                auto fine = std::make_shared<reference::FineCollisionCheck>(env, world.si, kFineSamplesPerStep);
                 world.independentlyValid = [fine](const og::PathGeometric &p) { return fine->pathIsFree(p); };
                 world.soundCheck = oe::motionCheckIsSound(env);
                 world.environment = &env;
@@ -442,7 +457,7 @@ namespace
             {
                 const Eigen::VectorXd a = position(p.getState(i)), b = position(p.getState(i + 1));
                 for (const Ball &ball : *balls)
-                    if (benchmarks::segmentPointDistance(a, b, ball.center) <= ball.radius + body)
+                    if (reference::segmentPointDistance(a, b, ball.center) <= ball.radius + body)
                         return false;
             }
             return true;
@@ -489,9 +504,9 @@ namespace
             if (made)
                 tally = runWorld(rng, world, runs);
             FILE *out = fdopen(fds[1], "w");
-            std::fprintf(out, "%lu %lu %lu %lu %lu %lu %lu %lu %lu %.17g\n", tally.runs, tally.longer, tally.invalid,
-                         tally.endpointChanged, tally.exceptions, tally.rejected, tally.invalidInputs,
-                         tally.invalidUnsound, tally.invalidUnsoundSimplifyMax, tally.seconds);
+            std::fprintf(out, "%lu %lu %lu %lu %lu %lu %lu %lu %lu %lu %.17g\n", tally.runs, tally.longer,
+                         tally.invalid, tally.failsOwnCheck, tally.endpointChanged, tally.exceptions, tally.rejected,
+                         tally.invalidInputs, tally.invalidUnsound, tally.invalidUnsoundSimplifyMax, tally.seconds);
             std::fclose(out);
             _exit(0);
         }
@@ -503,14 +518,14 @@ namespace
     Tally finishWorld(const Child &child)
     {
         Tally tally;
-        const int read =
-            std::fscanf(child.results, "%lu %lu %lu %lu %lu %lu %lu %lu %lu %lg", &tally.runs, &tally.longer,
-                        &tally.invalid, &tally.endpointChanged, &tally.exceptions, &tally.rejected,
-                        &tally.invalidInputs, &tally.invalidUnsound, &tally.invalidUnsoundSimplifyMax, &tally.seconds);
+        const int read = std::fscanf(child.results, "%lu %lu %lu %lu %lu %lu %lu %lu %lu %lu %lg", &tally.runs,
+                                     &tally.longer, &tally.invalid, &tally.failsOwnCheck, &tally.endpointChanged,
+                                     &tally.exceptions, &tally.rejected, &tally.invalidInputs, &tally.invalidUnsound,
+                                     &tally.invalidUnsoundSimplifyMax, &tally.seconds);
         std::fclose(child.results);
         int status = 0;
         waitpid(child.pid, &status, 0);
-        if (read != 10 || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
+        if (read != 11 || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
         {
             tally = Tally();
             tally.runs = tally.crashed = child.runs;
@@ -563,8 +578,9 @@ int main(int argc, char **argv)
     app.add_option("--seed", seed, "seed; world w of a space is seeded from it")->capture_default_str();
     app.add_option("--spaces", spaces, "spaces to run")->check(CLI::IsMember(kSpaces))->capture_default_str();
     app.add_option("--out", out, "CSV file to write")->capture_default_str();
-    app.add_option("--explain", explainFolder,
-                   "folder to write every invalid output under a sound check to, with its input and world")
+    app.add_option(
+           "--explain", explainFolder,
+           "folder to write every invalid output to (under an unsound check: of a valid input), with its input and world")
         ->check(CLI::ExistingDirectory);
     CLI11_PARSE(app, argc, argv);
 
@@ -578,7 +594,7 @@ int main(int argc, char **argv)
         .set("fine_samples_per_step", kFineSamplesPerStep)
         .set("safety_seconds", kSafetySeconds)
         .writeBeside(out);
-    csv << "space,runs,longer,invalid,endpoint_changed,crashed,exceptions,rejected_input,invalid_inputs,"
+    csv << "space,runs,longer,invalid,fails_own_check,endpoint_changed,crashed,exceptions,rejected_input,invalid_inputs,"
            "invalid_unsound_check,invalid_unsound_check_simplifymax,seconds\n";
     Tally total;
     bool clean = true;
@@ -595,20 +611,24 @@ int main(int argc, char **argv)
             tally.add(runWorlds(space, s, seed, next, missing, runsPerWorld, jobs));
             next += (missing + runsPerWorld - 1) / runsPerWorld;
         }
-        csv << space << ',' << tally.runs << ',' << tally.longer << ',' << tally.invalid << ',' << tally.endpointChanged
-            << ',' << tally.crashed << ',' << tally.exceptions << ',' << tally.rejected << ',' << tally.invalidInputs
-            << ',' << tally.invalidUnsound << ',' << tally.invalidUnsoundSimplifyMax << ',' << std::setprecision(6)
-            << tally.seconds << '\n';
+        csv << space << ',' << tally.runs << ',' << tally.longer << ',' << tally.invalid << ',' << tally.failsOwnCheck
+            << ',' << tally.endpointChanged << ',' << tally.crashed << ',' << tally.exceptions << ',' << tally.rejected
+            << ',' << tally.invalidInputs << ',' << tally.invalidUnsound << ',' << tally.invalidUnsoundSimplifyMax
+            << ',' << std::setprecision(6) << tally.seconds << '\n';
         std::cout << space << ": " << tally.runs << " runs, " << tally.longer << " longer, " << tally.invalid
-                  << " invalid, " << tally.endpointChanged << " endpoints changed, " << tally.crashed << " crashed, "
-                  << tally.exceptions << " exceptions, " << tally.rejected << " inputs rejected; "
-                  << tally.invalidUnsound << " invalid under an unsound check (simplifyMax on the same inputs: "
+                  << " invalid, " << tally.failsOwnCheck << " failing their own check, " << tally.endpointChanged
+                  << " endpoints changed, " << tally.crashed << " crashed, " << tally.exceptions << " exceptions, "
+                  << tally.rejected << " inputs rejected; " << tally.invalidUnsound
+                  << " invalid under an unsound check from valid inputs (simplifyMax on the same inputs: "
                   << tally.invalidUnsoundSimplifyMax << "); " << tally.invalidInputs
                   << " of the invalid had an invalid input, " << std::setprecision(3)
                   << ompl::time::seconds(ompl::time::now() - spaceStart) << " s" << std::endl;
-        clean = clean && tally.longer + tally.invalid + tally.endpointChanged + tally.crashed + tally.exceptions +
-                                 tally.rejected ==
-                             0;
+        // Where no sound check exists, pursuit must leave no more invalid outputs than simplifyMax on the same inputs.
+        clean = clean &&
+                tally.longer + tally.invalid + tally.failsOwnCheck + tally.endpointChanged + tally.crashed +
+                        tally.exceptions + tally.rejected ==
+                    0 &&
+                tally.invalidUnsound <= tally.invalidUnsoundSimplifyMax;
         total.add(tally);
     }
     std::cout << "wrote " << out << " (" << total.runs << " runs)" << std::endl;

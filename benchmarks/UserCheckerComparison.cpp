@@ -131,7 +131,7 @@ namespace
             const Eigen::VectorXd a = point(path.getState(i), n), b = point(path.getState(i + 1), n);
             for (const Ball &ball : balls)
             {
-                const double depth = ball.radius - bm::segmentPointDistance(a, b, ball.center);
+                const double depth = ball.radius - ompl_ext::reference::segmentPointDistance(a, b, ball.center);
                 if (depth > 0.0)
                 {
                     cut.cuts = true;

@@ -1,15 +1,22 @@
 #!/usr/bin/python3
 """ctest: ompl_ext_compare_obstacles --initial starts every run from the given path, every output is no longer than
-it and valid under every re-check; --initial with two environments, or with a path that is not valid in the
-environment, is refused with a message naming the problem.
+it and valid under every re-check, and LocalPursuit's runs from that one path agree; --initial with two
+environments, or with a path that is not valid in the environment, is refused with a message naming the problem.
+In a world with obstacles, from planned paths, every output is valid under every re-check, and a second process
+writes the same table field for field (times apart).
 
-Usage: test_compare_obstacles.py COMPARE_OBSTACLES ENVIRONMENT_FILE PATH_FILE
+Usage: test_compare_obstacles.py COMPARE_OBSTACLES ENVIRONMENT_FILE PATH_FILE OBSTACLE_ENVIRONMENT_FILE
 """
 import csv
 import os
 import subprocess
 import sys
 import tempfile
+
+
+# A run's outcome, which runs from one path must share; and the columns that are times, which may differ.
+OUTCOME = ("final_length", "final_states", "motion_checks")
+TIMES = ("seconds", "seconds_to_simplifymax")
 
 
 def run(*args):
@@ -22,7 +29,7 @@ def path_length(file):
 
 
 def main():
-    tool, environment, path = sys.argv[1:4]
+    tool, environment, path, obstacles = sys.argv[1:5]
     failures = []
     with tempfile.TemporaryDirectory() as tmp:
         out = os.path.join(tmp, "out.csv")
@@ -42,6 +49,28 @@ def main():
                     failures.append(f"{what}: longer than the given path")
                 if not (r["valid"] == r["valid_strict"] == r["valid_fine"] == "1"):
                     failures.append(f"{what}: not valid under every re-check")
+            # LocalPursuit is deterministic given its input (simplifyMax draws random shortcuts).
+            outcomes = {tuple(r[k] for k in OUTCOME) for r in rows if r["method"] == "LocalPursuit"}
+            if len(outcomes) != 1:
+                failures.append(f"LocalPursuit: the runs from one path differ: {sorted(outcomes)}")
+
+        tables = []
+        for attempt in range(2):
+            result = run(tool, "--runs", "3", "--seed", "2", "--out", out, obstacles)
+            if result.returncode != 0:
+                failures.append(f"{obstacles}: run failed ({result.returncode}): {result.stderr}")
+                break
+            rows = list(csv.DictReader(open(out)))
+            if len(rows) != 9:
+                failures.append(f"{obstacles}: expected 3 runs of 3 methods, got {len(rows)} rows")
+            for r in rows:
+                if not (r["valid"] == r["valid_strict"] == r["valid_fine"] == r["valid_strict_half"] == "1"):
+                    failures.append(f"{obstacles} run {r['run']} {r['method']}: not valid under every re-check")
+                if float(r["final_length"]) > float(r["initial_length"]) * (1 + 1e-12):
+                    failures.append(f"{obstacles} run {r['run']} {r['method']}: longer than its input")
+            tables.append([{k: v for k, v in r.items() if k not in TIMES} for r in rows])
+        if len(tables) == 2 and tables[0] != tables[1]:
+            failures.append(f"{obstacles}: a second process wrote a different table")
 
         result = run(tool, "--initial", path, "--out", out, environment, environment)
         if result.returncode != 2 or "exactly one environment" not in result.stderr:

@@ -15,6 +15,13 @@ def run(*args):
     return subprocess.run(list(args), capture_output=True, text=True)
 
 
+def statistics(failures, *args):
+    """Runs ompl_benchmark_statistics; a failure (exit code other than 0) is one of the test's."""
+    r = run("ompl_benchmark_statistics", *args)
+    if r.returncode != 0:
+        failures.append(f"ompl_benchmark_statistics {' '.join(args)}: exit {r.returncode}: {r.stderr}")
+
+
 def solution_lengths(db):
     con = sqlite3.connect(db)
     rows = con.execute("SELECT plannerConfigs.name, runs.solution_length FROM runs JOIN plannerConfigs "
@@ -59,14 +66,17 @@ def main():
                 failures.append(f"{label}: exit {r.returncode}: {r.stderr}")
                 continue
             dbs[label] = os.path.join(tmp, label + ".db")
-            run("ompl_benchmark_statistics", os.path.join(out, name + ".log"), "-d", dbs[label])
+            statistics(failures, os.path.join(out, name + ".log"), "-d", dbs[label])
         shards = os.path.join(tmp, "shards")
         dbs["shards"] = os.path.join(tmp, "shards.db")
         for i in range(2):
             r = run(harness, environment, "--out", shards, "--shard", f"{i}/2", *common)
             if r.returncode != 0:
                 failures.append(f"shard {i}: exit {r.returncode}: {r.stderr}")
-            run("ompl_benchmark_statistics", "-a", os.path.join(shards, f"{name}.shard{i}.log"), "-d", dbs["shards"])
+            statistics(failures, "-a", os.path.join(shards, f"{name}.shard{i}.log"), "-d", dbs["shards"])
+        missing = [label for label, db in dbs.items() if not os.path.exists(db)]
+        if missing:
+            failures.append(f"no database was written for: {', '.join(missing)}")
         lengths = {label: solution_lengths(db) for label, db in dbs.items() if os.path.exists(db)}
         if len(lengths.get("full", [])) != 4:
             failures.append(f"full run recorded {len(lengths.get('full', []))} runs, expected 4")
@@ -78,7 +88,9 @@ def main():
             failures.append(f"--jobs 2 gave {lengths.get('jobs')} != {lengths.get('full')}")
         # The aborted run is there as a crash (PlannerStatus::CRASH = 7); the three others are the full run's.
         crash = 7
-        if os.path.exists(dbs.get("abort", "")):
+        if "abort" not in dbs:
+            failures.append("the aborted run wrote no log, so its crash could not be checked")
+        elif os.path.exists(dbs["abort"]):
             if statuses(dbs["abort"]).count(crash) != 1 or len(statuses(dbs["abort"])) != 4:
                 failures.append(f"aborted run: statuses {statuses(dbs['abort'])}, expected one {crash} among 4")
             kept = [row for row in lengths["abort"] if row[1] is not None]

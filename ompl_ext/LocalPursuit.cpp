@@ -15,6 +15,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <deque>
 #include <iomanip>
 #include <limits>
 #include <sstream>
@@ -67,6 +68,9 @@ namespace ompl_ext
                 to less than this fraction of the relative tolerance, so that the trip that would only show a small
                 gain is not run (a prediction: where gains do not fall geometrically it can stop early). */
             constexpr double kPredictedGainFraction = 0.25;
+            /** Under a refined discrete check, the accepted paths (besides the input) the final recheck may fall
+                back on. */
+            constexpr std::size_t kEarlierPathsKept = 4;
         }  // namespace magic
 
         using Counts = LocalPursuit::MotionCheckCounts;
@@ -120,11 +124,28 @@ namespace ompl_ext
             {
                 if (recheckFactor <= 1)
                     return true;
-                const ob::State *from = reversed ? b : a, *to = reversed ? a : b;
-                const unsigned int samples = recheckFactor * si->getStateSpace()->validSegmentCount(from, to);
+                unsigned long states = 0;
+                return samplesPass(reversed ? b : a, reversed ? a : b, recheckFactor, states);
+            }
+
+            /** True if the states of every motion of \e path at \e factor times the space's resolution are valid;
+                \e states counts those checked. */
+            bool pathPasses(const og::PathGeometric &path, unsigned int factor, unsigned long &states)
+            {
+                for (std::size_t i = 0; i + 1 < path.getStateCount(); ++i)
+                    if (!samplesPass(path.getState(i), path.getState(i + 1), factor, states))
+                        return false;
+                return true;
+            }
+
+        private:
+            bool samplesPass(const ob::State *from, const ob::State *to, unsigned int factor, unsigned long &states)
+            {
+                const unsigned int samples = factor * si->getStateSpace()->validSegmentCount(from, to);
                 for (unsigned int k = 1; k < samples; ++k)
                 {
                     si->getStateSpace()->interpolate(from, to, static_cast<double>(k) / samples, sample);
+                    ++states;
                     if (!si->isValid(sample))
                         return false;
                 }
@@ -141,6 +162,47 @@ namespace ompl_ext
             return dynamic_cast<const ob::DiscreteMotionValidator *>(validator) != nullptr ||
                    dynamic_cast<const ob::DubinsMotionValidator *>(validator) != nullptr ||
                    dynamic_cast<const ob::ReedsSheppMotionValidator *>(validator) != nullptr;
+        }
+
+        /** The final recheck (LocalPursuit::FinalRecheck). A path's level is the finest of the factors F, F/2, ...
+            (above the refined check's) at which its states pass, else the refined check's own (which every path of
+            the run passes). If \e path fails at F and its level is below the input's (\e original), the newest of
+            \e earlier at the input's level or above, else the input, replaces it (with its arc lengths in \e arcs,
+            and a note in \e message): the path returned is never less valid than the input at these resolutions. */
+        void finalRecheck(og::PathGeometric &path, const og::PathGeometric &original,
+                          const std::deque<og::PathGeometric> &earlier, MotionChecker &checkMotion,
+                          LocalPursuit::FinalRecheck &record, std::string &message, std::vector<double> &arcs)
+        {
+            const auto level = [&](const og::PathGeometric &p, unsigned int from) {
+                for (unsigned int factor = from; factor > checkMotion.recheckFactor; factor /= 2)
+                    if (checkMotion.pathPasses(p, factor, record.states))
+                        return factor;
+                return checkMotion.recheckFactor;
+            };
+            record.passed = checkMotion.pathPasses(path, record.factor, record.states);
+            if (record.passed)
+                return;
+            const unsigned int found = level(path, record.factor / 2), input = level(original, record.factor);
+            const std::string at = " at " + std::to_string(record.factor) + " times the resolution";
+            if (found >= input)
+            {
+                message += "; the path found fails the final recheck" + at + ", as the input does";
+                OMPL_WARN("LocalPursuit: %s", message.c_str());
+                return;
+            }
+            const og::PathGeometric *chosen = &original;
+            for (auto it = earlier.rbegin(); it != earlier.rend() && chosen == &original; ++it)
+                if (level(*it, input) >= input)
+                    chosen = &*it;
+            path = *chosen;
+            arcs = Trail::arcLengths(*path.getSpaceInformation(), path);
+            record.fellBack = true;
+            record.passed = input == record.factor;
+            message += "; the path found fails the final recheck" + at + " where the input passes at " +
+                       std::to_string(input) + " times, so " +
+                       (chosen == &original ? std::string("the input") : std::string("an earlier path")) +
+                       " that does is returned";
+            OMPL_WARN("LocalPursuit: %s", message.c_str());
         }
 
         /** Options::discreteRecheckFactor as it applies to \e si. */
@@ -925,6 +987,12 @@ namespace ompl_ext
                 << "% shorter), states " << initialStates << " -> " << finalStates << ", " << iterations.size()
                 << " iterations (" << accepted << " accepted), " << motionChecks << " motion checks, "
                 << std::setprecision(3) << totalSeconds << " s (" << inputCheckSeconds << " s validating the input).";
+            if (finalRecheck.factor > 0)
+                out << " Final recheck at " << finalRecheck.factor << " times the resolution: "
+                    << (finalRecheck.fellBack ? "fell back" :
+                        finalRecheck.passed   ? "passed" :
+                                                "failed")
+                    << ", " << finalRecheck.states << " states.";
         }
         return out.str();
     }
@@ -1017,14 +1085,47 @@ namespace ompl_ext
     LocalPursuit::Summary LocalPursuit::optimize(og::PathGeometric &path,
                                                  const ob::PlannerTerminationCondition &ptc) const
     {
+        if (!si_->isSetup())
+            si_->setup();
+        unsigned int factor = recheckFactor(options_, *si_);
+        Summary summary = run(path, ptc, factor);
+        // A path less valid than the input under the final recheck was replaced by an earlier one: run again from
+        // there with a finer refined check, which keeps the moves as valid as that path.
+        while (summary.finalRecheck.fellBack && 2 * factor <= kMaxDiscreteRecheckFactor && !ptc)
+        {
+            factor *= 2;
+            Summary again = run(path, ptc, factor);
+            again.message +=
+                "; run again at discreteRecheckFactor " + std::to_string(factor) + " after: " + summary.message;
+            again.initialLength = summary.initialLength;
+            again.initialStates = summary.initialStates;
+            again.iterations.insert(again.iterations.begin(), summary.iterations.begin(), summary.iterations.end());
+            again.motionChecks += summary.motionChecks;
+            for (unsigned long Counts::*field : {&Counts::input, &Counts::leader, &Counts::sightSearch,
+                                                 &Counts::cornerSearch, &Counts::move, &Counts::walk, &Counts::cleanup})
+                again.motionChecksByStep.*field += summary.motionChecksByStep.*field;
+            again.finalRecheck.states += summary.finalRecheck.states;
+            again.inputCheckSeconds += summary.inputCheckSeconds;
+            again.totalSeconds += summary.totalSeconds;
+            summary = std::move(again);
+        }
+        return summary;
+    }
+
+    LocalPursuit::Summary LocalPursuit::run(og::PathGeometric &path, const ob::PlannerTerminationCondition &ptc,
+                                            unsigned int discreteRecheckFactor) const
+    {
         const ompl::time::point start = ompl::time::now();
         Summary summary;
         summary.initialStates = path.getStateCount();
-        if (!si_->isSetup())
-            si_->setup();
-        MotionChecker checkMotion(si_, recheckFactor(options_, *si_));
+        MotionChecker checkMotion(si_, discreteRecheckFactor);
         std::vector<char> motionChecked;  // per motion of path: has it passed checkMotion?
         std::vector<double> arcs;         // per state of path: its arc length (Trail::arcLengths)
+        // Under a refined discrete check: the input, and the last few accepted paths before the current one, for the
+        // final recheck to fall back on.
+        og::PathGeometric original(si_);
+        std::deque<og::PathGeometric> earlier;
+        bool pathIsInput = true;
         auto finish = [&](Termination termination, std::string message) {
             // The path returned is valid: the input's motions not checked yet (no trip was accepted) are checked now.
             if (termination != Termination::INVALID_INPUT)
@@ -1033,6 +1134,8 @@ namespace ompl_ext
                     termination = Termination::INVALID_INPUT;
                     message = std::move(why);
                 }
+            if (termination != Termination::INVALID_INPUT && summary.finalRecheck.factor > 0)
+                finalRecheck(path, original, earlier, checkMotion, summary.finalRecheck, message, arcs);
             summary.termination = termination;
             summary.message = std::move(message);
             if (termination == Termination::INVALID_INPUT)
@@ -1065,6 +1168,11 @@ namespace ompl_ext
         for (std::size_t i = 0; checkMotion.recheckFactor > 1 && i + 1 < path.getStateCount(); ++i)
             if (!checkMotion.refine(path.getState(i), path.getState(i + 1)))
                 checkMotion.recheckFactor = 1;
+        if (checkMotion.recheckFactor > 1)
+        {
+            summary.finalRecheck.factor = kFinalRecheckMultiple * checkMotion.recheckFactor;
+            original = path;
+        }
         arcs = Trail::arcLengths(*si_, path);
         summary.initialLength = arcs.back();
         SeparationSchedule schedule(options_, summary.initialLength, checkMotion.refinedStep());
@@ -1098,6 +1206,13 @@ namespace ompl_ext
             if (record.accepted)
             {
                 improvement = (length - record.length) / length;
+                if (summary.finalRecheck.factor > 0 && !pathIsInput)  // the input is kept as original
+                {
+                    earlier.push_back(path);
+                    if (earlier.size() > magic::kEarlierPathsKept)
+                        earlier.pop_front();
+                }
+                pathIsInput = false;
                 path.getStates().swap(follower.getStates());  // the follower's states become the path (no copies)
                 arcs.swap(followerArcs);
                 motionChecked.assign(path.getStateCount() - 1, 1);  // the follower's motions, and those spliced on

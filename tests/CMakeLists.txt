@@ -11,15 +11,15 @@ function(ompl_ext_test_binary name library)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-ompl_ext_test_binary(ompl_ext_pursuit_tests ompl_ext::ompl_ext
+ompl_ext_test_binary(ompl_ext_pursuit_tests ompl_ext_reference
   DiscreteRecheckTest.cpp LocalPursuitObstacleTest.cpp LocalPursuitPlannerTest.cpp LocalPursuitTest.cpp
   PlannerRegistryTest.cpp TrailTest.cpp)
 ompl_ext_test_binary(ompl_ext_collision_tests ompl_ext::collision collision/ClearanceMotionValidatorTest.cpp
-  collision/ClearanceTest.cpp collision/PlanarCheckerTest.cpp collision/VisibilityGraphTest.cpp
+  collision/ClearanceTest.cpp collision/PlanarCheckerTest.cpp collision/SphereCapCheckerTest.cpp collision/VisibilityGraphTest.cpp
   collision/SpatialWorldTest.cpp)
 ompl_ext_test_binary(ompl_ext_environment_tests ompl_ext::environment environment/EnvironmentLoaderTest.cpp
   environment/PoseEdgesTest.cpp)
-ompl_ext_test_binary(ompl_ext_formation_tests ompl_ext::ompl_ext formation/FormationSimulatorTest.cpp)
+ompl_ext_test_binary(ompl_ext_formation_tests ompl_ext_reference formation/FormationSimulatorTest.cpp)
 ompl_ext_test_binary(ompl_ext_spaces_tests ompl_ext::core spaces/DubinsStateSpaceTest.cpp spaces/SphereStateSpaceTest.cpp)
 ompl_ext_test_binary(ompl_ext_terrain_tests ompl_ext::core terrain/TerrainTest.cpp)
 
@@ -54,6 +54,12 @@ add_test(NAME Tools.OptimizesOmplAppsShippedSolutions
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_omplapp_solutions.py
                  $<TARGET_FILE:ompl_ext_optimize>)
 set_tests_properties(Tools.OptimizesOmplAppsShippedSolutions PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
+
+# Deterministic given a seed, across processes: every bundled environment, twice, field for field.
+add_test(NAME Tools.DeterministicAcrossProcesses
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_determinism.py
+                 $<TARGET_FILE:ompl_ext_optimize> ${PROJECT_SOURCE_DIR}/environments)
+set_tests_properties(Tools.DeterministicAcrossProcesses PROPERTIES TIMEOUT 1800)
 
 # Every tool says, in one line, when the motion check it runs is not sound: OMPL.app's own check (discrete at 1%,
 # δ = 0) is not; boxes_r2's exact check is.

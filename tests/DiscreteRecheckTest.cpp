@@ -1,8 +1,12 @@
 // LocalPursuit under OMPL's discrete motion check (Options::discreteRecheckFactor): on OMPL's own test circles,
 // every motion it adds passes a check at the refined resolution, and fewer outputs cut into a circle (by the closed
 // form, which shares nothing with the optimiser) than with the refinement off; where the input itself fails the
-// refined check, the refinement steps aside and the result is the unrefined one.
+// refined check, the refinement steps aside and the result is the unrefined one; and the final recheck never returns
+// a path less valid than the input.
+#include "FineCollisionCheck.h"
+
 #include "ompl_ext/LocalPursuit.h"
+#include "ompl_ext/environment/EnvironmentLoader.h"
 
 #include <gtest/gtest.h>
 #include <ompl/base/DiscreteMotionValidator.h>
@@ -190,4 +194,35 @@ TEST(DiscreteRecheck, IsANamedParameter)
     LocalPursuit pursuit(si);
     EXPECT_TRUE(pursuit.params().setParam("discrete_recheck_factor", "8"));
     EXPECT_EQ(pursuit.options().discreteRecheckFactor, 8u);
+}
+
+// A raw Reeds-Shepp path the stress campaign found (tests/data/recheck): its third motion grazes a circle, with its
+// states valid at 8 times the check's resolution but not at 16. Pursuit's taut path there cuts the circle between
+// the refined check's samples. The final recheck finds the path found less valid than the input, falls back to the
+// input and runs again with the refined check twice as fine: the path returned is shorter than the input and free
+// under the independent reference check at 8 samples per resolution step (FCL; no code shared with the checker),
+// as the input is.
+TEST(DiscreteRecheck, TheFinalRecheckNeverReturnsAPathLessValidThanTheInput)
+{
+    ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+    const auto env = ompl_ext::environment::loadEnvironment(std::string(OMPL_EXT_SOURCE_DIR) +
+                                                            "/tests/data/recheck/reedsshepp_graze.yaml");
+    const auto setup = env.makeSimpleSetup();
+    const ob::SpaceInformationPtr &si = setup->getSpaceInformation();
+    const og::PathGeometric input = env.loadInitialPath(si);
+    const ompl_ext::reference::FineCollisionCheck fine(env, si, 8);
+    ASSERT_TRUE(fine.pathIsFree(input));
+    og::PathGeometric unchecked = input, path = input;
+    LocalPursuit::Options off;
+    off.discreteRecheckFactor = 1;
+    LocalPursuit(si, off).optimize(unchecked);
+    ASSERT_FALSE(fine.pathIsFree(unchecked)) << "without the refined check the taut path cuts the circle";
+    const auto summary = LocalPursuit(si).optimize(path);
+    ASSERT_TRUE(summary.isSolutionUsable()) << summary.message;
+    EXPECT_EQ(summary.finalRecheck.factor, 4 * 2 * LocalPursuit::kDefaultDiscreteRecheckFactor) << summary.message;
+    EXPECT_NE(summary.message.find("run again at discreteRecheckFactor 8"), std::string::npos) << summary.message;
+    EXPECT_TRUE(path.check());
+    EXPECT_TRUE(fine.pathIsFree(path)) << summary.fullReport();
+    EXPECT_LT(path.length(), 0.95 * input.length());
+    EXPECT_EQ(summary.initialLength, input.length());
 }

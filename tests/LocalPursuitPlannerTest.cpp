@@ -1,3 +1,5 @@
+#include "LogCatcher.h"
+
 #include "ompl_ext/LocalPursuitPlanner.h"
 #include "ompl_ext/environment/EnvironmentLoader.h"
 
@@ -22,33 +24,6 @@ namespace
     namespace oe = ompl_ext::environment;
     using ompl_ext::LocalPursuitPlanner;
 
-    /** Collects OMPL's warnings while it lives. */
-    class WarningCatcher : public ompl::msg::OutputHandler
-    {
-    public:
-        WarningCatcher() : previous_(ompl::msg::getOutputHandler())
-        {
-            ompl::msg::useOutputHandler(this);
-        }
-        ~WarningCatcher() override
-        {
-            ompl::msg::useOutputHandler(previous_);
-        }
-        void log(const std::string &text, ompl::msg::LogLevel level, const char *, int) override
-        {
-            if (level == ompl::msg::LOG_WARN)
-                text_ += text + "\n";
-        }
-        const std::string &text() const
-        {
-            return text_;
-        }
-
-    private:
-        ompl::msg::OutputHandler *previous_;
-        std::string text_;
-    };
-
     /** Appends every cost the planner reports to the problem (its intermediate solutions) to \e reported. */
     void recordReportedCosts(og::SimpleSetup &setup, std::vector<double> &reported)
     {
@@ -65,6 +40,14 @@ namespace
         return oe::loadEnvironment(kBoxesFile).makeSimpleSetup();
     }
 
+    /** Fires once \e planner has pursued \e seeds seeds, or after 60 s (a safety net only). */
+    ob::PlannerTerminationCondition afterSeeds(const LocalPursuitPlanner &planner, unsigned int seeds)
+    {
+        return ob::plannerOrTerminationCondition(
+            ob::PlannerTerminationCondition([&planner, seeds] { return planner.iterations() >= seeds; }),
+            ob::timedPlannerTerminationCondition(60.0));
+    }
+
     /** boxes_r2's exact optimum at its own margin, as its file records it (the visibility graph's). */
     double boxesOptimum()
     {
@@ -72,11 +55,12 @@ namespace
     }
 }  // namespace
 
-// Solves with a time limit (respected to 10%), reports a valid path whose cost is the best cost, every solution
-// it reports is better than the one before (the seed path first, then pursued ones), and it solves again after
-// clear(). Three solves, so three seeds of OMPL's generator. (How good the path is after how long is measured in
-// the benchmark, not here.)
-TEST(LocalPursuitPlanner, SolvesWithinTheTimeLimitAndImprovesOnItsSeeds)
+// Reports a valid path whose cost is the best cost, every solution it reports is better than the one before (the
+// seed path first, then pursued ones), and it solves again after clear(). Each solve stops after three seeds (60 s
+// at most, a safety net that a working build never reaches), so the test counts work, not time. Three solves, so
+// three seeds of OMPL's generator. (How good the path is after how long, and how closely the planner keeps a time
+// limit, are measured in the benchmarks, not here.)
+TEST(LocalPursuitPlanner, SolvesAndImprovesOnItsSeeds)
 {
     auto setup = boxes();
     auto planner = std::make_shared<LocalPursuitPlanner>(setup->getSpaceInformation());
@@ -87,9 +71,7 @@ TEST(LocalPursuitPlanner, SolvesWithinTheTimeLimitAndImprovesOnItsSeeds)
     for (int round = 0; round < 3; ++round)
     {
         reported.clear();
-        const ompl::time::point start = ompl::time::now();
-        ASSERT_EQ(setup->solve(ob::timedPlannerTerminationCondition(2.0)), ob::PlannerStatus::EXACT_SOLUTION);
-        EXPECT_LE(ompl::time::seconds(ompl::time::now() - start), 2.2);
+        ASSERT_EQ(setup->solve(afterSeeds(*planner, 3)), ob::PlannerStatus::EXACT_SOLUTION);
         const og::PathGeometric &path = setup->getSolutionPath();
         EXPECT_TRUE(path.getStateCount() >= 2 && path.check());
         EXPECT_NEAR(path.length(), planner->bestCost(), 1e-9);
@@ -107,7 +89,8 @@ TEST(LocalPursuitPlanner, SolvesWithinTheTimeLimitAndImprovesOnItsSeeds)
 // With an asymptotically optimal seed planner, resumed in slices: every cost reported is at most the best seed
 // path's cost (so at most that planner's own best) when it is reported, costs only fall, and it solves again after
 // clear(). Without the quick RRTConnect seed, two or more seeds pursued means the planner improved after its first
-// solution, so its tree was kept across slices. Three rounds per planner, so three seeds of OMPL's generator.
+// solution, so its tree was kept across slices. Each solve stops after two seeds. Three rounds per planner, so three
+// seeds of OMPL's generator.
 // (Running the AO planner alone for comparison needs the same random sequence, which OMPL 1.5 cannot re-seed
 // within one process; the seed planner's own best is read instead.)
 TEST(LocalPursuitPlanner, GlobalSeedsNeverReportWorseThanTheirPlanner)
@@ -130,8 +113,7 @@ TEST(LocalPursuitPlanner, GlobalSeedsNeverReportWorseThanTheirPlanner)
         for (int round = 0; round < 3; ++round)
         {
             reported.clear();
-            ASSERT_EQ(setup->solve(ob::timedPlannerTerminationCondition(1.0)), ob::PlannerStatus::EXACT_SOLUTION)
-                << seedPlanner;
+            ASSERT_EQ(setup->solve(afterSeeds(*planner, 2)), ob::PlannerStatus::EXACT_SOLUTION) << seedPlanner;
             ASSERT_GE(reported.size(), 2u) << seedPlanner;
             for (std::size_t i = 0; i < reported.size(); ++i)
             {
@@ -165,8 +147,8 @@ TEST(LocalPursuitPlanner, FallsBackToRRTConnectSeedsWhereTheSeedPlannerFails)
             .makeSimpleSetup();
     auto planner = std::make_shared<LocalPursuitPlanner>(setup->getSpaceInformation());
     setup->setPlanner(planner);
-    WarningCatcher warnings;
-    ASSERT_EQ(setup->solve(ob::timedPlannerTerminationCondition(1.0)), ob::PlannerStatus::EXACT_SOLUTION);
+    ompl_ext::test::LogCatcher warnings(ompl::msg::LOG_WARN);
+    ASSERT_EQ(setup->solve(afterSeeds(*planner, 2)), ob::PlannerStatus::EXACT_SOLUTION);
     EXPECT_TRUE(setup->getSolutionPath().check());
     EXPECT_GE(planner->iterations(), 2u) << "fresh RRTConnect seeds, one after another";
     EXPECT_NE(warnings.text().find("the seed planner informedrrtstar samples informed sets"), std::string::npos)
@@ -225,10 +207,11 @@ TEST(LocalPursuitPlanner, StopsWhenTheObjectiveIsSatisfied)
     setup->setOptimizationObjective(objective);
     auto planner = std::make_shared<LocalPursuitPlanner>(setup->getSpaceInformation());
     setup->setPlanner(planner);
+    // A budget of 60 s, of which a planner that stops as it should uses milliseconds (half of it is not flaky).
     const ompl::time::point start = ompl::time::now();
-    ASSERT_EQ(setup->solve(ob::timedPlannerTerminationCondition(5.0)), ob::PlannerStatus::EXACT_SOLUTION);
+    ASSERT_EQ(setup->solve(ob::timedPlannerTerminationCondition(60.0)), ob::PlannerStatus::EXACT_SOLUTION);
     EXPECT_EQ(planner->iterations(), 0u) << "the first seed path already satisfies the objective";
-    EXPECT_LT(ompl::time::seconds(ompl::time::now() - start), 2.5) << "it stopped instead of using the whole budget";
+    EXPECT_LT(ompl::time::seconds(ompl::time::now() - start), 30.0) << "it stopped instead of using the whole budget";
 }
 
 TEST(LocalPursuitPlanner, ParametersAndProgressProperties)

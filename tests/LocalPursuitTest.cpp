@@ -1,3 +1,4 @@
+#include "LogCatcher.h"
 #include "StateSpaceInvariants.h"
 #include "TestSpaces.h"
 
@@ -21,16 +22,6 @@ using test::randomPath;
 
 namespace
 {
-
-    bool sameStates(const ob::SpaceInformationPtr &si, const og::PathGeometric &a, const og::PathGeometric &b)
-    {
-        if (a.getStateCount() != b.getStateCount())
-            return false;
-        for (std::size_t i = 0; i < a.getStateCount(); ++i)
-            if (!si->equalStates(a.getState(i), b.getState(i)))
-                return false;
-        return true;
-    }
 
     /** Checks the optimiser's guarantees on one run and Theorem 1 on every iteration. */
     void expectGuarantees(const ob::SpaceInformationPtr &si, const og::PathGeometric &input,
@@ -70,13 +61,13 @@ namespace
 
 TEST_P(LocalPursuitSpaces, SpaceSatisfiesPursuitAssumptions)
 {
-    if (std::get<0>(GetParam()) == "reedsshepp")
-        GTEST_SKIP() << "OMPL 1.5.2's Reeds-Shepp solver is not always optimal: distance(a, interpolate(a, b, t)) "
-                        "exceeds t * distance(a, b) for some pairs (measured up to 80% on the curve-length check), "
-                        "so its distance is not the length of its own curves; pursuit on it relies on the "
-                        "rejection of lengthening iterations";
+    // OMPL 1.5.2's Reeds-Shepp solver is not always optimal: distance(a, interpolate(a, b, t)) exceeds
+    // t * distance(a, b) for some pairs (measured up to 80% on the curve-length check), so its distance is not the
+    // length of its own curves and those two checks are left out there; pursuit on it relies on the rejection of
+    // lengthening iterations. The metric and endpoint checks hold on every space.
+    const bool curveLengths = std::get<0>(GetParam()) != "reedsshepp";
     test::expectStateSpaceInvariants(
-        si_, [&](ob::State *s) { test::randomState(si_, rng_, s); }, 300, 1e-6);
+        si_, [&](ob::State *s) { test::randomState(si_, rng_, s); }, 300, 1e-6, curveLengths);
 }
 
 TEST_P(LocalPursuitSpaces, FixedSeparationNeverLengthensAndStaysValid)
@@ -163,7 +154,7 @@ TEST_P(LocalPursuitSpaces, IsDeterministic)
     og::PathGeometric a = input, b = input;
     LocalPursuit(si_, options).optimize(a);
     LocalPursuit(si_, options).optimize(b);
-    EXPECT_TRUE(sameStates(si_, a, b));
+    EXPECT_TRUE(test::identicalStates(si_, a, b));
 }
 
 INSTANTIATE_TEST_SUITE_P(SpacesAndSeeds, LocalPursuitSpaces,
@@ -245,19 +236,20 @@ namespace
             return p;
         }
 
+        /** The run refuses \e input: INVALID_INPUT, the reason in its Summary and in an OMPL_ERROR, and the path
+            left exactly as it was (bit for bit, NaNs included). */
         void expectRejected(og::PathGeometric input, const std::string &reasonContains,
                             const LocalPursuit::Options &options = LocalPursuit::Options())
         {
             og::PathGeometric p = input;
+            test::LogCatcher errors(ompl::msg::LOG_ERROR);
             const auto summary = LocalPursuit(si_, options).optimize(p);
             EXPECT_EQ(summary.termination, LocalPursuit::Termination::INVALID_INPUT);
             EXPECT_FALSE(summary.isSolutionUsable());
             EXPECT_NE(summary.message.find(reasonContains), std::string::npos) << summary.message;
             EXPECT_NE(summary.briefReport().find(reasonContains), std::string::npos);
-            EXPECT_EQ(p.getStateCount(), input.getStateCount());
-            for (std::size_t i = 0; i < p.getStateCount(); ++i)
-                EXPECT_TRUE(si_->equalStates(p.getState(i), input.getState(i)) ||
-                            std::isnan(p.getState(i)->as<ob::RealVectorStateSpace::StateType>()->values[0]));
+            EXPECT_EQ(errors.text(), "LocalPursuit: " + summary.message + "; the path is left unchanged\n");
+            EXPECT_TRUE(test::identicalStates(si_, p, input));
         }
 
         ob::SpaceInformationPtr si_;
@@ -383,7 +375,7 @@ TEST_F(LocalPursuitWallWorld, InvalidInputMotionsAreRejectedOrReplacedNeverKept)
                 EXPECT_NE(checkedAll.message.find("motion from state " + std::to_string(firstInvalid) + " to"),
                           std::string::npos)
                     << checkedAll.message;
-                EXPECT_TRUE(sameStates(si_, p, input));
+                EXPECT_TRUE(test::identicalStates(si_, p, input));
             }
             else
                 EXPECT_TRUE(checkedAll.isSolutionUsable()) << checkedAll.message;
@@ -404,7 +396,7 @@ TEST_F(LocalPursuitWallWorld, InvalidInputMotionsAreRejectedOrReplacedNeverKept)
                     << summary.message;
                 ASSERT_LT(motion + 1, input.getStateCount());
                 EXPECT_FALSE(si_->checkMotion(input.getState(motion), input.getState(motion + 1)));
-                EXPECT_TRUE(sameStates(si_, p, input));
+                EXPECT_TRUE(test::identicalStates(si_, p, input));
                 continue;
             }
             replaced += firstInvalid < input.getStateCount() ? 1 : 0;
@@ -478,7 +470,7 @@ TEST(LocalPursuitOptions, ShuttlingNeedsASymmetricDistance)
     const auto summary = LocalPursuit(si, options).optimize(p);
     EXPECT_EQ(summary.termination, LocalPursuit::Termination::INVALID_INPUT);
     EXPECT_NE(summary.message.find("symmetric"), std::string::npos);
-    EXPECT_TRUE(sameStates(si, p, input));
+    EXPECT_TRUE(test::identicalStates(si, p, input));
 }
 
 TEST_F(LocalPursuitWallWorld, ExpiredTerminationConditionKeepsTheInput)
@@ -487,7 +479,7 @@ TEST_F(LocalPursuitWallWorld, ExpiredTerminationConditionKeepsTheInput)
     og::PathGeometric p = input;
     const auto summary = LocalPursuit(si_).optimize(p, ob::plannerAlwaysTerminatingCondition());
     EXPECT_EQ(summary.termination, LocalPursuit::Termination::TERMINATION_CONDITION);
-    EXPECT_TRUE(sameStates(si_, p, input));
+    EXPECT_TRUE(test::identicalStates(si_, p, input));
 }
 
 namespace
@@ -580,4 +572,92 @@ TEST_F(LocalPursuitWallWorld, WithADiscreteMotionCheckStaysValidAndShortens)
     EXPECT_TRUE(si_->equalStates(p.getState(0), input.getState(0)));
     EXPECT_TRUE(si_->equalStates(p.getState(p.getStateCount() - 1), input.getState(input.getStateCount() - 1)));
     EXPECT_LT(p.length(), 0.8 * input.length()) << summary.fullReport();
+}
+
+// ---- A space whose interpolation bows out: R² with the Euclidean distance, whose motion from a to b bulges to the
+// left by A·sin(πt)·|b − a|. Its only valid states lie within 0.05 of the x axis, and the input is that axis
+// sampled every 0.1 (each motion bulges by at most 0.02): the input is the shortest path, and a trip that steps
+// part of the way toward a trail point leaves the axis, so its trail would be longer. ----
+
+namespace
+{
+    class BowedPlaneStateSpace : public ob::RealVectorStateSpace
+    {
+    public:
+        static constexpr double kBow = 0.2;
+
+        BowedPlaneStateSpace() : ob::RealVectorStateSpace(2)
+        {
+            ob::RealVectorBounds bounds(2);
+            bounds.setLow(-20.0);
+            bounds.setHigh(20.0);
+            setBounds(bounds);
+        }
+
+        void interpolate(const ob::State *from, const ob::State *to, double t, ob::State *state) const override
+        {
+            const double *a = from->as<StateType>()->values, *b = to->as<StateType>()->values;
+            double *x = state->as<StateType>()->values;
+            const double bulge = kBow * std::sin(M_PI * t);
+            const double dx = b[0] - a[0], dy = b[1] - a[1];
+            x[0] = a[0] + t * dx - bulge * dy;
+            x[1] = a[1] + t * dy + bulge * dx;
+        }
+    };
+}  // namespace
+
+TEST(LocalPursuitRejection, AnIterationThatWouldLengthenThePathIsRejectedAndThePathKept)
+{
+    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    auto si = std::make_shared<ob::SpaceInformation>(std::make_shared<BowedPlaneStateSpace>());
+    si->setStateValidityChecker([](const ob::State *s) {
+        const double *v = s->as<ob::RealVectorStateSpace::StateType>()->values;
+        return std::abs(v[1]) <= 0.05 && v[0] >= -1.0 && v[0] <= 11.0;
+    });
+    si->setStateValidityCheckingResolution(0.001);
+    si->setup();
+    og::PathGeometric input(si);
+    ob::ScopedState<> s(si->getStateSpace());
+    for (int i = 0; i <= 100; ++i)
+    {
+        s[0] = 0.1 * i;
+        s[1] = 0.0;
+        input.append(s.get());
+    }
+    ASSERT_TRUE(input.check());
+    unsigned int runsWithARejection = 0;
+    for (const double separation : {0.0, 0.5, 2.0})  // the automatic schedule and two fixed ones
+    {
+        LocalPursuit::Options options;
+        options.separation = separation;
+        og::PathGeometric path = input;
+        const auto summary = LocalPursuit(si, options).optimize(path);
+        ASSERT_TRUE(summary.isSolutionUsable()) << summary.message;
+        EXPECT_TRUE(path.check());
+        EXPECT_LE(path.length(), input.length());
+        EXPECT_TRUE(si->equalStates(path.getState(0), input.getState(0)));
+        EXPECT_TRUE(si->equalStates(path.getStates().back(), input.getStates().back()));
+        // The path returned is the last accepted one; each rejected iteration's trail was longer than it.
+        double kept = summary.initialLength;
+        bool rejected = false;
+        for (const auto &it : summary.iterations)
+        {
+            if (it.accepted)
+            {
+                EXPECT_LE(it.length, kept) << "iteration " << it.iteration;
+                kept = it.length;
+                continue;
+            }
+            rejected = true;
+            EXPECT_GT(it.length, kept) << "iteration " << it.iteration;
+        }
+        EXPECT_EQ(summary.finalLength, kept);
+        EXPECT_EQ(path.length(), kept);
+        if (rejected)
+        {
+            ++runsWithARejection;
+            EXPECT_NE(summary.fullReport().find(" no "), std::string::npos) << summary.fullReport();
+        }
+    }
+    EXPECT_EQ(runsWithARejection, 3u);
 }

@@ -14,10 +14,11 @@ namespace ompl_ext::test
     /** Checks, on \e samples random triples drawn by \e draw, the invariants the optimiser relies on:
         distance(a, a) = 0, symmetry (if declared), triangle inequality, interpolate(a, b, 0) = a and
         (·, 1) = b, distance(a, interpolate(a, b, t)) = t·distance(a, b), and distance equal to the
-        length of the interpolated curve. \e relTol bounds the relative error of the last two. */
+        length of the interpolated curve. \e relTol bounds the relative error of the last two, which are left out
+        when \e curveLengths is false (a space whose distance is not the length of its own curves). */
     inline void expectStateSpaceInvariants(const ob::SpaceInformationPtr &si,
                                            const std::function<void(ob::State *)> &draw, unsigned int samples,
-                                           double relTol)
+                                           double relTol, bool curveLengths = true)
     {
         const ob::StateSpacePtr &space = si->getStateSpace();
         ob::ScopedState<> a(space), b(space), c(space), x(space), y(space);
@@ -38,6 +39,8 @@ namespace ompl_ext::test
             EXPECT_NEAR(space->distance(x.get(), a.get()), 0.0, 1e-12 * (1.0 + ab));
             space->interpolate(a.get(), b.get(), 1.0, x.get());
             EXPECT_NEAR(space->distance(x.get(), b.get()), 0.0, 1e-9 * (1.0 + ab));
+            if (!curveLengths)
+                continue;
 
             const double t = 0.37;
             space->interpolate(a.get(), b.get(), t, x.get());

@@ -14,12 +14,32 @@
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/util/RandomNumbers.h>
 
+#include <cstring>
 #include <string>
+#include <vector>
 
 namespace ompl_ext::test
 {
     namespace ob = ompl::base;
     namespace og = ompl::geometric;
+
+    /** True if \e a and \e b hold the same number of states with bit-identical coordinates (NaN equals NaN; 0 and
+        −0 differ): "unchanged" and "the same as another run" in the strictest sense. */
+    inline bool identicalStates(const ob::SpaceInformationPtr &si, const og::PathGeometric &a,
+                                const og::PathGeometric &b)
+    {
+        if (a.getStateCount() != b.getStateCount())
+            return false;
+        std::vector<double> x, y;
+        for (std::size_t i = 0; i < a.getStateCount(); ++i)
+        {
+            si->getStateSpace()->copyToReals(x, a.getState(i));
+            si->getStateSpace()->copyToReals(y, b.getState(i));
+            if (x.size() != y.size() || std::memcmp(x.data(), y.data(), x.size() * sizeof(double)) != 0)
+                return false;
+        }
+        return true;
+    }
 
     /** The obstacle-free spaces every optimiser test runs on. */
     inline const std::vector<std::string> &spaceNames()

@@ -395,12 +395,14 @@ def formation_obstacles(rows):
 
 STRESS_COUNTS = ("runs", "longer", "invalid", "endpoint_changed", "crashed", "exceptions", "rejected_input",
                  "invalid_unsound_check", "invalid_inputs")
+STRESS_OPTIONAL_COUNTS = ("fails_own_check", "invalid_unsound_check_simplifymax")
 
 
 def stress_totals(rows):
     """The sum of every count column and of the optimiser time."""
     totals = {k: sum(int(r[k]) for r in rows) for k in STRESS_COUNTS}
-    if rows and all("invalid_unsound_check_simplifymax" in r for r in rows):
-        totals["invalid_unsound_check_simplifymax"] = sum(int(r["invalid_unsound_check_simplifymax"]) for r in rows)
+    for optional in STRESS_OPTIONAL_COUNTS:  # columns that files written before them lack
+        if rows and all(optional in r for r in rows):
+            totals[optional] = sum(int(r[optional]) for r in rows)
     totals["seconds"] = sum(float(r["seconds"]) for r in rows)
     return totals

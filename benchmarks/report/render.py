@@ -637,7 +637,7 @@ def formation(out, results, trips, points, sweep, settings):
         out.append(f"| {trip} | {unicycle:.4f} | {holonomic:.4f} | {path_level:.4f} | {separation:.3f} |"
                    if holonomic is not None else f"| {trip} | {unicycle:.4f} | | | |")
     out.append("")
-    out.append(f"Collisions (recorded positions and motions failing an independent check): unicycles "
+    out.append(f"Trails that collide under the independent reference check (FCL, dense samples): unicycles "
                f"{trips['collisions'].get('unicycle')}, holonomic {trips['collisions'].get('holonomic')}. The paper "
                f"reports the trails approaching the straight line over 7 trips (its Fig. 6) without numbers.\n")
     fig, axes = plt.subplots(1, 2, figsize=(10, 3.6))
@@ -697,7 +697,7 @@ def formation_obstacles(out, figures, problem, settings):
     out.append(f"Among obstacles ({problem}, exact checks, sensing range {settings['sensing_range']:g} m: a robot "
                "that cannot see the one ahead follows its trail): newest trail / optimum per trip.\n")
     out.append("| kinematics | " + " | ".join(f"trip {k}" for k in range(1, trips + 1)) +
-               " | steps out of sight | collisions |")
+               " | steps out of sight | colliding trails |")
     out.append("|---|" + "---:|" * (trips + 2))
     for kinematics, (ratios, lost, collisions) in figures.items():
         out.append(f"| {kinematics} | " + " | ".join(f"{r:.4f}" for r in ratios) + f" | {lost} | {collisions} |")
@@ -747,25 +747,33 @@ def stress(out, rows, totals, settings):
                f"solids at {settings['fine_samples_per_step']:g} samples per resolution step (planar, Dubins, "
                "Reeds-Shepp, S², terrain), closed-form segment–ball distances (R^n, SE(3)). 'invalid' counts outputs "
                "that fail it under a sound check (exact, certified, or discrete at the automatic resolution for a "
-               "margin δ > 0); 'invalid, unsound check' those under OMPL's discrete check with δ = 0, which "
-               "guarantees only its samples (a taut path may graze an obstacle between them), beside it "
-               "'simplifyMax, unsound check', the same count for OMPL's simplifyMax on the same inputs (the baseline "
-               "where no sound check exists; 'not run' in files written before it was counted), and 'of them, input "
-               "invalid' how many of all invalid outputs had an input that already failed the independent check. "
-               "'rejected input' counts valid inputs the optimiser refused.\n")
-    out.append("| space | runs | longer | invalid | endpoint changed | crashed | exceptions | rejected input | "
-               "invalid, unsound check | simplifyMax, unsound check | of them, input invalid | optimiser time [s] |")
-    out.append("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
+               "margin δ > 0); 'fails own check' those that fail `path.check()` on their own SpaceInformation. "
+               "'invalid, unsound check' counts, under OMPL's discrete check with δ = 0 (which guarantees only its "
+               "samples: a taut path may graze an obstacle between them) and on Reeds-Shepp, the outputs of inputs "
+               "the independent check accepts that it rejects; beside it 'simplifyMax, unsound check', the same "
+               "count for OMPL's simplifyMax on the same inputs, the baseline where no sound check exists, which "
+               "pursuit may not exceed. 'of them, input invalid' counts the invalid outputs under a sound check "
+               "whose input already failed the independent check; 'rejected input' the valid inputs the optimiser "
+               "refused. The campaign fails on any count but the last three columns, or where pursuit's unsound "
+               "count exceeds simplifyMax's. 'not run': a file written before the column was counted.\n")
+    out.append("| space | runs | longer | invalid | fails own check | endpoint changed | crashed | exceptions | "
+               "rejected input | invalid, unsound check | simplifyMax, unsound check | of them, input invalid | "
+               "optimiser time [s] |")
+    out.append("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
     for r in rows:
-        out.append(f"| {r['space']} | {r['runs']} | {r['longer']} | {r['invalid']} | {r['endpoint_changed']} | "
+        out.append(f"| {r['space']} | {r['runs']} | {r['longer']} | {r['invalid']} | "
+                   f"{r.get('fails_own_check', 'not run')} | {r['endpoint_changed']} | "
                    f"{r['crashed']} | {r['exceptions']} | {r['rejected_input']} | {r['invalid_unsound_check']} | "
                    f"{r.get('invalid_unsound_check_simplifymax', 'not run')} | {r['invalid_inputs']} | "
                    f"{float(r['seconds']):.2f} |")
     from .compute import STRESS_COUNTS
-    counts = [str(totals[k]) for k in STRESS_COUNTS]
-    counts.insert(STRESS_COUNTS.index("invalid_unsound_check") + 1,
-                  str(totals["invalid_unsound_check_simplifymax"]) if "invalid_unsound_check_simplifymax" in totals
-                  else "not run")
+
+    def total(key):
+        return str(totals[key]) if key in totals else "not run"
+
+    counts = [total(k) for k in STRESS_COUNTS]
+    counts.insert(STRESS_COUNTS.index("invalid_unsound_check") + 1, total("invalid_unsound_check_simplifymax"))
+    counts.insert(STRESS_COUNTS.index("invalid") + 1, total("fails_own_check"))
     out.append("| **all** | " + " | ".join(counts) + f" | {totals['seconds']:.2f} |")
     out.append("")
 

@@ -44,6 +44,14 @@ namespace ompl_ext
         /** \brief Options::discreteRecheckFactor's automatic value under a DiscreteMotionValidator. */
         static constexpr unsigned int kDefaultDiscreteRecheckFactor = 4;
 
+        /** \brief Under a refined discrete check, the returned path's motions are checked once more at this many
+            times the refined resolution (16 times the space's by default). */
+        static constexpr unsigned int kFinalRecheckMultiple = 4;
+
+        /** \brief A run whose path found is less valid than its input under the final recheck runs again with the
+            refined check twice as fine, up to this factor. */
+        static constexpr unsigned int kMaxDiscreteRecheckFactor = 16;
+
         /** \brief Parameters of a run. Lengths are in the units of the space's distance(). */
         struct Options
         {
@@ -106,8 +114,13 @@ namespace ompl_ext
                 and Reeds-Shepp validators), else 1 (off: sound validators need none). Where the input's own motions
                 fail the refined check (a check far too coarse for the obstacles), it is off for that run. Under
                 it, a bend also keeps one resolution step from where the view is just blocked, and the automatic
-                schedule's separation stays above two resolution steps. This narrows what slips between samples; it does
-               not make a discrete check sound. */
+                schedule's separation stays above two resolution steps. Before a path is returned, its states are
+                checked once more at F = kFinalRecheckMultiple times the refined resolution; if one fails and the
+                path is less valid than the input (the input passes at a finer one of F, F/2, ... than the path),
+                the newest of the last few accepted paths that is as valid as the input, else the input, replaces it
+                (Summary::finalRecheck), and the run starts again from there with this factor doubled, up to
+                kMaxDiscreteRecheckFactor. This narrows what slips between samples; it does not make a discrete check
+                sound. */
             unsigned int discreteRecheckFactor{0};
 
             /** \brief Called after each accepted iteration with the new, shorter path (in the input's
@@ -161,6 +174,15 @@ namespace ompl_ext
             }
         };
 
+        /** \brief The final recheck of a refined discrete check (Options::discreteRecheckFactor). */
+        struct FinalRecheck
+        {
+            unsigned int factor{0};   ///< its samples per resolution step of the space (0: not run)
+            unsigned long states{0};  ///< states it checked (SpaceInformation::isValid, not checkMotion)
+            bool fellBack{false};     ///< the path found was less valid than the input: an earlier one is returned
+            bool passed{false};       ///< the path returned passes it
+        };
+
         /** \brief What a run did, in the spirit of ceres::Solver::Summary. */
         struct Summary
         {
@@ -173,6 +195,7 @@ namespace ompl_ext
             std::vector<IterationSummary> iterations;
             unsigned long motionChecks{0};         ///< calls to SpaceInformation::checkMotion
             MotionCheckCounts motionChecksByStep;  ///< the same calls, by the step that made them
+            FinalRecheck finalRecheck;             ///< under a refined discrete check: the returned path's recheck
             double inputCheckSeconds{0.0};         ///< time spent validating the input up front (its states, and its
                                                    ///< motions with Options::checkAllInputMotions)
             double totalSeconds{0.0};
@@ -221,6 +244,10 @@ namespace ompl_ext
 
     private:
         void declareParams();
+
+        /** One run of optimize() with the refined discrete check at \e discreteRecheckFactor (1: off). */
+        Summary run(ompl::geometric::PathGeometric &path, const ompl::base::PlannerTerminationCondition &ptc,
+                    unsigned int discreteRecheckFactor) const;
 
         ompl::base::SpaceInformationPtr si_;
         Options options_;

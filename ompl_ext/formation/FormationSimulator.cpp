@@ -269,7 +269,7 @@ namespace ompl_ext::formation
                 }
             }
 
-            /** The trip's trail lengths, the followers' new trails, and an independent check of every trail. */
+            /** The trip's trail lengths and the followers' new trails. */
             void finishTrip(FormationSimulator::TripSummary &record, FormationSimulator::Summary &summary) const
             {
                 for (unsigned int k = 0; k < n_; ++k)
@@ -278,10 +278,6 @@ namespace ompl_ext::formation
                     record.trailLengths.push_back(r.trail.length());
                     if (k > 0)
                         summary.trails.push_back(r.trail);
-                    for (std::size_t i = 0; i < r.trail.getStateCount(); ++i)
-                        if (!si_->isValid(r.trail.getState(i)) ||
-                            (i > 0 && !si_->checkMotion(r.trail.getState(i - 1), r.trail.getState(i))))
-                            ++summary.collisions;
                 }
                 summary.allAtTarget =
                     std::all_of(robots_.begin(), robots_.end(), [](const Robot &r) { return r.arrived; });

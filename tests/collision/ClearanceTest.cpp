@@ -12,11 +12,13 @@
 #include <gtest/gtest.h>
 #include <ompl/base/ScopedState.h>
 #include <ompl/base/SpaceInformation.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/base/spaces/SE2StateSpace.h>
 #include <ompl/util/RandomNumbers.h>
 
 #include <array>
 #include <cmath>
+#include <string>
 
 namespace
 {
@@ -271,6 +273,82 @@ TEST_P(CertifiedSoundness, SoundAndCompleteAtTheMarginWithinItsBudget)
 
 INSTANTIATE_TEST_SUITE_P(SpacesAndRobots, CertifiedSoundness,
                          ::testing::Combine(::testing::Bool(), ::testing::Values(0u, 1u)));
+
+// Tight cases, where any slack in the certificate shows: a point on R² crossing a wall 10⁻⁴ thick head-on, and a
+// plate 5·10⁻⁵ thick (a box robot) crossing a wall 5·10⁻⁵ thick on SE(2) (yaw 0, translating) and on Dubins (driving
+// straight), from and to states outside the margin on either side. Along these motions the sweep bound is exact and
+// the contact distance falls and rises at the rate the robot moves, while robot and wall overlap over 10⁻⁴ of the
+// motion: a contact distance too high by more than 5·10⁻⁵ at the two ends would certify a motion through the wall.
+// 0 of them may be certified.
+TEST(CertifiedMotionValidator, NeverCertifiesCrossingAThinWallHeadOn)
+{
+    constexpr double kOverlap = 1e-4;  // robot thickness + wall thickness, along the motion
+    constexpr double kPlate = 5e-5;
+    ob::RealVectorBounds bounds(2);
+    bounds.setLow(-20.0);
+    bounds.setHigh(30.0);
+    struct Case
+    {
+        const char *name;
+        oc::PlanarRobot robot;
+        double thickness;  // of the robot, along x
+    };
+    for (const Case &c :
+         {Case{"r2 point", oc::PlanarRobot::point(), 0.0}, Case{"se2 plate", oc::PlanarRobot::box(kPlate, 0.5), kPlate},
+          Case{"dubins plate", oc::PlanarRobot::box(kPlate, 0.5), kPlate}})
+    {
+        const std::string name = c.name;
+        const double wall = kOverlap - c.thickness, halfLength = 0.5 * c.thickness;
+        auto world = std::make_shared<oc::PlanarWorld>();
+        world->add(oc::Box{{5.0, 5.0}, {wall, 4.0}, 0.0});
+        ob::StateSpacePtr space;
+        if (name == "r2 point")
+        {
+            auto r2 = std::make_shared<ob::RealVectorStateSpace>(2);
+            r2->setBounds(bounds);
+            space = r2;
+        }
+        else
+        {
+            std::shared_ptr<ob::SE2StateSpace> se2 = name == "dubins plate" ?
+                                                         std::make_shared<ompl_ext::spaces::DubinsStateSpace>(0.8) :
+                                                         std::make_shared<ob::SE2StateSpace>();
+            se2->setBounds(bounds);
+            space = se2;
+        }
+        auto si = std::make_shared<ob::SpaceInformation>(space);
+        si->setStateValidityChecker(std::make_shared<oc::PlanarValidityChecker>(si, world, c.robot, kMargin));
+        const auto validator = std::make_shared<oc::CertifiedMotionValidator>(
+            si, oc::CertifiedMotionValidator::planarSweepBound(si, c.robot.boundingRadius()));
+        si->setMotionValidator(validator);
+        si->setup();
+        ob::ScopedState<> a(space), b(space);
+        ompl::RNG rng(31);
+        unsigned int certified = 0, tried = 0;
+        const int motions = ompl_ext::test::scaledForSanitizers(3000);
+        for (int k = 0; k < motions; ++k)
+        {
+            // Front face from 0.02–2 before the wall to 0.02–2 past it (ends valid at the margin δ = 0.02).
+            const double y = rng.uniformReal(3.5, 6.5);
+            const double before = 5.0 - 0.5 * wall - halfLength - rng.uniformReal(1.0001 * kMargin, 2.0);
+            const double after = 5.0 + 0.5 * wall + halfLength + rng.uniformReal(1.0001 * kMargin, 2.0);
+            a[0] = before;
+            a[1] = y;
+            b[0] = after;
+            b[1] = y;
+            if (name != "r2 point")
+                a[2] = b[2] = 0.0;
+            ASSERT_TRUE(si->isValid(a.get()) && si->isValid(b.get())) << name;
+            ++tried;
+            certified += validator->certify(a.get(), b.get()).certified() ? 1 : 0;
+            // Back again, certified from its start: a car heads the other way (facing +x it would loop round).
+            if (name != "r2 point")
+                a[2] = b[2] = M_PI;
+            certified += validator->certify(b.get(), a.get(), true).certified() ? 1 : 0;
+        }
+        EXPECT_EQ(certified, 0u) << name << ": motions through a wall " << wall << " thick, of " << 2 * tried;
+    }
+}
 
 // The Dubins sweep profile is a true bound, piece by piece: between consecutive samples along the curve no corner
 // of a 1 × 0.5 box moves farther than the profile allows. It is tighter than the uniform bound L·(1 + r/ρ) wherever

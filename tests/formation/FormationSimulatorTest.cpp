@@ -1,3 +1,5 @@
+#include "FineCollisionCheck.h"
+
 #include "ompl_ext/LocalPursuit.h"
 #include "ompl_ext/environment/EnvironmentLoader.h"
 #include "ompl_ext/formation/FormationSimulator.h"
@@ -11,6 +13,8 @@
 #include <cmath>
 #include <filesystem>
 #include <limits>
+#include <map>
+#include <string>
 
 using namespace ompl_ext;
 namespace ob = ompl::base;
@@ -23,9 +27,30 @@ namespace
 {
     const fs::path kSource(OMPL_EXT_SOURCE_DIR);
 
+    const oe::Environment &bundled(const std::string &name)
+    {
+        static std::map<std::string, oe::Environment> loaded;
+        auto it = loaded.find(name);
+        if (it == loaded.end())
+            it = loaded.emplace(name, oe::loadEnvironment((kSource / "environments" / name).string())).first;
+        return it->second;
+    }
+
     og::SimpleSetupPtr paperSetup()
     {
-        return oe::loadEnvironment((kSource / "environments/paper_r2.yaml").string()).makeSimpleSetup();
+        return bundled("paper_r2.yaml").makeSimpleSetup();
+    }
+
+    /** The trails of \e summary that the independent reference check (FCL, dense samples; no code shared with the
+        validity checker the robots moved by) finds colliding or out of bounds in \e env. */
+    unsigned int collidingTrails(const oe::Environment &env, const ob::SpaceInformationPtr &si,
+                                 const of::FormationSimulator::Summary &summary)
+    {
+        const reference::FineCollisionCheck fine(env, si);
+        unsigned int colliding = 0;
+        for (const og::PathGeometric &trail : summary.trails)
+            colliding += fine.pathIsFree(trail) ? 0 : 1;
+        return colliding;
     }
 
     /** A wandering trail from (0, 0) to (3.75, 0.75) in the paper's world: a few random waypoints. */
@@ -117,7 +142,7 @@ TEST_P(FormationSeeds, TrailsNeverLengthenNoCollisionsAndAllArrive)
         options.trips = 5;
         const auto summary = of::FormationSimulator(si, options).run(trail);
         EXPECT_TRUE(summary.allAtTarget);
-        EXPECT_EQ(summary.collisions, 0u);
+        EXPECT_EQ(collidingTrails(bundled("paper_r2.yaml"), si, summary), 0u);
         EXPECT_EQ(summary.trips.size(), 5u);
         for (std::size_t k = 1; k < summary.trails.size(); ++k)
             EXPECT_LE(summary.trails[k].length(), summary.trails[k - 1].length() + tolerance)
@@ -135,7 +160,7 @@ INSTANTIATE_TEST_SUITE_P(Seeds, FormationSeeds, ::testing::Values(1u, 2u, 3u));
 TEST(FormationSimulator, AmongObstaclesWithLocalSensingNoCollisions)
 {
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
-    const auto setup = oe::loadEnvironment((kSource / "environments/boxes_r2.yaml").string()).makeSimpleSetup();
+    const auto setup = bundled("boxes_r2.yaml").makeSimpleSetup();
     ompl::RNG rng(4);
     setup->setPlanner(std::make_shared<og::RRTConnect>(setup->getSpaceInformation()));
     ASSERT_EQ(setup->solve(5.0), ob::PlannerStatus::EXACT_SOLUTION);
@@ -151,7 +176,7 @@ TEST(FormationSimulator, AmongObstaclesWithLocalSensingNoCollisions)
         options.trips = 2;
         const auto summary = of::FormationSimulator(setup->getSpaceInformation(), options).run(raw);
         EXPECT_TRUE(summary.allAtTarget);
-        EXPECT_EQ(summary.collisions, 0u);
+        EXPECT_EQ(collidingTrails(bundled("boxes_r2.yaml"), setup->getSpaceInformation(), summary), 0u);
         EXPECT_LT(summary.trails.back().length(), raw.length());
         unsigned int lost = 0;
         for (const auto &trip : summary.trips)
@@ -189,7 +214,7 @@ TEST(FormationSimulator, OnTerrainAtUnitSpeedAlongTheSurface)
         options.trips = 3;
         const auto summary = of::FormationSimulator(si, options).run(line);
         EXPECT_TRUE(summary.allAtTarget);
-        EXPECT_EQ(summary.collisions, 0u);
+        EXPECT_EQ(collidingTrails(env, si, summary), 0u);
         for (std::size_t k = 1; k < summary.trails.size(); ++k)
             EXPECT_LE(summary.trails[k].length(), summary.trails[k - 1].length() + 5 * options.timeStep)
                 << "trail " << k;

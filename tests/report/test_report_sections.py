@@ -296,11 +296,12 @@ class Formation(Section):
 class Stress(Section):
     def test_totals_and_settings(self):
         totals = compute.stress_totals(load.rows(self.results, "stress.csv"))
-        self.assertEqual((totals["runs"], totals["invalid"], totals["invalid_unsound_check"]), (20, 1, 5))
+        counts = ("runs", "invalid", "fails_own_check", "invalid_unsound_check")
+        self.assertEqual(tuple(totals[k] for k in counts), (20, 1, 1, 5))
         self.assertAlmostEqual(totals["seconds"], 1.75)
         text = self.rendered(make_report.stress_section)
-        self.assertIn("| **all** | 20 | 0 | 1 | 0 | 0 | 0 | 0 | 5 | 3 | 1 | 1.75 |", text)
-        self.assertIn("| se2 | 10 | 0 | 1 | 0 | 0 | 0 | 0 | 3 | 2 | 0 | 1.25 |", text)
+        self.assertIn("| **all** | 20 | 0 | 1 | 1 | 0 | 0 | 0 | 0 | 5 | 3 | 1 | 1.75 |", text)
+        self.assertIn("| se2 | 10 | 0 | 1 | 1 | 0 | 0 | 0 | 0 | 3 | 2 | 0 | 1.25 |", text)
         self.assertIn("at 6 samples per resolution step", text)
         self.assertIn("none within 0.75 s", text)
 

@@ -33,8 +33,8 @@ namespace ompl_ext::formation
         README "The algorithm and the schedule we chose"). When all robots are at the target the order reverses: the
         robot that arrived last leads the next trip back along its own trail, and so on. Each trip therefore lays N - 1
         new trails. A step that would end in collision is not taken (a unicycle then only turns), so no robot ever
-        enters an obstacle; Summary::collisions counts recorded positions and motions that fail an independent check,
-        and must be 0.
+        enters an obstacle by the space information's own checks (an experiment re-checks Summary::trails
+        independently).
 
         Deterministic: no randomness. Speeds are unit (metres along the space's distance per second). */
     class FormationSimulator
@@ -78,7 +78,6 @@ namespace ompl_ext::formation
             /** \brief The initial trail, then every new trail in the order laid (trip 1's followers, trip 2's...). */
             std::vector<ompl::geometric::PathGeometric> trails;
             std::vector<Sample> trajectory;  ///< every robot at every time step
-            unsigned int collisions{0};      ///< invalid recorded positions or motions (must be 0)
             bool allAtTarget{false};         ///< every robot ended the last trip at its target
             double seconds{0.0};             ///< simulated time
         };

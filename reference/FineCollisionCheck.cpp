@@ -14,7 +14,7 @@
 
 #include <cmath>
 
-namespace ompl_ext::benchmarks
+namespace ompl_ext::reference
 {
     namespace
     {
@@ -237,4 +237,4 @@ namespace ompl_ext::benchmarks
         si_->freeState(x);
         return free;
     }
-}  // namespace ompl_ext::benchmarks
+}  // namespace ompl_ext::reference

@@ -1,5 +1,5 @@
-#ifndef OMPL_EXT_BENCHMARKS_FINE_COLLISION_CHECK_
-#define OMPL_EXT_BENCHMARKS_FINE_COLLISION_CHECK_
+#ifndef OMPL_EXT_REFERENCE_FINE_COLLISION_CHECK_
+#define OMPL_EXT_REFERENCE_FINE_COLLISION_CHECK_
 
 // An independent re-check of optimiser and planner outputs: FCL's boolean collision of solid primitives (boxes,
 // cylinders, convex prisms of the polygons' triangles, SE(3) cuboids and spheres, meshes as BVHs) against the robot
@@ -16,7 +16,7 @@
 #include <memory>
 #include <vector>
 
-namespace ompl_ext::benchmarks
+namespace ompl_ext::reference
 {
     class FineCollisionCheck
     {
@@ -50,6 +50,6 @@ namespace ompl_ext::benchmarks
         std::vector<std::unique_ptr<fcl::CollisionObjectd>> obstacles_;
         std::shared_ptr<fcl::CollisionGeometryd> robot_;
     };
-}  // namespace ompl_ext::benchmarks
+}  // namespace ompl_ext::reference
 
 #endif
