@@ -16,6 +16,7 @@
 #include "SegmentPointDistance.h"
 
 #include "ompl_ext/LocalPursuit.h"
+#include "ompl_ext/collision/ClearanceMotionValidator.h"
 
 #include <KinematicChain.h>
 
@@ -80,6 +81,9 @@ namespace
         double planningSeconds{kRawPlanningSeconds};        ///< RRTConnect's time for a raw path
         std::function<Cut(const og::PathGeometric &)> cut;  ///< the independent re-check
         std::vector<og::PathGeometric> givenPaths;          ///< inputs besides the raw paths (OMPL's own)
+        /** Where the user's checker tells an exact clearance: how far the robot moves per unit of distance, for
+            collision::ClearanceMotionValidator (0: no certified variant). */
+        double sweepPerDistance{0.0};
     };
 
     // ---- points among balls (circles in R²) ----
@@ -90,13 +94,29 @@ namespace
         double radius;
     };
 
-    /** The user's checker: valid outside every ball (squared distance >= r², as OMPL's Circles2D::noOverlap). */
+    /** The user's checker: valid outside every ball (squared distance >= r², as OMPL's Circles2D::noOverlap); its
+        clearance is the exact distance to the nearest ball (EXACT, as OMPL's specs say). */
     class BallsChecker : public ob::StateValidityChecker
     {
     public:
         BallsChecker(const ob::SpaceInformationPtr &si, std::vector<Ball> balls)
           : ob::StateValidityChecker(si), balls_(std::move(balls))
         {
+            specs_.clearanceComputationType = ob::StateValidityCheckerSpecs::EXACT;
+        }
+
+        double clearance(const ob::State *state) const override
+        {
+            const double *v = state->as<ob::RealVectorStateSpace::StateType>()->values;
+            double nearest = std::numeric_limits<double>::infinity();
+            for (const Ball &b : balls_)
+            {
+                double d2 = 0.0;
+                for (Eigen::Index k = 0; k < b.center.size(); ++k)
+                    d2 += (b.center[k] - v[k]) * (b.center[k] - v[k]);
+                nearest = std::min(nearest, std::sqrt(d2) - b.radius);
+            }
+            return std::max(0.0, nearest);
         }
 
         bool isValid(const ob::State *state) const override
@@ -169,6 +189,7 @@ namespace
         p.si->setStateValidityCheckingResolution(resolution);
         p.si->setup();
         p.cut = [balls, n](const og::PathGeometric &path) { return ballsCut(path, balls, n); };
+        p.sweepPerDistance = 1.0;  // a point on R^n moves as far as its Euclidean distance
         return p;
     }
 
@@ -464,6 +485,10 @@ namespace
 
     // ---- the methods ----
 
+    /** LocalPursuit with the user's checker behind collision::ClearanceMotionValidator (problems whose checker tells
+        an exact clearance). */
+    const std::string kCertifiedMethod = "LocalPursuit (ClearanceMotionValidator)";
+
     using Optimizer = std::function<void(const ob::SpaceInformationPtr &, og::PathGeometric &)>;
 
     const std::vector<std::pair<std::string, Optimizer>> &methods()
@@ -564,9 +589,43 @@ int main(int argc, char **argv)
             }
             inputs.emplace_back("rrtconnect", raw);
         }
+        // The same problem with the user's checker behind ClearanceMotionValidator, installed as a user would.
+        ob::SpaceInformationPtr certified;
+        if (p.sweepPerDistance > 0.0)
+        {
+            certified = std::make_shared<ob::SpaceInformation>(p.si->getStateSpace());
+            certified->setStateValidityChecker(p.si->getStateValidityChecker());
+            certified->setStateValidityCheckingResolution(p.si->getStateValidityCheckingResolution());
+            certified->setMotionValidator(
+                std::make_shared<ompl_ext::collision::ClearanceMotionValidator>(certified, p.sweepPerDistance));
+            certified->setup();
+        }
         for (std::size_t run = 0; run < inputs.size(); ++run)
         {
             const auto &[input, raw] = inputs[run];
+            if (certified)
+            {
+                og::PathGeometric path(certified);
+                for (std::size_t i = 0; i < raw.getStateCount(); ++i)
+                    path.append(raw.getState(i));
+                const ob::MotionValidatorPtr &validator = certified->getMotionValidator();
+                const unsigned long before = validator->getValidMotionCount() + validator->getInvalidMotionCount();
+                const ompl::time::point start = ompl::time::now();
+                const auto summary = ompl_ext::LocalPursuit(certified).optimize(path);
+                const double elapsed = ompl::time::seconds(ompl::time::now() - start);
+                const Cut cut = p.cut(path);
+                // An input the certified check refuses (a motion of the raw path it cannot certify) is kept.
+                csv << p.name << ',' << run << ',' << input << ',' << kCertifiedMethod << ',' << raw.length() << ','
+                    << path.length() << ',' << elapsed << ','
+                    << validator->getValidMotionCount() + validator->getInvalidMotionCount() - before << ','
+                    << (summary.isSolutionUsable() && path.check()) << ',' << cut.cuts << ',' << cut.depth << '\n';
+                if (input == "rrtconnect")
+                {
+                    lengths[{p.name, kCertifiedMethod}].push_back(path.length());
+                    seconds[{p.name, kCertifiedMethod}].push_back(elapsed);
+                    cutCount[{p.name, kCertifiedMethod}] += cut.cuts;
+                }
+            }
             for (const auto &[method, optimize] : methods())
             {
                 og::PathGeometric path = raw;
@@ -591,9 +650,15 @@ int main(int argc, char **argv)
     }
     std::cout << "\nproblem, method: paths that cut through an obstacle / paths, median length and time relative to "
                  "simplifyMax's (RRTConnect inputs)\n";
+    std::vector<std::string> names;
+    for (const auto &[method, optimize] : methods())
+        names.push_back(method);
+    names.push_back(kCertifiedMethod);
     for (const std::string &name : problemNames)
-        for (const auto &[method, optimize] : methods())
+        for (const std::string &method : names)
         {
+            if (lengths.count({name, method}) == 0)
+                continue;
             const auto key = std::make_pair(name, method);
             const auto reference = std::make_pair(name, std::string("simplifyMax"));
             std::cout << std::setw(12) << name << "  " << std::setw(26) << method << "  cuts " << cutCount[key] << "/"

@@ -86,14 +86,20 @@ ompl_benchmark_statistics "$out"/logs_terrain/*.log -d "$out/terrain_benchmark.d
 # The robots themselves: the paper's 3 robots and 7 trips, the Δ / N / turn-rate sweeps, a run among obstacles.
 ./build/release/benchmarks/ompl_ext_formation --out "$out"
 # The guarantees at scale: randomised runs on every kind of space, each output re-checked independently.
+# A failure there, or in the fuzzing, still writes the report, then fails the job.
+failed=()
 ./build/release/ompl_ext_stress --runs "$stress_runs" --jobs "$jobs" --seed 1 --out "$out/stress.csv" \
-  || echo "ompl_ext_stress found failures: see $out/stress.csv and the report"
+  || failed+=("ompl_ext_stress (see $out/stress.csv and the report)")
 # The full campaign also fuzzes the file readers (libFuzzer, clang 14; see scripts/fuzz.sh) for the report:
 # 10^6 inputs per target, at most 60 minutes each (FUZZ=0 skips it).
 if [ "$mode" = full ] && [ "${FUZZ:-1}" != 0 ]; then
-  bash scripts/fuzz.sh 3600 1000000 || echo "fuzzing found failures: see build/fuzz/ and the report"
+  bash scripts/fuzz.sh 3600 1000000 || failed+=("fuzzing (see build/fuzz/ and the report)")
   cp build/fuzz/summary.csv "$out/fuzz.csv"
   cp build/fuzz/summary.settings.json "$out/fuzz.settings.json"
 fi
 /usr/bin/python3 benchmarks/make_report.py "$out" "$command"
+if [ "${#failed[@]}" -gt 0 ]; then
+  printf 'main job (%s) FAILED: %s\n' "$mode" "${failed[*]}" >&2
+  exit 1
+fi
 echo "main job ($mode) done: the report is $out/REPORT.md"

@@ -196,7 +196,9 @@ def user_checker_comparison(out, figures, settings):
                "the valid set anywhere; 'deepest' is the largest penetration (chain: the largest fraction of dense "
                "samples that are invalid). rope is this project's rope shortcutting, after OMPL 1.7's "
                f"ropeShortcutPath, at steps of {settings['rope_step_fraction']:g} of the input's length. "
-               "The discrete check is not sound: no method here is guaranteed free of cuts.\n")
+               "The discrete check is not sound: no method here is guaranteed free of cuts. 'LocalPursuit "
+               "(ClearanceMotionValidator)' runs on the same checker behind this library's ClearanceMotionValidator "
+               "(installed in one line where the checker's clearance is exact: circles and balls), which is sound.\n")
     out.append("| problem | method | cuts | deepest | length / simplifyMax | time / simplifyMax | median time [µs] "
                "| motion checks | pass check() |")
     out.append("|---|---|---:|---:|---:|---:|---:|---:|---:|")

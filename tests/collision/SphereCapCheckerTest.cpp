@@ -53,9 +53,8 @@ TEST(SphereCapValidityChecker, NeverAboveTheExactGreatCircleGapNearContact)
                                              {Vector3d(-0.2, 0.5, -1.0).normalized(), 0.5}};
     constexpr double kBody = 0.02, kMarginHere = 0.01;
     auto si = sphereInformation();
-    const auto checker = std::make_shared<oc::SphereCapValidityChecker>(si, caps, kBody,
-                                                                       std::vector<std::shared_ptr<fcl::CollisionObjectd>>{},
-                                                                       kMarginHere);
+    const auto checker = std::make_shared<oc::SphereCapValidityChecker>(
+        si, caps, kBody, std::vector<std::shared_ptr<fcl::CollisionObjectd>>{}, kMarginHere);
     si->setStateValidityChecker(checker);
     si->setup();
     ob::ScopedState<> s(si->getStateSpace());
@@ -65,8 +64,8 @@ TEST(SphereCapValidityChecker, NeverAboveTheExactGreatCircleGapNearContact)
     for (int k = 0; k < states; ++k)
     {
         const oc::SphericalCap &cap = caps[static_cast<std::size_t>(rng.uniformInt(0, 2))];
-        const Vector3d p = pointAt(cap.center, cap.angularRadius + kBody + rng.uniformReal(-0.01, 0.03),
-                                   rng.uniformReal(-M_PI, M_PI));
+        const Vector3d p =
+            pointAt(cap.center, cap.angularRadius + kBody + rng.uniformReal(-0.01, 0.03), rng.uniformReal(-M_PI, M_PI));
         s->as<SphereState>()->setXYZ(p.x(), p.y(), p.z());
         const Vector3d q = pointOf(s.get());
         double exact = std::numeric_limits<double>::infinity();
