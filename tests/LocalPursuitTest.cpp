@@ -467,9 +467,11 @@ TEST(LocalPursuitOptions, ShuttlingNeedsASymmetricDistance)
     og::PathGeometric p = input;
     LocalPursuit::Options options;
     options.alternateDirection = true;
+    test::LogCatcher errors(ompl::msg::LOG_ERROR);
     const auto summary = LocalPursuit(si, options).optimize(p);
     EXPECT_EQ(summary.termination, LocalPursuit::Termination::INVALID_INPUT);
     EXPECT_NE(summary.message.find("symmetric"), std::string::npos);
+    EXPECT_EQ(errors.text(), "LocalPursuit: " + summary.message + "; the path is left unchanged\n");
     EXPECT_TRUE(test::identicalStates(si, p, input));
 }
 
