@@ -1,4 +1,4 @@
-// Writes the project's own environments (README "Environment files") into a directory: YAML problems, the car mesh,
+// Writes the project's own environments (docs/environments.md) into a directory: YAML problems, the car mesh,
 // initial paths, and a small OMPL.app-style .cfg with its meshes for testing the loader. Every world is seeded, so
 // running this again reproduces the same geometry (the Collada files also carry a time stamp). The boxes_r2
 // optimum comes from the visibility graph.
@@ -322,7 +322,7 @@ namespace
         save(env, dir);
     }
 
-    /** Terrain (README "Uneven terrain"): each with a long wandering initial trail (the paper's exploring leader)
+    /** Terrain (docs/terrain.md): each with a long wandering initial trail (the paper's exploring leader)
         and its reference length: exact on the corrugated surface (it unrolls), else the refined grid geodesic. */
     void writeTerrainWorlds(const fs::path &dir)
     {
@@ -433,7 +433,7 @@ namespace
         box(doorFrom, doorTo, doorHeight, height);
     }
 
-    /** SE(3) worlds (README "Environment files"): a box robot flying through an office floor, a flat plate
+    /** SE(3) worlds (docs/environments.md): a box robot flying through an office floor, a flat plate
         rolling through the slots of a twisting passage, and a piano moved through an apartment. */
     void writeSpatialWorlds(const fs::path &dir)
     {

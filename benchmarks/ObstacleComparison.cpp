@@ -1,4 +1,4 @@
-// Optimiser comparison among obstacles (README "The clearance margin and collision checking"): on each environment, the
+// Optimiser comparison among obstacles (docs/collision.md): on each environment, the
 // same raw RRTConnect paths (or, with --initial, one given path) are shortened by PathSimplifier::simplifyMax,
 // LocalPursuit and shortcut-then-pursuit (simplifyMax, then LocalPursuit, which never lengthens, so it is never longer
 // than simplifyMax), side by side in one run, under the environment's own motion check. Every output is then re-checked

@@ -1,4 +1,4 @@
-// Convergence from the optimal homotopy class (README "Optimiser comparison among obstacles"): on box worlds whose
+// Convergence from the optimal homotopy class (docs/collision.md): on box worlds whose
 // optimum the visibility graph gives at the clearance margin (the environment file's own world and seeded random
 // ones whose optimum bends), a path in the optimal class (the visibility-graph path around obstacles inflated a little
 // further, each segment split at a point pushed sideways where that stays valid) is shortened by LocalPursuit and by

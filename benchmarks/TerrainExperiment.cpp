@@ -1,4 +1,4 @@
-// The paper's scenario on uneven terrain (README "Uneven terrain"): robots start from a long trail (the file's
+// The paper's scenario on uneven terrain (docs/terrain.md): robots start from a long trail (the file's
 // wandering exploration path, or the chart-straight line, which odometry would drive and which is not a geodesic) and
 // learn the shortest path by local pursuit with a fixed separation Δ, shuttling between start and goal. Writes
 // every trip's length (terrain_iterations.csv), some trips' paths (terrain_paths.csv) and each surface's

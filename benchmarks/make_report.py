@@ -3,7 +3,9 @@
 the settings beside each (X.settings.json), the Planner Arena databases and Google Benchmark's JSON. Each section
 is three steps, report.load → report.compute → report.render; a section whose files are missing is left out.
 
-Usage: make_report.py RESULTS_DIR "COMMAND THAT PRODUCED THEM"
+Usage: make_report.py RESULTS_DIR "COMMAND THAT PRODUCED THEM" [JOB_SECONDS]
+
+JOB_SECONDS, the command's wall time so far (scripts/main.sh passes bash's SECONDS), goes into the header.
 """
 import collections
 import os
@@ -166,12 +168,18 @@ SECTIONS = (paper_section, open_space_section, obstacle_section, spaces_section,
 
 
 def main():
-    if len(sys.argv) != 3:
+    if len(sys.argv) not in (3, 4):
         sys.exit(__doc__)
     results, command = sys.argv[1], sys.argv[2]
+    elapsed = []
+    if len(sys.argv) == 4:
+        seconds = int(sys.argv[3])
+        elapsed = [f"- wall time of the command up to this report: {seconds // 60} min {seconds % 60} s "
+                   "(build included)"]
     out = ["# ompl_ext results\n",
            f"- machine: {load.machine()}",
            f"- commit: {load.commit()}",
+           *elapsed,
            f"- command: `{command}`\n",
            "Figures below are measured by that command; times are wall-clock on that machine, so compare "
            "ratios, not absolute values.\n"]

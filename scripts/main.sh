@@ -97,7 +97,7 @@ if [ "$mode" = full ] && [ "${FUZZ:-1}" != 0 ]; then
   cp build/fuzz/summary.csv "$out/fuzz.csv"
   cp build/fuzz/summary.settings.json "$out/fuzz.settings.json"
 fi
-/usr/bin/python3 benchmarks/make_report.py "$out" "$command"
+/usr/bin/python3 benchmarks/make_report.py "$out" "$command" "$SECONDS"
 if [ "${#failed[@]}" -gt 0 ]; then
   printf 'main job (%s) FAILED: %s\n' "$mode" "${failed[*]}" >&2
   exit 1

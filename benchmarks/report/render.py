@@ -330,7 +330,7 @@ def planners(out, results, tables, head, db_settings, db_name, pictures, title, 
                "after OMPL's default simplification, when that was ready). Reference = the environment's exact "
                "optimum where known, else the best cost any planner reached. Entries: median cost / reference over "
                "runs (unsolved runs count as infinite), and the share of runs solved by t. "
-               "`LocalPursuitPlanner` runs with its defaults (README, 'As an anytime planner'); "
+               "`LocalPursuitPlanner` runs with its defaults (docs/planner.md); "
                "`LocalPursuitPlanner_X` is seeded by planner X (fresh RRTConnect paths, or an asymptotically optimal "
                "planner's improving solutions, that planner resumed in slices); `LocalPursuitPlanner_simplify` is "
                "RRTConnect + simplifyMax + pursuit.\n")

@@ -78,7 +78,7 @@ namespace ompl_ext
                 The automatic schedule also stops when two clean trips in a row at one separation gain less in turn
                 and the geometric series they start (the gains to come, if each keeps that ratio) sums to less than
                 a quarter of it: a prediction, which saves the trips that would show it but can stop early where
-                gains do not fall geometrically (README, "The algorithm and the schedule we chose"). The default
+                gains do not fall geometrically (docs/algorithm.md). The default
                 stops once an iteration gains less than 0.1%: among obstacles the first iterations gain tens of
                 percent and later ones cost as much for a few hundredths; set it lower to converge further. In
                 [0, 1). */

@@ -13,7 +13,7 @@
 #include <optional>
 #include <set>
 
-// The reader of the YAML environment format (README "Environment files").
+// The reader of the YAML environment format (docs/environments.md).
 namespace ompl_ext::environment
 {
     namespace

@@ -135,7 +135,7 @@ namespace ompl_ext::environment
         std::optional<unsigned int> runCount;
     };
 
-    /** \brief A planning problem (README "Environment files"): space, robot, obstacles, start, goal and optional known
+    /** \brief A planning problem (docs/environments.md): space, robot, obstacles, start, goal and optional known
         lengths. Loaded from YAML or an OMPL.app .cfg (see EnvironmentLoader.h) and turned into an
        ompl::geometric::SimpleSetup. */
     struct Environment

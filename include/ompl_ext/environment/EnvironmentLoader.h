@@ -11,7 +11,7 @@ namespace ompl_ext::environment
         EnvironmentError naming file, line and key on any problem. */
     Environment loadEnvironment(const std::string &file);
 
-    /** \brief The YAML format of the README's "Environment files". Unknown keys, wrong types, missing
+    /** \brief The YAML format of docs/environments.md. Unknown keys, wrong types, missing
         fields and unreadable meshes are errors naming file, line and key. Paths in the file are relative to
         its directory. */
     Environment loadYamlEnvironment(const std::string &file);

@@ -30,7 +30,7 @@ namespace ompl_ext::formation
         inside its turning circle forever). A robot that catches up within one step joins its predecessor. Sensing is
         local: a robot sees its predecessor only within sensingRange and with a free line of sight (si->checkMotion);
         otherwise it heads for the farthest point of the predecessor's recorded trail it can see (the obstacle rule of
-        README "The algorithm and the schedule we chose"). When all robots are at the target the order reverses: the
+        docs/algorithm.md). When all robots are at the target the order reverses: the
         robot that arrived last leads the next trip back along its own trail, and so on. Each trip therefore lays N - 1
         new trails. A step that would end in collision is not taken (a unicycle then only turns), so no robot ever
         enters an obstacle by the space information's own checks (an experiment re-checks Summary::trails
