@@ -142,15 +142,25 @@ namespace ompl_ext
             bool samplesPass(const ob::State *from, const ob::State *to, unsigned int factor, unsigned long &states)
             {
                 const unsigned int samples = factor * si->getStateSpace()->validSegmentCount(from, to);
+                // On Reeds-Shepp the curve is solved once for all its samples (OMPL solves it anew per interpolate).
+                bool firstTime = true;
+                ob::ReedsSheppStateSpace::ReedsSheppPath curve;
                 for (unsigned int k = 1; k < samples; ++k)
                 {
-                    si->getStateSpace()->interpolate(from, to, static_cast<double>(k) / samples, sample);
+                    const double t = static_cast<double>(k) / samples;
+                    if (reedsShepp != nullptr)
+                        reedsShepp->interpolate(from, to, t, firstTime, curve, sample);
+                    else
+                        si->getStateSpace()->interpolate(from, to, t, sample);
                     ++states;
                     if (!si->isValid(sample))
                         return false;
                 }
                 return true;
             }
+
+            const ob::ReedsSheppStateSpace *reedsShepp{
+                dynamic_cast<const ob::ReedsSheppStateSpace *>(si->getStateSpace().get())};
         };
 
         /** True for OMPL's checks of samples along a motion: DiscreteMotionValidator and the Dubins and Reeds-Shepp
@@ -897,19 +907,29 @@ namespace ompl_ext
         /** Checks the motions of \e path that \e motionChecked does not mark as passed, marking them. Empty string if
             all pass, else the reason naming the first that fails. */
         std::string checkUncheckedMotions(const og::PathGeometric &path, std::vector<char> &motionChecked,
-                                          MotionChecker &checkMotion)
+                                          MotionChecker &checkMotion, const ob::PlannerTerminationCondition &ptc,
+                                          bool &interrupted)
         {
             for (std::size_t i = 0; i < motionChecked.size(); ++i)
             {
-                if (motionChecked[i] == 0 && !checkMotion(path.getState(i), path.getState(i + 1)))
+                if (motionChecked[i] != 0)
+                    continue;
+                if (ptc)
+                {
+                    interrupted = true;
+                    return {};
+                }
+                if (!checkMotion(path.getState(i), path.getState(i + 1)))
                     return invalidMotionMessage(i);
                 motionChecked[i] = 1;
             }
             return {};
         }
 
-        /** Empty string if the states of \e path can be optimised, else the reason. */
-        std::string checkInputStates(const ob::SpaceInformationPtr &si, const og::PathGeometric &path)
+        /** Empty string if the states of \e path can be optimised, else the reason; \e interrupted if \e ptc fired
+            first. */
+        std::string checkInputStates(const ob::SpaceInformationPtr &si, const og::PathGeometric &path,
+                                     const ob::PlannerTerminationCondition &ptc, bool &interrupted)
         {
             if (path.getStateCount() < 2)
                 return "the path has " + std::to_string(path.getStateCount()) + " state(s); at least 2 are needed";
@@ -920,6 +940,11 @@ namespace ompl_ext
             std::vector<double> reals;
             for (std::size_t i = 0; i < path.getStateCount(); ++i)
             {
+                if (ptc)
+                {
+                    interrupted = true;
+                    return {};
+                }
                 const ob::State *state = path.getState(i);
                 if (!allFinite(space, state, reals))
                     return "state " + std::to_string(i) + " has a NaN or infinite coordinate";
@@ -969,6 +994,8 @@ namespace ompl_ext
                 return "CALLBACK_STOP";
             case LocalPursuit::Termination::INVALID_INPUT:
                 return "INVALID_INPUT";
+            case LocalPursuit::Termination::VALIDATION_INTERRUPTED:
+                return "VALIDATION_INTERRUPTED";
         }
         return "UNKNOWN";
     }
@@ -1126,15 +1153,30 @@ namespace ompl_ext
         og::PathGeometric original(si_);
         std::deque<og::PathGeometric> earlier;
         bool pathIsInput = true;
+        bool interrupted = false;  // the termination condition fired before the input was validated
         auto finish = [&](Termination termination, std::string message) {
-            // The path returned is valid: the input's motions not checked yet (no trip was accepted) are checked now.
+            // The path returned is valid: the input's motions not checked yet (no trip was accepted) are checked now,
+            // unless the termination condition has fired: then the input is returned as it came.
             if (termination != Termination::INVALID_INPUT)
-                if (std::string why = checkUncheckedMotions(path, motionChecked, checkMotion); !why.empty())
+                if (std::string why = checkUncheckedMotions(path, motionChecked, checkMotion, ptc, interrupted);
+                    !why.empty())
                 {
                     termination = Termination::INVALID_INPUT;
                     message = std::move(why);
                 }
-            if (termination != Termination::INVALID_INPUT && summary.finalRecheck.factor > 0)
+            if (interrupted && termination != Termination::INVALID_INPUT)
+            {
+                termination = Termination::VALIDATION_INTERRUPTED;
+                message += "; the input is returned unchanged, before all its motions were checked";
+            }
+            if (arcs.empty())  // the run ended before the input's arc lengths were summed
+            {
+                arcs = Trail::arcLengths(*si_, path);
+                if (termination != Termination::INVALID_INPUT)
+                    summary.initialLength = arcs.back();
+            }
+            if (termination != Termination::INVALID_INPUT && termination != Termination::VALIDATION_INTERRUPTED &&
+                summary.finalRecheck.factor > 0)
                 finalRecheck(path, original, earlier, checkMotion, summary.finalRecheck, message, arcs);
             summary.termination = termination;
             summary.message = std::move(message);
@@ -1152,22 +1194,32 @@ namespace ompl_ext
         if (options_.alternateDirection && !si_->getStateSpace()->hasSymmetricDistance())
             return finish(Termination::INVALID_INPUT, "alternateDirection needs a symmetric distance; space '" +
                                                           si_->getStateSpace()->getName() + "' has none");
-        std::string why = checkInputStates(si_, path);
-        if (why.empty())
+        std::string why = checkInputStates(si_, path, ptc, interrupted);
+        if (why.empty() && !interrupted)
         {
             motionChecked.assign(path.getStateCount() - 1, 0);
             if (options_.checkAllInputMotions)
-                why = checkUncheckedMotions(path, motionChecked, checkMotion);
+                why = checkUncheckedMotions(path, motionChecked, checkMotion, ptc, interrupted);
         }
         summary.inputCheckSeconds = ompl::time::seconds(ompl::time::now() - start);
         if (!why.empty())
             return finish(Termination::INVALID_INPUT, why);
+        const std::string whileValidating = "the termination condition fired while the input was validated";
+        if (interrupted)
+            return finish(Termination::VALIDATION_INTERRUPTED, whileValidating);
 
         // The refined check keeps the result at least as valid as the input at the finer resolution; an input that
         // fails it already (a check far too coarse for the obstacles) would only block every follower.
         for (std::size_t i = 0; checkMotion.recheckFactor > 1 && i + 1 < path.getStateCount(); ++i)
+        {
+            if (ptc)
+            {
+                interrupted = true;
+                return finish(Termination::VALIDATION_INTERRUPTED, whileValidating);
+            }
             if (!checkMotion.refine(path.getState(i), path.getState(i + 1)))
                 checkMotion.recheckFactor = 1;
+        }
         if (checkMotion.recheckFactor > 1)
         {
             summary.finalRecheck.factor = kFinalRecheckMultiple * checkMotion.recheckFactor;

@@ -475,13 +475,63 @@ TEST(LocalPursuitOptions, ShuttlingNeedsASymmetricDistance)
     EXPECT_TRUE(test::identicalStates(si, p, input));
 }
 
-TEST_F(LocalPursuitWallWorld, ExpiredTerminationConditionKeepsTheInput)
+// A termination condition that fires before the input is validated (at once, or after a few of the validation's
+// polls: while its states, its motions or their refined check are checked) returns the input unchanged, and says so:
+// VALIDATION_INTERRUPTED, also for an input with a motion through the wall, and no state is checked after it fired.
+// One that fires after the first trip returns a valid path, shorter than the input.
+TEST_F(LocalPursuitWallWorld, ATerminationConditionDuringValidationKeepsTheInputAndSaysSo)
 {
-    const og::PathGeometric input = path({{1, 1}, {2, 9}, {8, 9}, {9, 1}});
-    og::PathGeometric p = input;
-    const auto summary = LocalPursuit(si_).optimize(p, ob::plannerAlwaysTerminatingCondition());
-    EXPECT_EQ(summary.termination, LocalPursuit::Termination::TERMINATION_CONDITION);
-    EXPECT_TRUE(test::identicalStates(si_, p, input));
+    bool fired = false;
+    unsigned long checkedAfter = 0;  // states checked after the condition fired
+    si_->setStateValidityChecker([&fired, &checkedAfter](const ob::State *s) {
+        checkedAfter += fired ? 1 : 0;
+        const double *v = s->as<ob::RealVectorStateSpace::StateType>()->values;
+        return v[0] >= 0 && v[0] <= 10 && v[1] >= 0 && v[1] <= 10 && !(v[0] >= 4 && v[0] <= 6 && v[1] < 8);
+    });
+    si_->setStateValidityCheckingResolution(0.001);
+    si_->setup();
+    const og::PathGeometric valid = path({{1, 1}, {2, 9}, {8, 9}, {9, 1}});
+    const og::PathGeometric throughTheWall = path({{1, 1}, {3, 1}, {7, 1}, {9, 1}});
+    for (const og::PathGeometric *input : {&valid, &throughTheWall})
+        for (const bool checkAll : {false, true})
+            for (const long polls : {0L, 1L, 3L, 5L})
+            {
+                LocalPursuit::Options options;
+                options.checkAllInputMotions = checkAll;
+                og::PathGeometric p = *input;
+                fired = false;
+                checkedAfter = 0;
+                auto left = std::make_shared<long>(polls);
+                const ob::PlannerTerminationCondition ptc([left, &fired] { return fired = fired || --*left < 0; });
+                const auto summary = LocalPursuit(si_, options).optimize(p, ptc);
+                if (summary.termination == LocalPursuit::Termination::INVALID_INPUT)
+                {
+                    EXPECT_EQ(input, &throughTheWall) << summary.message;  // found before the condition fired
+                    EXPECT_TRUE(test::identicalStates(si_, p, *input));
+                    continue;
+                }
+                ASSERT_EQ(summary.termination, LocalPursuit::Termination::VALIDATION_INTERRUPTED)
+                    << "polls " << polls << ": " << summary.message;
+                EXPECT_TRUE(summary.isSolutionUsable());
+                EXPECT_NE(summary.message.find("the input is returned unchanged"), std::string::npos)
+                    << summary.message;
+                EXPECT_TRUE(test::identicalStates(si_, p, *input));
+                EXPECT_EQ(summary.finalLength, input->length());
+                EXPECT_EQ(checkedAfter, 0u) << "polls " << polls << ", check all " << checkAll;
+            }
+    // Fired after the validation and the first trip: a valid, shorter path.
+    og::PathGeometric p = valid;
+    LocalPursuit::Options options;
+    unsigned int accepted = 0;
+    options.iterationCallback = [&accepted](const og::PathGeometric &) {
+        ++accepted;
+        return ompl_ext::CallbackReturn::CONTINUE;
+    };
+    const auto summary =
+        LocalPursuit(si_, options).optimize(p, ob::PlannerTerminationCondition([&accepted] { return accepted > 0; }));
+    EXPECT_EQ(summary.termination, LocalPursuit::Termination::TERMINATION_CONDITION) << summary.message;
+    EXPECT_TRUE(p.check());
+    EXPECT_LT(p.length(), valid.length());
 }
 
 namespace

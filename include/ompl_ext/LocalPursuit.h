@@ -140,8 +140,10 @@ namespace ompl_ext
             MAX_ITERATIONS,         ///< Options::maxIterations reached
             TERMINATION_CONDITION,  ///< the PlannerTerminationCondition fired
             CALLBACK_STOP,          ///< Options::iterationCallback returned CallbackReturn::STOP
-            INVALID_INPUT           ///< the path (a state, or a motion checked) or the options were rejected; the
+            INVALID_INPUT,          ///< the path (a state, or a motion checked) or the options were rejected; the
                                     ///< path is unchanged
+            VALIDATION_INTERRUPTED  ///< the PlannerTerminationCondition fired before the input was validated where
+                                    ///< the result relies on it: the path is returned unchanged, not fully checked
         };
 
         /** \brief One iteration's record. */
@@ -204,7 +206,8 @@ namespace ompl_ext
             std::string briefReport() const;
             /** \brief The brief report, the motion checks by step and a table of the iterations. */
             std::string fullReport() const;
-            /** \brief True unless the input was rejected. The path is valid in every case. */
+            /** \brief True unless the input was rejected. The path is valid in every case, except that after
+                VALIDATION_INTERRUPTED it is the input, unchanged, with motions not checked. */
             bool isSolutionUsable() const;
         };
 
