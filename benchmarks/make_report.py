@@ -5,7 +5,8 @@ is three steps, report.load → report.compute → report.render; a section whos
 
 Usage: make_report.py RESULTS_DIR "COMMAND THAT PRODUCED THEM" [JOB_SECONDS]
 
-JOB_SECONDS, the command's wall time so far (scripts/main.sh passes bash's SECONDS), goes into the header.
+JOB_SECONDS, the command's wall time so far, goes into the header (scripts/main.sh passes bash's SECONDS: its
+dependencies and build included).
 """
 import collections
 import os
@@ -174,8 +175,7 @@ def main():
     elapsed = []
     if len(sys.argv) == 4:
         seconds = int(sys.argv[3])
-        elapsed = [f"- wall time of the command up to this report: {seconds // 60} min {seconds % 60} s "
-                   "(build included)"]
+        elapsed = [f"- wall time of the command up to this report: {seconds // 60} min {seconds % 60} s"]
     out = ["# ompl_ext results\n",
            f"- machine: {load.machine()}",
            f"- commit: {load.commit()}",

@@ -756,8 +756,9 @@ def stress(out, rows, totals, settings):
                "count for OMPL's simplifyMax on the same inputs, the baseline where no sound check exists, which "
                "pursuit may not exceed. 'of them, input invalid' counts the invalid outputs under a sound check "
                "whose input already failed the independent check; 'rejected input' the valid inputs the optimiser "
-               "refused. The campaign fails on any count but the last three columns, or where pursuit's unsound "
-               "count exceeds simplifyMax's. 'not run': a file written before the column was counted.\n")
+               "refused. The campaign fails on any count from 'longer' to 'rejected input' above 0, or where "
+               "pursuit's unsound count exceeds simplifyMax's. 'not run': a file written before the column was "
+               "counted.\n")
     out.append("| space | runs | longer | invalid | fails own check | endpoint changed | crashed | exceptions | "
                "rejected input | invalid, unsound check | simplifyMax, unsound check | of them, input invalid | "
                "optimiser time [s] |")
