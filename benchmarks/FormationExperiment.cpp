@@ -20,7 +20,6 @@
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
-#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -121,10 +120,7 @@ namespace
     unsigned int collidingTrails(const oe::Environment &env, const ob::SpaceInformationPtr &si,
                                  const of::FormationSimulator::Summary &summary)
     {
-        const reference::FineCollisionCheck fine(env, si);
-        return static_cast<unsigned int>(
-            std::count_if(summary.trails.begin(), summary.trails.end(),
-                          [&](const og::PathGeometric &t) { return !fine.pathIsFree(t); }));
+        return reference::FineCollisionCheck(env, si).collidingPaths(summary.trails);
     }
 
     /** The paper's run, unicycles and holonomic robots: formation_trajectories.csv, formation_trails.csv (with the

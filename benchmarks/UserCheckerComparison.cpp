@@ -600,6 +600,20 @@ int main(int argc, char **argv)
                 std::make_shared<ompl_ext::collision::ClearanceMotionValidator>(certified, p.sweepPerDistance));
             certified->setup();
         }
+        // One output: its CSV row, and on raw planner inputs its figures for the summary below.
+        const auto record = [&](std::size_t run, const std::string &input, const og::PathGeometric &raw,
+                                const std::string &method, const og::PathGeometric &path, double elapsed,
+                                unsigned long checks, bool check) {
+            const Cut cut = p.cut(path);
+            csv << p.name << ',' << run << ',' << input << ',' << method << ',' << raw.length() << ',' << path.length()
+                << ',' << elapsed << ',' << checks << ',' << check << ',' << cut.cuts << ',' << cut.depth << '\n';
+            if (input == "rrtconnect")
+            {
+                lengths[{p.name, method}].push_back(path.length());
+                seconds[{p.name, method}].push_back(elapsed);
+                cutCount[{p.name, method}] += cut.cuts;
+            }
+        };
         for (std::size_t run = 0; run < inputs.size(); ++run)
         {
             const auto &[input, raw] = inputs[run];
@@ -609,22 +623,17 @@ int main(int argc, char **argv)
                 for (std::size_t i = 0; i < raw.getStateCount(); ++i)
                     path.append(raw.getState(i));
                 const ob::MotionValidatorPtr &validator = certified->getMotionValidator();
+                bm::clearCaches(*certified);
                 const unsigned long before = validator->getValidMotionCount() + validator->getInvalidMotionCount();
                 const ompl::time::point start = ompl::time::now();
                 const auto summary = ompl_ext::LocalPursuit(certified).optimize(path);
                 const double elapsed = ompl::time::seconds(ompl::time::now() - start);
-                const Cut cut = p.cut(path);
+                // The optimiser's checks, counted before path.check() adds its own.
+                const unsigned long checks =
+                    validator->getValidMotionCount() + validator->getInvalidMotionCount() - before;
                 // An input the certified check refuses (a motion of the raw path it cannot certify) is kept.
-                csv << p.name << ',' << run << ',' << input << ',' << kCertifiedMethod << ',' << raw.length() << ','
-                    << path.length() << ',' << elapsed << ','
-                    << validator->getValidMotionCount() + validator->getInvalidMotionCount() - before << ','
-                    << (summary.isSolutionUsable() && path.check()) << ',' << cut.cuts << ',' << cut.depth << '\n';
-                if (input == "rrtconnect")
-                {
-                    lengths[{p.name, kCertifiedMethod}].push_back(path.length());
-                    seconds[{p.name, kCertifiedMethod}].push_back(elapsed);
-                    cutCount[{p.name, kCertifiedMethod}] += cut.cuts;
-                }
+                record(run, input, raw, kCertifiedMethod, path, elapsed, checks,
+                       summary.isSolutionUsable() && path.check());
             }
             for (const auto &[method, optimize] : methods())
             {
@@ -634,16 +643,8 @@ int main(int argc, char **argv)
                 const ompl::time::point start = ompl::time::now();
                 optimize(p.si, path);
                 const double elapsed = ompl::time::seconds(ompl::time::now() - start);
-                const Cut cut = p.cut(path);
-                csv << p.name << ',' << run << ',' << input << ',' << method << ',' << raw.length() << ','
-                    << path.length() << ',' << elapsed << ',' << counter->count - before << ',' << path.check() << ','
-                    << cut.cuts << ',' << cut.depth << '\n';
-                if (input == "rrtconnect")
-                {
-                    lengths[{p.name, method}].push_back(path.length());
-                    seconds[{p.name, method}].push_back(elapsed);
-                    cutCount[{p.name, method}] += cut.cuts;
-                }
+                const unsigned long checks = counter->count - before;  // before path.check() adds its own
+                record(run, input, raw, method, path, elapsed, checks, path.check());
             }
         }
         std::cout << p.name << ": " << inputs.size() << " inputs compared" << std::endl;

@@ -200,9 +200,11 @@ namespace ompl_ext
                 OMPL_WARN("LocalPursuit: %s", message.c_str());
                 return;
             }
+            // Here input > the refined check's factor (every path passes that, so found >= input otherwise): a path is
+            // as valid as the input if it passes at the input's level.
             const og::PathGeometric *chosen = &original;
             for (auto it = earlier.rbegin(); it != earlier.rend() && chosen == &original; ++it)
-                if (level(*it, input) >= input)
+                if (checkMotion.pathPasses(*it, input, record.states))
                     chosen = &*it;
             path = *chosen;
             arcs = Trail::arcLengths(*path.getSpaceInformation(), path);
@@ -1128,9 +1130,7 @@ namespace ompl_ext
             again.initialStates = summary.initialStates;
             again.iterations.insert(again.iterations.begin(), summary.iterations.begin(), summary.iterations.end());
             again.motionChecks += summary.motionChecks;
-            for (unsigned long Counts::*field : {&Counts::input, &Counts::leader, &Counts::sightSearch,
-                                                 &Counts::cornerSearch, &Counts::move, &Counts::walk, &Counts::cleanup})
-                again.motionChecksByStep.*field += summary.motionChecksByStep.*field;
+            again.motionChecksByStep += summary.motionChecksByStep;
             again.finalRecheck.states += summary.finalRecheck.states;
             again.inputCheckSeconds += summary.inputCheckSeconds;
             again.totalSeconds += summary.totalSeconds;
@@ -1260,7 +1260,9 @@ namespace ompl_ext
                 improvement = (length - record.length) / length;
                 if (summary.finalRecheck.factor > 0 && !pathIsInput)  // the input is kept as original
                 {
-                    earlier.push_back(path);
+                    // The path's states move there: the follower that takes them next would free them.
+                    earlier.emplace_back(si_);
+                    earlier.back().getStates().swap(path.getStates());
                     if (earlier.size() > magic::kEarlierPathsKept)
                         earlier.pop_front();
                 }

@@ -217,6 +217,14 @@ namespace ompl_ext::reference
         return true;
     }
 
+    unsigned int FineCollisionCheck::collidingPaths(const std::vector<og::PathGeometric> &paths) const
+    {
+        unsigned int colliding = 0;
+        for (const og::PathGeometric &path : paths)
+            colliding += pathIsFree(path) ? 0 : 1;
+        return colliding;
+    }
+
     bool FineCollisionCheck::pathIsFree(const og::PathGeometric &path) const
     {
         ob::State *x = si_->allocState();

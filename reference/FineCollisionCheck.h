@@ -31,6 +31,9 @@ namespace ompl_ext::reference
         /** \brief True if every sampled state of every motion of \e path is in bounds and out of contact. */
         bool pathIsFree(const ompl::geometric::PathGeometric &path) const;
 
+        /** \brief How many of \e paths are not free (pathIsFree). */
+        unsigned int collidingPaths(const std::vector<ompl::geometric::PathGeometric> &paths) const;
+
         /** \brief True if \e state is in bounds and out of contact. */
         bool stateIsFree(const ompl::base::State *state) const;
 

@@ -174,6 +174,19 @@ namespace ompl_ext
             {
                 return input + leader + sightSearch + cornerSearch + move + walk + cleanup;
             }
+
+            /** \brief Adds \e other's counts, step by step (two runs of one optimisation). */
+            MotionCheckCounts &operator+=(const MotionCheckCounts &other)
+            {
+                input += other.input;
+                leader += other.leader;
+                sightSearch += other.sightSearch;
+                cornerSearch += other.cornerSearch;
+                move += other.move;
+                walk += other.walk;
+                cleanup += other.cleanup;
+                return *this;
+            }
         };
 
         /** \brief The final recheck of a refined discrete check (Options::discreteRecheckFactor). */

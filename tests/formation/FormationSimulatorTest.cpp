@@ -46,11 +46,7 @@ namespace
     unsigned int collidingTrails(const oe::Environment &env, const ob::SpaceInformationPtr &si,
                                  const of::FormationSimulator::Summary &summary)
     {
-        const reference::FineCollisionCheck fine(env, si);
-        unsigned int colliding = 0;
-        for (const og::PathGeometric &trail : summary.trails)
-            colliding += fine.pathIsFree(trail) ? 0 : 1;
-        return colliding;
+        return reference::FineCollisionCheck(env, si).collidingPaths(summary.trails);
     }
 
     /** A wandering trail from (0, 0) to (3.75, 0.75) in the paper's world: a few random waypoints. */
