@@ -113,6 +113,10 @@ if(OMPL_EXT_BUILD_BENCHMARKS OR OMPL_EXT_BUILD_TESTS)
   add_library(ompl_ext_reference STATIC reference/FineCollisionCheck.cpp)
   target_include_directories(ompl_ext_reference PUBLIC ${PROJECT_SOURCE_DIR}/reference)
   target_link_libraries(ompl_ext_reference PUBLIC ompl_ext PRIVATE ompl_ext_warnings)
+  # OMPL.app problems re-checked with meshes read by Assimp here, not by the library's loader.
+  add_executable(ompl_ext_omplapp_recheck reference/OmplAppRecheck.cpp)
+  target_link_libraries(ompl_ext_omplapp_recheck PRIVATE fcl assimp::assimp Eigen3::Eigen CLI11::CLI11
+                                                         ompl_ext_warnings)
   find_package(nlohmann_json 3 REQUIRED)
   add_executable(ompl_ext_stress benchmarks/StressCampaign.cpp benchmarks/RunSettings.cpp)
   target_link_libraries(ompl_ext_stress PRIVATE ompl_ext_reference CLI11::CLI11 nlohmann_json::nlohmann_json

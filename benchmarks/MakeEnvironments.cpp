@@ -108,56 +108,19 @@ namespace
                 std::cos(colatitude)};
     }
 
-    /** defaultClearance() for SE(3) robots: 5% of the narrowest extent (box side, sphere diameter, mesh bounding box).
-     */
-    double defaultSpatialClearance(const oc::SpatialRobot &robot)
-    {
-        switch (robot.type)
-        {
-            case oc::SpatialRobot::Type::POINT:
-                return 0.0;
-            case oc::SpatialRobot::Type::SPHERE:
-                return 0.05 * 2.0 * robot.radius;
-            case oc::SpatialRobot::Type::BOX:
-                return 0.05 * robot.size.minCoeff();
-            case oc::SpatialRobot::Type::MESH:
-            {
-                Eigen::Vector3d low = robot.mesh.vertices.front(), high = low;
-                for (const Eigen::Vector3d &v : robot.mesh.vertices)
-                    low = low.cwiseMin(v), high = high.cwiseMax(v);
-                return 0.05 * (high - low).minCoeff();
-            }
-        }
-        return 0.0;
-    }
-
     /** The bundled worlds' clearance margin δ: 5% of the robot's narrowest extent (box or mesh width, disc
         diameter), as practitioners pad obstacles by a few percent of the robot; for a point robot 0.1% of the
         larger side of the workspace (of π on S²). */
     double defaultClearance(const oe::Environment &env)
     {
+        constexpr double kFraction = 0.05;
         if (env.spaceType == oe::SpaceType::SE3)
-            return defaultSpatialClearance(env.spatial.robot);
-        const double side = env.spaceType == oe::SpaceType::S2 ? M_PI : (env.high - env.low).maxCoeff();
+            return kFraction * env.spatial.robot.narrowestExtent();
         if (env.spaceType == oe::SpaceType::S2)
-            return env.bodyRadius > 0.0 ? 0.05 * 2.0 * env.bodyRadius : 1e-3 * side;
-        switch (env.robot.type)
-        {
-            case oc::PlanarRobot::Type::POINT:
-                return 1e-3 * side;
-            case oc::PlanarRobot::Type::DISC:
-                return 0.05 * 2.0 * env.robot.radius;
-            case oc::PlanarRobot::Type::BOX:
-                return 0.05 * env.robot.size.minCoeff();
-            case oc::PlanarRobot::Type::MESH:
-            {
-                Eigen::Vector2d low = env.robot.mesh.vertices.front().head<2>(), high = low;
-                for (const Eigen::Vector3d &v : env.robot.mesh.vertices)
-                    low = low.cwiseMin(v.head<2>()), high = high.cwiseMax(v.head<2>());
-                return 0.05 * (high - low).minCoeff();
-            }
-        }
-        return 0.0;
+            return env.bodyRadius > 0.0 ? kFraction * 2.0 * env.bodyRadius : 1e-3 * M_PI;
+        if (env.robot.type == oc::PlanarRobot::Type::POINT)
+            return 1e-3 * (env.high - env.low).maxCoeff();
+        return kFraction * env.robot.narrowestExtent();
     }
 
     void save(oe::Environment env, const fs::path &dir)

@@ -99,6 +99,14 @@ namespace
         if (hasVisibilityGraphOptimum(env) && env.clearance > 0.0)
             writeClearanceCost(env, cost);
         oe::chooseMotionCheck(env, settings.check, settings.clearance);
+        if (!settings.initial.empty())
+        {
+            env.initialPath = settings.initial;
+            const double defaultMargin = env.clearance;
+            if (oe::fitMarginToInitialPath(env))
+                std::cerr << "ompl_ext_compare_obstacles: " << env.name << ": the default margin " << defaultMargin
+                          << " lowered to " << env.clearance << ", where the initial path is valid" << std::endl;
+        }
         if (const std::string warning = oe::unsoundCheckWarning(env); !warning.empty())
             std::cerr << "ompl_ext_compare_obstacles: " << env.name << ": " << warning << std::endl;
         return env;

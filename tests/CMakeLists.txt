@@ -49,10 +49,11 @@ add_test(NAME Style.ClangFormatAndColumns
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_style.py ${PROJECT_SOURCE_DIR})
 set_tests_properties(Style.ClangFormatAndColumns PROPERTIES SKIP_RETURN_CODE 77)
 
-# ompl_ext_optimize on every solution OMPL.app ships (skipped unless OMPL_APP_RESOURCES names its resources folder).
+# ompl_ext_optimize on every solution OMPL.app ships and on RRTConnect paths, each output re-checked independently
+# (skipped unless OMPL_APP_RESOURCES names its resources folder).
 add_test(NAME Tools.OptimizesOmplAppsShippedSolutions
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_omplapp_solutions.py
-                 $<TARGET_FILE:ompl_ext_optimize>)
+                 $<TARGET_FILE:ompl_ext_optimize> $<TARGET_FILE:ompl_ext_omplapp_recheck>)
 set_tests_properties(Tools.OptimizesOmplAppsShippedSolutions PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
 
 # Deterministic given a seed, across processes: every bundled environment, twice, field for field.
@@ -62,12 +63,18 @@ add_test(NAME Tools.DeterministicAcrossProcesses
 set_tests_properties(Tools.DeterministicAcrossProcesses PROPERTIES TIMEOUT 1800)
 
 # Every tool says, in one line, when the motion check it runs is not sound: OMPL.app's own check (discrete at 1%,
-# δ = 0) is not; boxes_r2's exact check is.
+# δ = 0), asked for by name, is not; an OMPL.app file's default (certified at a margin) and boxes_r2's exact check are.
 add_test(NAME Tools.SaysWhenTheCheckIsNotSound
-         COMMAND ompl_ext_optimize ${PROJECT_SOURCE_DIR}/tests/data/tiny.cfg --seed 1 --time 1
+         COMMAND ompl_ext_optimize ${PROJECT_SOURCE_DIR}/tests/data/tiny.cfg --seed 1 --time 1 --motion-check omplapp
                  --out ${CMAKE_CURRENT_BINARY_DIR}/tiny_optimized.path)
 set_tests_properties(Tools.SaysWhenTheCheckIsNotSound PROPERTIES PASS_REGULAR_EXPRESSION "discrete at resolution 0.01, clearance 0\\) is not sound")
 add_test(NAME Tools.SaysNothingWhenTheCheckIsSound
          COMMAND ompl_ext_optimize ${PROJECT_SOURCE_DIR}/environments/boxes_r2.yaml --seed 1 --time 1
                  --out ${CMAKE_CURRENT_BINARY_DIR}/boxes_optimized.path)
 set_tests_properties(Tools.SaysNothingWhenTheCheckIsSound PROPERTIES FAIL_REGULAR_EXPRESSION "not sound")
+add_test(NAME Tools.OmplAppFilesAreCheckedSoundlyByDefault
+         COMMAND ompl_ext_optimize ${PROJECT_SOURCE_DIR}/tests/data/tiny.cfg --seed 1 --time 1
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/tiny_certified.path)
+set_tests_properties(Tools.OmplAppFilesAreCheckedSoundlyByDefault PROPERTIES
+                     PASS_REGULAR_EXPRESSION "motion check certified, clearance 0\\.0[0-9]*[1-9]"
+                     FAIL_REGULAR_EXPRESSION "not sound")

@@ -87,6 +87,27 @@ namespace ompl_ext::collision
         return 0.0;
     }
 
+    double PlanarRobot::narrowestExtent() const
+    {
+        switch (type)
+        {
+            case Type::POINT:
+                return 0.0;
+            case Type::DISC:
+                return 2.0 * radius;
+            case Type::BOX:
+                return size.minCoeff();
+            case Type::MESH:
+            {
+                Eigen::Vector2d low = mesh.vertices.front().head<2>(), high = low;
+                for (const Eigen::Vector3d &v : mesh.vertices)
+                    low = low.cwiseMin(v.head<2>()), high = high.cwiseMax(v.head<2>());
+                return (high - low).minCoeff();
+            }
+        }
+        return 0.0;
+    }
+
     SpatialRobot SpatialRobot::point()
     {
         return {};
@@ -138,6 +159,27 @@ namespace ompl_ext::collision
                 for (const Eigen::Vector3d &v : mesh.vertices)
                     r = std::max(r, v.norm());
                 return r;
+            }
+        }
+        return 0.0;
+    }
+
+    double SpatialRobot::narrowestExtent() const
+    {
+        switch (type)
+        {
+            case Type::POINT:
+                return 0.0;
+            case Type::SPHERE:
+                return 2.0 * radius;
+            case Type::BOX:
+                return size.minCoeff();
+            case Type::MESH:
+            {
+                Eigen::Vector3d low = mesh.vertices.front(), high = low;
+                for (const Eigen::Vector3d &v : mesh.vertices)
+                    low = low.cwiseMin(v), high = high.cwiseMax(v);
+                return (high - low).minCoeff();
             }
         }
         return 0.0;

@@ -15,6 +15,7 @@
 #include "ompl_ext/spaces/PoseBounds.h"
 
 #include <ompl/base/ScopedState.h>
+#include <ompl/base/goals/GoalState.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/base/spaces/SE2StateSpace.h>
 #include <ompl/base/spaces/SE3StateSpace.h>
@@ -281,7 +282,7 @@ namespace ompl_ext::environment
 
     const std::vector<std::string> &motionCheckChoices()
     {
-        static const std::vector<std::string> choices{"file", "discrete", "exact", "certified", "strict"};
+        static const std::vector<std::string> choices{"file", "discrete", "exact", "certified", "strict", "omplapp"};
         return choices;
     }
 
@@ -292,10 +293,53 @@ namespace ompl_ext::environment
             throw std::invalid_argument("unknown motion check '" + choice + "' (" + joinNames(choices) + ")");
         if (choice == "strict")
             env.motionCheck = strictestMotionCheck(env);
+        else if (choice == "omplapp")
+        {
+            env.motionCheck = MotionCheck::DISCRETE;
+            env.resolution = kOmplAppResolution;
+            env.setClearance(0.0);
+        }
         else if (choice != "file")
             fromString(choice, &env.motionCheck);
         if (clearance >= 0.0)
             env.setClearance(clearance);
+    }
+
+    double omplAppDefaultMargin(const Environment &env)
+    {
+        Environment probe = env;
+        probe.clearance = 0.0;
+        probe.motionCheck = MotionCheck::DISCRETE;
+        const og::SimpleSetupPtr setup = probe.makeSimpleSetup();  // throws if start or goal is in collision
+        const auto checker =
+            std::dynamic_pointer_cast<collision::MarginValidityChecker>(setup->getStateValidityChecker());
+        const ob::ProblemDefinitionPtr &problem = setup->getProblemDefinition();
+        const double contact = std::min(checker->contactDistance(problem->getStartState(0)),
+                                        checker->contactDistance(problem->getGoal()->as<ob::GoalState>()->getState()));
+        const double narrowest =
+            env.spaceType == SpaceType::SE3 ? env.spatial.robot.narrowestExtent() : env.robot.narrowestExtent();
+        return std::min(kOmplAppMarginFraction * narrowest, 0.5 * contact);
+    }
+
+    bool fitMarginToInitialPath(Environment &env)
+    {
+        if (!env.defaultMargin || env.initialPath.empty())
+            return false;
+        const double margin = env.clearance;
+        for (unsigned int halvings = 0;; ++halvings)
+        {
+            try
+            {
+                env.loadInitialPath(env.makeSimpleSetup()->getSpaceInformation());
+                return env.clearance != margin;
+            }
+            catch (const EnvironmentError &)
+            {
+                if (env.clearance == 0.0)
+                    throw;
+                env.clearance = halvings < kMaxMarginHalvings ? 0.5 * env.clearance : 0.0;
+            }
+        }
     }
 
     std::string unsoundCheckWarning(const Environment &env)
@@ -335,6 +379,7 @@ namespace ompl_ext::environment
             bestKnown.reset();
         }
         clearance = margin;
+        defaultMargin = false;
     }
 
     double Environment::referenceLength() const
@@ -451,6 +496,9 @@ namespace ompl_ext::environment
             if (env.clearance > 0.0 && !(env.obstacles.empty() && env.caps.empty() && env.spatial.obstacles.empty()))
             {
                 const double marginFraction = env.clearance / sweepPerUnitFraction(env, space);
+                // Only the discrete check needs it for soundness; the others keep the finest allowed.
+                if (env.motionCheck != MotionCheck::DISCRETE && !(marginFraction >= kMinResolution))
+                    return std::max(kMinResolution, std::min(fraction, marginFraction));
                 if (!(marginFraction >= kMinResolution))
                     throw EnvironmentError(env.file, lineOf(env, "clearance"), "clearance",
                                            "a margin of " + detail::formatNumber(env.clearance) +

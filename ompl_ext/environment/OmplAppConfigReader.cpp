@@ -372,8 +372,10 @@ namespace ompl_ext::environment
         }
         env.lines["start"] = cfg.get("start.x").line;
         env.lines["goal"] = cfg.get("goal.x").line;
-        env.motionCheck = MotionCheck::DISCRETE;
-        env.resolution = 0.01;  // OMPL's default, as OMPL.app plans
+        // Sound by default: the strictest check at a small margin (OMPL.app's own check is "omplapp" by name).
+        env.motionCheck = strictestMotionCheck(env);
+        env.clearance = omplAppDefaultMargin(env);
+        env.defaultMargin = true;
         return env;
     }
 }  // namespace ompl_ext::environment

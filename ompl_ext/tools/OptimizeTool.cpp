@@ -44,11 +44,14 @@ int main(int argc, char **argv)
         ->check(CLI::PositiveNumber)
         ->capture_default_str();
     app.add_option("--out", outFile, "write the optimised path here (default: standard output)");
-    app.add_option("--clearance", clearance, "clearance margin δ (default: the environment file's)")
+    app.add_option("--clearance", clearance,
+                   "clearance margin δ (default: the environment file's; on an OMPL.app .cfg 1% of the robot's "
+                   "narrowest extent, at most half the start's and goal's clearance, halved where --initial needs)")
         ->check(CLI::NonNegativeNumber);
     app.add_option("--motion-check", motionCheck,
-                   "motion check: the file's own (an OMPL.app .cfg's is OMPL's discrete check at 1%, "
-                   "not sound), one by name, or the strictest the problem has")
+                   "motion check: the file's own (an OMPL.app .cfg's is the strictest, at its default margin), "
+                   "one by name, the strictest the problem has, or OMPL.app's own (omplapp: discrete at 1%, "
+                   "δ = 0, not sound)")
         ->check(CLI::IsMember(oe::motionCheckChoices()))
         ->capture_default_str();
     app.add_flag("--verbose", verbose, "show OMPL's log messages");
@@ -62,8 +65,13 @@ int main(int argc, char **argv)
         if (!initialFile.empty())
             env.initialPath = initialFile;
         oe::chooseMotionCheck(env, motionCheck, clearance);
+        const double defaultMargin = env.clearance;
+        const bool lowered = oe::fitMarginToInitialPath(env);
         std::cerr << "ompl_ext_optimize: motion check " << oe::toString(env.motionCheck) << ", clearance "
-                  << env.clearance << "\n";
+                  << env.clearance;
+        if (lowered)
+            std::cerr << " (the default " << defaultMargin << " lowered to where the initial path is valid)";
+        std::cerr << "\n";
         if (const std::string warning = oe::unsoundCheckWarning(env); !warning.empty())
             std::cerr << "ompl_ext_optimize: " << warning << "\n";
         og::SimpleSetupPtr setup = env.makeSimpleSetup();

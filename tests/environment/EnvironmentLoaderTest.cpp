@@ -111,7 +111,19 @@ TEST(EnvironmentLoader, OmplAppConfigWithMeshesLoadsAndSolves)
     EXPECT_EQ(env.spaceType, ompl_ext::environment::SpaceType::SE2);
     EXPECT_EQ(env.robot.type, ompl_ext::collision::PlanarRobot::Type::MESH);
     ASSERT_EQ(env.obstacles.size(), 1u);
-    EXPECT_EQ(env.motionCheck, oe::MotionCheck::DISCRETE) << "OMPL.app plans with OMPL's discrete check";
+    // Sound by default: the certified check at 1% of the robot's narrowest extent, or at half the start's or goal's
+    // clearance where that is less; OMPL.app's own discrete check only by name.
+    EXPECT_EQ(env.motionCheck, oe::MotionCheck::CERTIFIED);
+    EXPECT_TRUE(env.defaultMargin);
+    EXPECT_GT(env.clearance, 0.0);
+    EXPECT_LE(env.clearance, oe::kOmplAppMarginFraction * env.robot.narrowestExtent());
+    EXPECT_TRUE(oe::motionCheckIsSound(env));
+    oe::Environment omplApps = env;
+    oe::chooseMotionCheck(omplApps, "omplapp");
+    EXPECT_EQ(omplApps.motionCheck, oe::MotionCheck::DISCRETE);
+    EXPECT_EQ(omplApps.resolution, oe::kOmplAppResolution);
+    EXPECT_EQ(omplApps.clearance, 0.0);
+    EXPECT_FALSE(oe::motionCheckIsSound(omplApps));
     auto setup = env.makeSimpleSetup();
     setup->setPlanner(std::make_shared<ompl::geometric::RRTConnect>(setup->getSpaceInformation()));
     ASSERT_TRUE(setup->solve(10.0));
@@ -286,15 +298,32 @@ TEST(EnvironmentLoader, OmplAppsOwnProblems)
                 std::cout << "skipped (a mesh is not in this resources folder): " << error << "\n";
                 continue;
             }
-            const oe::Environment env = oe::loadEnvironment(entry.path().string());
+            oe::Environment env = oe::loadEnvironment(entry.path().string());
             EXPECT_EQ(env.spaceType, std::string(folder) == "3D" ? oe::SpaceType::SE3 : oe::SpaceType::SE2);
+            fs::path solution = entry.path();
+            solution.replace_extension(".path");
+            if (fs::exists(solution))
+            {
+                // The default margin, lowered where the shipped solution (checked by OMPL.app at δ = 0) needs it.
+                // Barriers' and UniqueSolutionMaze's shipped solutions collide (tests/tools/test_omplapp_solutions.py
+                // confirms it independently); a motion of spirelli's is too close for the certified check at δ = 0.
+                env.initialPath = solution.string();
+                const std::string name = entry.path().filename().string();
+                if (name == "Barriers.cfg" || name == "UniqueSolutionMaze.cfg" || name == "spirelli.cfg")
+                {
+                    EXPECT_THROW(oe::fitMarginToInitialPath(env), oe::EnvironmentError);
+                    env.initialPath.clear();
+                    env.setClearance(0.0);
+                    oe::chooseMotionCheck(env, "omplapp");
+                }
+                else
+                    oe::fitMarginToInitialPath(env);
+            }
             auto setup = env.makeSimpleSetup();
             const ob::SpaceInformationPtr &si = setup->getSpaceInformation();
             og::PathGeometric straight(si, setup->getProblemDefinition()->getStartState(0),
                                        setup->getProblemDefinition()->getGoal()->as<ob::GoalState>()->getState());
             EXPECT_EQ(firstInvalid(si, straight), 1);
-            fs::path solution = entry.path();
-            solution.replace_extension(".path");
             if (fs::exists(solution))
             {
                 const og::PathGeometric shipped = readPath(si, solution.string());
@@ -397,7 +426,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadFile{"clearance_tiny",
                 kValidHeader +
                     "obstacles:\n  - {type: box, center: [3, 1], size: [1, 1]}\nstart: [1, 1]\ngoal: [5, 5]\n"
-                    "clearance: 1e-9\n",
+                    "clearance: 1e-9\nmotion_validation: discrete\n",
                 "8: clearance: a margin of 1e-09 needs an automatic resolution below 1e-05"},
         BadFile{"obstacle_too_thin",
                 kValidHeader +

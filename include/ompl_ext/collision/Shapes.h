@@ -67,6 +67,10 @@ namespace ompl_ext::collision
         /** \brief Largest distance of a point of the body from the body origin (bounds how far any point moves
             when the body rotates). */
         double boundingRadius() const;
+
+        /** \brief The body's narrowest width: a box's shorter side, a disc's diameter, the smaller side of a mesh's
+            bounding box in the plane; 0 for a point. */
+        double narrowestExtent() const;
     };
 
     /** \brief A cuboid of side lengths \e size (along its own axes), centred at \e center, rotated by
@@ -112,6 +116,10 @@ namespace ompl_ext::collision
         /** \brief Largest distance of a point of the body from its origin (bounds how far any point moves when the
             body rotates). */
         double boundingRadius() const;
+
+        /** \brief The body's narrowest width: a box's shortest side, a sphere's diameter, the shortest side of a
+            mesh's bounding box; 0 for a point. */
+        double narrowestExtent() const;
     };
 
     /** \brief The closed triangle mesh of \e cuboid's surface (8 vertices, 12 outward-facing triangles). */

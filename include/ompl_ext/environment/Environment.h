@@ -161,6 +161,8 @@ namespace ompl_ext::environment
         MotionCheck motionCheck{MotionCheck::DISCRETE};
         double resolution{0.0};       ///< state validity checking resolution; 0 = automatic (see makeSimpleSetup)
         double clearance{0.0};        ///< clearance margin δ: a state is valid iff the robot is >= δ from obstacles
+        bool defaultMargin{false};    ///< clearance is omplAppDefaultMargin() (an OMPL.app problem's), which
+                                      ///< fitMarginToInitialPath() may lower; setClearance() clears it
         BenchmarkDefaults benchmark;  ///< from OMPL.app's [benchmark] section, if any
         std::map<std::string, int> lines;  ///< line of each top-level key in the file, for messages
 
@@ -170,9 +172,9 @@ namespace ompl_ext::environment
             moves more than δ: then every motion passing a discrete check is collision-free (each point between
             two samples is within δ/2 of a sample that is δ from obstacles). Throws EnvironmentError (key
             "clearance" for a negative or NaN margin; "resolution" for one outside [kMinResolution, 1); "clearance"
-            or "obstacles" if the margin or the thinnest obstacle would put the automatic resolution below
-            kMinResolution; "start"/"goal" if start or goal is out of bounds, in collision, or closer than δ to an
-            obstacle). */
+            or "obstacles" if the thinnest obstacle, or under the discrete check the margin, would put the automatic
+            resolution below kMinResolution (other checks keep kMinResolution there); "start"/"goal" if start or
+            goal is out of bounds, in collision, or closer than δ to an obstacle). */
         ompl::geometric::SimpleSetupPtr makeSimpleSetup() const;
 
         /** \brief The initial path from initialPath, checked against \e si (every state valid, every motion
@@ -200,14 +202,38 @@ namespace ompl_ext::environment
         file sets: a taut path may then graze an obstacle between samples. */
     bool motionCheckIsSound(const Environment &environment);
 
-    /** \brief The motion check names the tools take (--motion-check): "file", "discrete", "exact", "certified" and
-        "strict". */
+    /** \brief The margin δ of an OMPL.app problem, as a fraction of the robot's narrowest extent. */
+    inline constexpr double kOmplAppMarginFraction = 0.01;
+
+    /** \brief OMPL.app plans with OMPL's discrete check at this resolution (OMPL's default), with no margin. */
+    inline constexpr double kOmplAppResolution = 0.01;
+
+    /** \brief The margin δ an OMPL.app problem is checked at unless a tool is told otherwise:
+        kOmplAppMarginFraction of the robot's narrowest extent, but at most half the contact distance of the start
+        and of the goal, so that both stay valid. Throws EnvironmentError ("start"/"goal") if one is out of bounds
+        or in collision. */
+    double omplAppDefaultMargin(const Environment &environment);
+
+    /** \brief How many times fitMarginToInitialPath() may halve the margin. */
+    inline constexpr unsigned int kMaxMarginHalvings = 6;
+
+    /** \brief For an OMPL.app problem's default margin (Environment::defaultMargin) and an initial path: lowers the
+        margin until every state and motion of the path is valid at it (halving it up to kMaxMarginHalvings times,
+        then 0), since OMPL.app checked its own solutions discretely at δ = 0 and they need not keep the default.
+        The check stays the same (sound). Returns true if the margin was lowered; throws the last EnvironmentError if
+        the path is invalid even at δ = 0. Does nothing if the margin is not the default or there is no initial
+        path. */
+    bool fitMarginToInitialPath(Environment &environment);
+
+    /** \brief The motion check names the tools take (--motion-check): "file", "discrete", "exact", "certified",
+        "strict" and "omplapp". */
     const std::vector<std::string> &motionCheckChoices();
 
     /** \brief Sets the motion check a tool runs on \e environment. \e choice is one of motionCheckChoices():
-        "file" keeps the file's own check (an OMPL.app .cfg's is OMPL's discrete check at 1%, δ = 0, as OMPL.app
-        plans); "discrete", "exact" and "certified" name one; "strict" is strictestMotionCheck(). A \e clearance
-        >= 0 (a tool's --clearance) sets the margin δ. Throws std::invalid_argument for another name. */
+        "file" keeps the file's own check (an OMPL.app .cfg's is the strictest check at omplAppDefaultMargin());
+        "discrete", "exact" and "certified" name one; "strict" is strictestMotionCheck(); "omplapp" is OMPL.app's
+        own check (OMPL's discrete check at kOmplAppResolution, δ = 0), which is not sound. A \e clearance >= 0 (a
+        tool's --clearance) then sets the margin δ. Throws std::invalid_argument for another name. */
     void chooseMotionCheck(Environment &environment, const std::string &choice, double clearance = -1.0);
 
     /** \brief One line for a tool to print before it runs: empty if \e environment's motion check is sound

@@ -16,14 +16,13 @@ namespace ompl_ext::environment
         its directory. */
     Environment loadYamlEnvironment(const std::string &file);
 
-    /** \brief An OMPL.app planar problem file, read as OMPL.app reads it. `[problem]`: name, world, robot,
-        start.x/y/theta, goal.x/y/theta, volume.min/max.x/y (default: the world's bounding box), objective
-        (`length` only) and objective.threshold; `[benchmark]`: time_limit, mem_limit, run_count (kept in
-        Environment::benchmark); `[planner]` lines are accepted and ignored. Meshes are imported as OMPL.app does
-        (collision::loadMesh) and the robot is shifted by the mean of its vertices in x and y, as OMPL.app does for
-        2D problems, so the file's poses mean what they mean there. SE(2), OMPL's discrete motion check at OMPL's
-        default resolution, no clearance margin. Kinematic and dynamic car problems (`control = ...`) and 3D
-        problems (start.z, start.axis.*, volume.*.z) are rejected with an error naming the key. */
+    /** \brief An OMPL.app problem file (planar or 3D), read as OMPL.app reads it (docs/environments.md lists the
+        keys). Meshes are imported as OMPL.app does (collision::loadMesh) and the robot is shifted by the mean of its
+        vertices (in x and y for planar problems), so the file's poses mean what they mean there. Checked soundly by
+        default: the strictest motion check (strictestMotionCheck(), certified for mesh robots) at the margin
+        omplAppDefaultMargin(), with the automatic resolution; OMPL.app's own check (OMPL's discrete check at 1%,
+        δ = 0, not sound) is chooseMotionCheck()'s "omplapp". Kinematic and dynamic car problems (`control = ...`)
+        are rejected with an error naming the key, as are a start or goal in collision. */
     Environment loadOmplAppConfig(const std::string &file);
 
     /** \brief Write \e environment as YAML that loadYamlEnvironment reads back. Mesh robots and obstacles are
