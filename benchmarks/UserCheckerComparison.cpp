@@ -564,7 +564,7 @@ int main(int argc, char **argv)
         return 2;
     }
     csv << std::setprecision(10)
-        << "problem,run,input,method,initial_length,final_length,seconds,motion_checks,check,cuts,depth\n";
+        << "problem,run,input,method,initial_length,final_length,seconds,motion_checks,check,cuts,depth,input_cuts\n";
     std::map<std::pair<std::string, std::string>, std::vector<double>> lengths, seconds;
     std::map<std::pair<std::string, std::string>, int> cutCount;
     std::vector<std::string> problemNames;
@@ -606,7 +606,8 @@ int main(int argc, char **argv)
                                 unsigned long checks, bool check) {
             const Cut cut = p.cut(path);
             csv << p.name << ',' << run << ',' << input << ',' << method << ',' << raw.length() << ',' << path.length()
-                << ',' << elapsed << ',' << checks << ',' << check << ',' << cut.cuts << ',' << cut.depth << '\n';
+                << ',' << elapsed << ',' << checks << ',' << check << ',' << cut.cuts << ',' << cut.depth << ','
+                << p.cut(raw).cuts << '\n';
             if (input == "rrtconnect")
             {
                 lengths[{p.name, method}].push_back(path.length());

@@ -100,8 +100,9 @@ def spaces_comparison(rows):
 
 def user_checker_comparison(rows):
     """Per problem and method, on the raw-planner inputs: outputs that cut through an obstacle (by the independent
-    re-check) and the deepest cut, the median per-path length and time ratios to simplifyMax on the same path, the
-    median time and motion checks; and, separately, the rows of OMPL's own test paths."""
+    re-check), how many of those had an input that cuts too, and the deepest cut, the median per-path length and
+    time ratios to simplifyMax on the same path, the median time and motion checks; and, separately, the rows of
+    OMPL's own test paths."""
     raw = [r for r in rows if r["input"] == "rrtconnect"]
     groups, problems, methods, _ = by_problem_and_method(raw)
     table = []
@@ -114,6 +115,8 @@ def user_checker_comparison(rows):
             table.append({
                 "problem": p, "method": m, "count": len(g),
                 "cuts": sum(int(r["cuts"]) for r in g),
+                # Outputs that cut where their input cut too (a motion kept from it may carry the cut).
+                "inherited": sum(int(r["cuts"]) and int(r.get("input_cuts", 0)) for r in g),
                 "deepest": max(float(r["depth"]) for r in g),
                 "length_ratio": median(float(r["final_length"]) / float(base[r["run"]]["final_length"]) for r in g),
                 "time_ratio": median(float(r["seconds"]) / float(base[r["run"]]["seconds"]) for r in g),

@@ -193,7 +193,9 @@ def user_checker_comparison(out, figures, settings):
                "nothing with the checker: closed-form segment distances among circles and balls, exact clipping "
                "against the hypercube's valid boxes, and on the chain each motion at "
                f"{settings['dense_factor']:g} times the check's samples. 'cuts' counts outputs that leave "
-               "the valid set anywhere; 'deepest' is the largest penetration (chain: the largest fraction of dense "
+               "the valid set anywhere, and in brackets how many of those had a raw input that cuts too (the "
+               "re-check applied to the input; a motion kept from it can carry its cut); 'deepest' is the largest "
+               "penetration (chain: the largest fraction of dense "
                "samples that are invalid). rope is this project's rope shortcutting, after OMPL 1.7's "
                f"ropeShortcutPath, at steps of {settings['rope_step_fraction']:g} of the input's length. "
                "The discrete check is not sound: no method here is guaranteed free of cuts. 'LocalPursuit "
@@ -203,7 +205,8 @@ def user_checker_comparison(out, figures, settings):
                "| motion checks | pass check() |")
     out.append("|---|---|---:|---:|---:|---:|---:|---:|---:|")
     for r in figures["rows"]:
-        out.append(f"| {r['problem']} | {r['method']} | {r['cuts']}/{r['count']} | {r['deepest']:.2g} | "
+        out.append(f"| {r['problem']} | {r['method']} | {r['cuts']}/{r['count']} ({r['inherited']}) | "
+                   f"{r['deepest']:.2g} | "
                    f"{r['length_ratio']:.4f} | {r['time_ratio']:.2f} | {1e6 * r['median_seconds']:.0f} | "
                    f"{r['checks']:.0f} | {r['check']}/{r['count']} |")
     out.append("")

@@ -308,16 +308,19 @@ class Stress(Section):
 
 class UserChecker(Section):
     def test_cuts_ratios_and_given_paths(self):
-        # The table counts the raw (rrtconnect) inputs only: simplifyMax cuts in run 1 (0.25 deep), LocalPursuit in
-        # run 2 (0.125 deep, and fails check() there); OMPL's test path is listed on its own.
+        # The table counts the raw (rrtconnect) inputs only: simplifyMax cuts in run 1 (0.25 deep), whose input cuts
+        # too, LocalPursuit in run 2 (0.125 deep, and fails check() there), whose input does not; OMPL's test path is
+        # listed on its own.
         figures = compute.user_checker_comparison(load.rows(self.results, "user_checker_comparison.csv"))
         rows = {r["method"]: r for r in figures["rows"]}
         self.assertEqual((rows["simplifyMax"]["cuts"], rows["LocalPursuit"]["cuts"]), (1, 1))
         self.assertEqual((rows["simplifyMax"]["deepest"], rows["LocalPursuit"]["deepest"]), (0.25, 0.125))
         self.assertEqual(rows["LocalPursuit"]["check"], 1)
+        self.assertEqual((rows["simplifyMax"]["inherited"], rows["LocalPursuit"]["inherited"]), (1, 0))
         self.assertEqual(len(figures["given"]), 2)
         text = self.rendered(make_report.user_checker_section)
-        self.assertIn("| circles | LocalPursuit | 1/2 | 0.12 |", text)
+        self.assertIn("| circles | LocalPursuit | 1/2 (0) | 0.12 |", text)
+        self.assertIn("| circles | simplifyMax | 1/2 (1) | 0.25 |", text)
         self.assertIn("| ompl_test_path_1 | LocalPursuit | 70.0000 | 50.0000 | 1 | 1 |", text)
         self.assertIn("at most 7 s each, 70 s on chain20", text)
         self.assertIn("at 30 times the check's samples", text)
