@@ -233,7 +233,15 @@ namespace ompl_ext::benchmarks
                                           return (p - b.center).norm() >= b.radius + kUserSpaceMargin;
                                       });
                                   }),
-                ob::ScopedState<>(space), ob::ScopedState<>(space), nullptr};
+                ob::ScopedState<>(space),
+                ob::ScopedState<>(space),
+                nullptr,
+                [balls, position](const ob::State *s) {
+                    double nearest = std::numeric_limits<double>::infinity();
+                    for (const Ball &b : *balls)
+                        nearest = std::min(nearest, (position(s) - b.center).norm() - b.radius);
+                    return nearest;
+                }};
             const ob::SpaceInformation *si = problem.si.get();
             problem.independentlyValid = [si, balls, position](const og::PathGeometric &path) {
                 if (path.getStateCount() == 0)
@@ -264,9 +272,9 @@ namespace ompl_ext::benchmarks
         return blockedProblem(rng, makeWorld, corner(0.0, 2.0), corner(8.0, 10.0));
     }
 
-    UserSpaceProblem armAmongDiscs(std::uint_fast32_t seed)
+    UserSpaceProblem armAmongDiscs(std::uint_fast32_t seed, double margin)
     {
-        const auto makeWorld = [](ompl::RNG &rng) {
+        const auto makeWorld = [margin](ompl::RNG &rng) {
             auto space = std::make_shared<ob::CompoundStateSpace>();
             auto plane = std::make_shared<ob::RealVectorStateSpace>(2);
             plane->setBounds(0.0, 10.0);
@@ -280,8 +288,11 @@ namespace ompl_ext::benchmarks
             UserSpaceProblem problem{
                 "r2_so2_r_arm",
                 discretelyChecked(space,
-                                  [discs](const ob::State *s) { return armClearance(s, *discs) >= kUserSpaceMargin; }),
-                ob::ScopedState<>(space), ob::ScopedState<>(space), nullptr};
+                                  [discs, margin](const ob::State *s) { return armClearance(s, *discs) >= margin; }),
+                ob::ScopedState<>(space),
+                ob::ScopedState<>(space),
+                nullptr,
+                [discs](const ob::State *s) { return armClearance(s, *discs); }};
             const ob::SpaceInformation *si = problem.si.get();
             problem.independentlyValid = [si, discs](const og::PathGeometric &path) {
                 const auto free = [&](const ob::State *s) {

@@ -52,6 +52,9 @@ namespace ompl_ext::benchmarks
         ob::ScopedState<> start;
         ob::ScopedState<> goal;
         std::function<bool(const og::PathGeometric &)> independentlyValid;  ///< false for an empty path
+        /** The robot's exact distance to the obstacles at a state (negative inside), by the geometry of
+            independentlyValid: how deep a state cuts in. */
+        std::function<double(const ob::State *)> clearance;
     };
 
     /** Margin every user-space problem keeps from its obstacles, and its discrete check's largest step (in the
@@ -68,8 +71,8 @@ namespace ompl_ext::benchmarks
     /** R² × SO(2) × R (an ompl::base::CompoundStateSpace, weights 1, 0.5, 1): a disc robot (radius 0.3) at (x, y)
         with an arm from its centre, at angle θ and of length 0.5 + h for h in [0, 1], among 12 discs (radius 1 to 2)
         near the diagonal of [0, 10]²; drawn from \e seed. Independent check: exact disc and arm distances at 16
-        samples per discrete-check step of every motion. */
-    UserSpaceProblem armAmongDiscs(std::uint_fast32_t seed);
+        samples per discrete-check step of every motion. The user's checker keeps \e margin from the discs. */
+    UserSpaceProblem armAmongDiscs(std::uint_fast32_t seed, double margin = kUserSpaceMargin);
 
     /** ballsRn(3), ballsRn(7) and armAmongDiscs, each from its own seed derived from \e seed. */
     std::vector<UserSpaceProblem> userSpaceProblems(std::uint_fast32_t seed);

@@ -2,7 +2,7 @@
 // validity checker, OMPL's DiscreteMotionValidator at their resolution, no margin), the same raw RRTConnect paths
 // shortened by simplifyMax, rope shortcutting, LocalPursuit and simplifyMax + LocalPursuit, and every output
 // re-checked by code that shares nothing with the checker: in closed form among circles, balls and the hypercube's
-// valid boxes, and at 20 times the resolution for the kinematic chain. Writes user_checker_comparison.csv.
+// valid boxes, and at 20 times the resolution for the kinematic chain and the arm. Writes user_checker_comparison.csv.
 //
 //   circles      a point among OMPL's 70 test circles (tests/resources/circle_obstacles.txt), resolution 0.002, as
 //                OMPL's path-simplifier test (2DcirclesSetup.h); also OMPL's two test paths to simplify
@@ -10,7 +10,9 @@
 //   chain10/20   OMPL's KinematicChain demo: a planar chain of n links in its narrow horn, workspace distance,
 //                per-joint interpolation, OMPL's default resolution
 //   hypercube6/8 OMPL's Hypercube demo: valid only within 0.1 of a path of edges from 0 to 1, resolution 0.001
+//   arm_r2_so2_r the spaces comparison's compound R² × SO(2) × R disc robot with an arm among discs, no margin
 #include "ColdCaches.h"
+#include "Problems.h"
 #include "RopeShortcut.h"
 #include "RunSettings.h"
 #include "SegmentPointDistance.h"
@@ -358,6 +360,44 @@ namespace
         return p;
     }
 
+    // ---- a compound space: a disc robot with an arm ----
+
+    /** The benchmarks' R² × SO(2) × R arm among discs (benchmarks/Problems.h) with its checker at no margin (valid
+        where the robot touches a disc at most, as OMPL's Circles2D), OMPL's discrete check at its step. Re-checked
+        at kDenseFactor times the check's samples by the exact disc and arm distances; depth: the deepest sample. */
+    UserProblem compoundArm(std::uint_fast32_t seed)
+    {
+        const bm::UserSpaceProblem arm = bm::armAmongDiscs(seed, 0.0);
+        UserProblem p("arm_r2_so2_r", arm.si->getStateSpace());
+        p.si = arm.si;
+        p.start = arm.start;
+        p.goal = arm.goal;
+        const ob::SpaceInformationPtr si = p.si;
+        const auto clearance = arm.clearance;
+        p.cut = [si, clearance](const og::PathGeometric &path) {
+            Cut cut;
+            ob::State *x = si->allocState();
+            for (std::size_t i = 0; i + 1 < path.getStateCount(); ++i)
+            {
+                const unsigned int k =
+                    kDenseFactor * si->getStateSpace()->validSegmentCount(path.getState(i), path.getState(i + 1));
+                for (unsigned int j = 0; j <= k; ++j)
+                {
+                    si->getStateSpace()->interpolate(path.getState(i), path.getState(i + 1), double(j) / k, x);
+                    const double c = clearance(x);
+                    if (c < 0.0)
+                    {
+                        cut.cuts = true;
+                        cut.depth = std::max(cut.depth, -c);
+                    }
+                }
+            }
+            si->freeState(x);
+            return cut;
+        };
+        return p;
+    }
+
     // ---- OMPL's hypercube ----
 
     constexpr double kEdgeWidth = 0.1;
@@ -379,9 +419,16 @@ namespace
         return true;
     }
 
+    /** Penetration below which the hypercube's re-check counts no cut: the rounding of slab clipping at the corner
+        where two valid boxes meet (the checker accepts the boundary). */
+    constexpr double kCutTolerance = 1e-12;
+    /** Samples of each uncovered stretch of a motion, for its depth. */
+    constexpr int kGapSamples = 100;
+
     /** Exact re-check: the valid set is the union over k of the boxes {x_i >= 1 - w (i < k), x_i <= w (i > k)};
         the parameters of the segment a-b inside each box form an interval (slab clipping), and the segment is valid
-        iff their union covers [0, 1]. Depth: the largest distance from a dense sample to the union. */
+        iff their union covers [0, 1] (up to kCutTolerance of depth). Depth: the largest distance to the union of
+        kGapSamples samples of each stretch no box covers. */
     Cut hypercubeCut(const og::PathGeometric &path, unsigned int n)
     {
         Cut cut;
@@ -426,18 +473,21 @@ namespace
                 if (lo <= hi)
                     intervals.emplace_back(lo, hi);
             }
+            // The parts of [0, 1] no box covers, each sampled for its depth.
             std::sort(intervals.begin(), intervals.end());
+            intervals.emplace_back(1.0, 1.0);
             double covered = 0.0;
             for (const auto &[lo, hi] : intervals)
-                if (lo <= covered)
-                    covered = std::max(covered, hi);
-            if (covered < 1.0)
             {
-                cut.cuts = true;
-                for (int j = 0; j <= 1000; ++j)
-                    cut.depth = std::max(cut.depth, boxDistance(a + (j / 1000.0) * d));
+                if (lo > covered)
+                    for (int j = 0; j <= kGapSamples; ++j)
+                        cut.depth =
+                            std::max(cut.depth, boxDistance(a + (covered + (lo - covered) * j / kGapSamples) * d));
+                covered = std::max(covered, hi);
             }
         }
+        // A taut path through the corner where two boxes meet can leave them by a rounding error only.
+        cut.cuts = cut.depth > kCutTolerance;
         return cut;
     }
 
@@ -553,10 +603,10 @@ int main(int argc, char **argv)
     std::cerr << "ompl_ext_user_checker: warning: every problem runs OMPL's discrete motion check with no margin, "
                  "which is not sound: a motion it accepts may touch an obstacle between the states it checks (each "
                  "output is re-checked independently)\n";
-    std::vector<std::function<UserProblem()>> makers{[&] { return circles(data); },   [&] { return ballsRn(3, rng); },
-                                                     [&] { return ballsRn(7, rng); }, [] { return chain(10); },
-                                                     [] { return chain(20); },        [] { return hypercube(6); },
-                                                     [] { return hypercube(8); }};
+    std::vector<std::function<UserProblem()>> makers{
+        [&] { return circles(data); }, [&] { return ballsRn(3, rng); },  [&] { return ballsRn(7, rng); },
+        [] { return chain(10); },      [] { return chain(20); },         [] { return hypercube(6); },
+        [] { return hypercube(8); },   [&] { return compoundArm(seed); }};
     std::ofstream csv(out);
     if (!csv)
     {

@@ -23,7 +23,8 @@ if [ "$mode" = full ]; then
   bench_runs=5 bench_time=10 terrain_bench_runs=5 terrain_bench_time=5
   terrain_bench_worlds=(environments/terrain_*.yaml)
   stress_runs=100000
-  user_checker_runs=10 user_checker_problems=(circles balls_r3 balls_r7 chain10 chain20 hypercube6 hypercube8)
+  user_checker_runs=10
+  user_checker_problems=(circles balls_r3 balls_r7 chain10 chain20 hypercube6 hypercube8 arm_r2_so2_r)
 else
   out=build/results-quick command="bash scripts/main.sh"
   compare_runs=5 obstacle_runs=5 certified_runs=5 terrain_runs=3 optimal_class_worlds=5
