@@ -7,6 +7,9 @@ option(OMPL_EXT_WERROR "Treat warnings in project code as errors" OFF)
 option(OMPL_EXT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(OMPL_EXT_BUILD_FUZZERS "Build the libFuzzer targets (clang; implies the sanitizers)" OFF)
 
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
@@ -18,9 +21,33 @@ endif()
 # environment component's.
 include(cmake/FindOmplTarget.cmake)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(fcl 0.7 REQUIRED)
-find_package(assimp REQUIRED)
-find_package(yaml-cpp REQUIRED)
+find_package(fcl 0.7 QUIET)
+find_package(assimp QUIET)
+find_package(yaml-cpp QUIET)
+find_package(CLI11 QUIET)
+set(OMPL_EXT_COLLISION ${fcl_FOUND})
+if(NOT assimp_FOUND)
+  set(OMPL_EXT_COLLISION OFF)
+endif()
+set(OMPL_EXT_ENVIRONMENT ${OMPL_EXT_COLLISION})
+if(NOT yaml-cpp_FOUND)
+  set(OMPL_EXT_ENVIRONMENT OFF)
+endif()
+if(NOT OMPL_EXT_COLLISION)
+  message(STATUS "ompl_ext: FCL 0.7 or Assimp not found: only the core component is built (collision and "
+                 "environment are off)")
+elseif(NOT OMPL_EXT_ENVIRONMENT)
+  message(STATUS "ompl_ext: yaml-cpp not found: the environment component is off")
+endif()
+# The tool, the tests and the laboratory need every component.
+if(NOT OMPL_EXT_ENVIRONMENT OR NOT CLI11_FOUND)
+  foreach(part TESTS BENCHMARKS FUZZERS)
+    if(OMPL_EXT_BUILD_${part})
+      message(STATUS "ompl_ext: OMPL_EXT_BUILD_${part} is off: it needs FCL, Assimp, yaml-cpp and CLI11")
+      set(OMPL_EXT_BUILD_${part} OFF)
+    endif()
+  endforeach()
+endif()
 
 # Warnings (and sanitizers) apply to project code only.
 add_library(ompl_ext_warnings INTERFACE)
@@ -68,6 +95,9 @@ ompl_ext_component(core
     ompl_ext/terrain/GridHeightMap.cpp
     ompl_ext/terrain/HeightField.cpp
   PUBLIC ompl::ompl Eigen3::Eigen)
+set(OMPL_EXT_COMPONENTS core)
+if(OMPL_EXT_COLLISION)
+list(APPEND OMPL_EXT_COMPONENTS collision)
 ompl_ext_component(collision
   SOURCES
     ompl_ext/collision/BvhModel.cpp
@@ -86,6 +116,9 @@ ompl_ext_component(collision
     ompl_ext/collision/VisibilityGraph.cpp
   PUBLIC ompl_ext_core fcl
   PRIVATE assimp::assimp)
+endif()
+if(OMPL_EXT_ENVIRONMENT)
+list(APPEND OMPL_EXT_COMPONENTS environment)
 ompl_ext_component(environment
   SOURCES
     ompl_ext/environment/Environment.cpp
@@ -101,11 +134,14 @@ ompl_ext_component(environment
 add_library(ompl_ext INTERFACE)
 add_library(ompl_ext::ompl_ext ALIAS ompl_ext)
 target_link_libraries(ompl_ext INTERFACE ompl_ext_core ompl_ext_collision ompl_ext_environment)
+endif()
 
 # The command-line tool a user tries first.
-find_package(CLI11 REQUIRED)
-add_executable(ompl_ext_optimize ompl_ext/tools/OptimizeTool.cpp)
-target_link_libraries(ompl_ext_optimize PRIVATE ompl_ext CLI11::CLI11 ompl_ext_warnings)
+if(OMPL_EXT_ENVIRONMENT AND CLI11_FOUND)
+  add_executable(ompl_ext_optimize ompl_ext/tools/OptimizeTool.cpp)
+  target_link_libraries(ompl_ext_optimize PRIVATE ompl_ext CLI11::CLI11 ompl_ext_warnings)
+  install(TARGETS ompl_ext_optimize RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()
 
 # The independent reference checks (reference/): built once for the experiments and tests, never installed.
 # The stress campaign (benchmarks/StressCampaign.cpp) is also a test, a seeded slice, so the tests build it too.
@@ -135,17 +171,20 @@ endif()
 
 # Installation and package config: find_package(ompl_ext [COMPONENTS core collision environment]) then link
 # ompl_ext::core, ompl_ext::collision, ompl_ext::environment, or ompl_ext::ompl_ext for all three.
-include(GNUInstallDirs)
-include(CMakePackageConfigHelpers)
 set(OMPL_EXT_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/ompl_ext)
-install(TARGETS ompl_ext_optimize RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-foreach(component core collision environment)
+foreach(component IN LISTS OMPL_EXT_COMPONENTS)
   install(TARGETS ompl_ext_${component} EXPORT ompl_ext_${component}Targets
     ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
     LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
   install(EXPORT ompl_ext_${component}Targets NAMESPACE ompl_ext:: DESTINATION ${OMPL_EXT_CMAKE_DIR})
 endforeach()
-install(DIRECTORY include/ompl_ext DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+set(OMPL_EXT_HEADER_EXCLUDES)
+foreach(component collision environment)
+  if(NOT component IN_LIST OMPL_EXT_COMPONENTS)
+    list(APPEND OMPL_EXT_HEADER_EXCLUDES PATTERN ${component} EXCLUDE)
+  endif()
+endforeach()
+install(DIRECTORY include/ompl_ext DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} ${OMPL_EXT_HEADER_EXCLUDES})
 configure_package_config_file(cmake/ompl_extConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/ompl_extConfig.cmake
   INSTALL_DESTINATION ${OMPL_EXT_CMAKE_DIR})
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/ompl_extConfigVersion.cmake

@@ -42,6 +42,13 @@ if(NOT OMPL_EXT_SANITIZE)
                      -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
     set_tests_properties(Consumer.${component} PROPERTIES FIXTURES_REQUIRED installed_package TIMEOUT 600)
   endforeach()
+  # Configured with only OMPL, Eigen and Boost to be found, the project builds and installs the core component alone.
+  add_test(NAME Consumer.CoreOnlyConfiguration
+           COMMAND ${CMAKE_COMMAND} -DPROJECT_DIR=${PROJECT_SOURCE_DIR}
+                   -DBINARY_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer/core_only
+                   -DCONSUMER_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_core_only.cmake)
+  set_tests_properties(Consumer.CoreOnlyConfiguration PROPERTIES TIMEOUT 1200)
 endif()
 
 # The code style (.clang-format, 120 columns); skipped where clang-format is not installed.
