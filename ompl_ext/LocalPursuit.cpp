@@ -755,12 +755,16 @@ namespace ompl_ext
             /** \e checkStep: the discrete check's step when it is refined (Options::discreteRecheckFactor), else 0.
                 Below a few of its steps a separation cannot gain what the check can tell (a motion shorter than
                 a step is checked at its ends only), so the automatic schedule's floor is at least
-                kDiscreteFloorSteps of them. */
-            SeparationSchedule(const LocalPursuit::Options &options, double initialLength, double checkStep)
+                kDiscreteFloorSteps of them. With \e keepSeparation (a space whose distance is not the length of its
+               curves), the automatic schedule's floor is the initial length: it never halves. */
+            SeparationSchedule(const LocalPursuit::Options &options, double initialLength, double checkStep,
+                               bool keepSeparation)
               : options_(options)
               , automatic_(options.separation <= 0.0)
-              , floor_(std::min(initialLength, std::max(options.minSeparationFraction * initialLength,
-                                                        magic::kDiscreteFloorSteps * checkStep)))
+              , keepSeparation_(keepSeparation)
+              , floor_(keepSeparation ? initialLength :
+                                        std::min(initialLength, std::max(options.minSeparationFraction * initialLength,
+                                                                         magic::kDiscreteFloorSteps * checkStep)))
               , separation_(automatic_ ? initialLength : options.separation)
             {
             }
@@ -824,12 +828,16 @@ namespace ompl_ext
                                      "shrink further" :
                                      "the last iteration was rejected (its follower was blocked or its trail was "
                                      "longer) and the separation cannot shrink further";
+                if (!stalled && automatic_ && keepSeparation_)
+                    why += " (it stays at the path's length where distance is not the length of interpolate's "
+                           "curves)";
                 return false;
             }
 
         private:
             const LocalPursuit::Options &options_;
             const bool automatic_;
+            const bool keepSeparation_;
             const double floor_;
             double separation_;
             // The last trip the schedule saw: clean or not, at which separation, and its gain.
@@ -898,6 +906,24 @@ namespace ompl_ext
         {
             space->copyToReals(reals, state);
             return std::all_of(reals.begin(), reals.end(), [](double v) { return std::isfinite(v); });
+        }
+
+        /** The largest midpoint detour of \e path's motions (LocalPursuit::kMaxInterpolationExcess). */
+        double interpolationExcess(const ob::SpaceInformation &si, const og::PathGeometric &path)
+        {
+            ob::State *middle = si.allocState();
+            double excess = 0.0;
+            for (std::size_t i = 0; i + 1 < path.getStateCount(); ++i)
+            {
+                const ob::State *a = path.getState(i), *b = path.getState(i + 1);
+                const double direct = si.distance(a, b);
+                if (!(direct > 0.0))
+                    continue;
+                si.getStateSpace()->interpolate(a, b, 0.5, middle);
+                excess = std::max(excess, (si.distance(a, middle) + si.distance(middle, b)) / direct - 1.0);
+            }
+            si.freeState(middle);
+            return excess;
         }
 
         std::string invalidMotionMessage(std::size_t motion)
@@ -1022,6 +1048,9 @@ namespace ompl_ext
                         finalRecheck.passed   ? "passed" :
                                                 "failed")
                     << ", " << finalRecheck.states << " states.";
+            if (interpolationExcess > kMaxInterpolationExcess)
+                out << " The space's distance is not the length of its curves (a midpoint detour of "
+                    << std::setprecision(3) << 100.0 * interpolationExcess << "%): the separation stays at L.";
         }
         return out.str();
     }
@@ -1227,7 +1256,9 @@ namespace ompl_ext
         }
         arcs = Trail::arcLengths(*si_, path);
         summary.initialLength = arcs.back();
-        SeparationSchedule schedule(options_, summary.initialLength, checkMotion.refinedStep());
+        summary.interpolationExcess = interpolationExcess(*si_, path);
+        SeparationSchedule schedule(options_, summary.initialLength, checkMotion.refinedStep(),
+                                    summary.interpolationExcess > kMaxInterpolationExcess);
         og::PathGeometric leader(si_);
         og::PathGeometric follower(si_);
         std::vector<double> followerArcs;

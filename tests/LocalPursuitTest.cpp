@@ -9,6 +9,8 @@
 #include <ompl/base/ScopedState.h>
 #include <ompl/util/Console.h>
 
+#include <Eigen/Core>
+
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -68,6 +70,16 @@ TEST_P(LocalPursuitSpaces, SpaceSatisfiesPursuitAssumptions)
     const bool curveLengths = std::get<0>(GetParam()) != "reedsshepp";
     test::expectStateSpaceInvariants(
         si_, [&](ob::State *s) { test::randomState(si_, rng_, s); }, 300, 1e-6, curveLengths);
+}
+
+TEST_P(LocalPursuitSpaces, DistanceIsTheLengthOfItsCurvesHere)
+{
+    // Where it is (every space but OMPL 1.5.2's Reeds-Shepp, see above), the automatic schedule may halve Δ.
+    if (std::get<0>(GetParam()) == "reedsshepp")
+        GTEST_SKIP() << "OMPL 1.5.2's Reeds-Shepp curves are not always the shortest";
+    og::PathGeometric path = randomPath(si_, rng_, 10);
+    const auto summary = LocalPursuit(si_).optimize(path);
+    EXPECT_LE(summary.interpolationExcess, 1e-9);
 }
 
 TEST_P(LocalPursuitSpaces, FixedSeparationNeverLengthensAndStaysValid)
@@ -712,4 +724,82 @@ TEST(LocalPursuitRejection, AnIterationThatWouldLengthenThePathIsRejectedAndTheP
         }
     }
     EXPECT_EQ(runsWithARejection, 3u);
+}
+
+namespace
+{
+    /** A planar chain of kLinks links of length 1/kLinks, its joint angles interpolated linearly, its distance the
+        summed displacement of the link ends (a workspace metric, as OMPL's KinematicChain demo measures): distance
+        is not the length of interpolate's curves there. */
+    class WorkspaceChainSpace : public ob::RealVectorStateSpace
+    {
+    public:
+        static constexpr unsigned int kLinks = 4;
+
+        WorkspaceChainSpace() : ob::RealVectorStateSpace(kLinks)
+        {
+            setBounds(-M_PI, M_PI);
+        }
+
+        double distance(const ob::State *a, const ob::State *b) const override
+        {
+            const auto ends = [](const ob::State *s) {
+                std::vector<Eigen::Vector2d> points;
+                Eigen::Vector2d p = Eigen::Vector2d::Zero();
+                double angle = 0.0;
+                for (unsigned int k = 0; k < kLinks; ++k)
+                {
+                    angle += s->as<StateType>()->values[k];
+                    p += Eigen::Vector2d(std::cos(angle), std::sin(angle)) / double(kLinks);
+                    points.push_back(p);
+                }
+                return points;
+            };
+            const auto pa = ends(a), pb = ends(b);
+            double sum = 0.0;
+            for (unsigned int k = 0; k < kLinks; ++k)
+                sum += (pa[k] - pb[k]).norm();
+            return sum;
+        }
+    };
+}  // namespace
+
+TEST(LocalPursuitNonGeodesic, AWorkspaceMetricKeepsTheSeparationAndNeverLengthens)
+{
+    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    auto si = std::make_shared<ob::SpaceInformation>(std::make_shared<WorkspaceChainSpace>());
+    // Valid where the first joint stays in [-2, 2] and the second out of (-0.3, 0.3) unless the first is below -1:
+    // random paths must detour.
+    si->setStateValidityChecker([](const ob::State *s) {
+        const double *q = s->as<ob::RealVectorStateSpace::StateType>()->values;
+        return std::abs(q[0]) <= 2.0 && (std::abs(q[1]) >= 0.3 || q[0] < -1.0);
+    });
+    si->setup();
+    for (std::uint_fast32_t seed = 1; seed <= 5; ++seed)
+    {
+        SCOPED_TRACE(seed);
+        ompl::RNG rng(seed);
+        og::PathGeometric input(si);
+        ob::ScopedState<> s(si->getStateSpace());
+        while (input.getStateCount() < 8)
+        {
+            for (unsigned int k = 0; k < WorkspaceChainSpace::kLinks; ++k)
+                s[k] = rng.uniformReal(-M_PI, M_PI);
+            if (si->isValid(s.get()) &&
+                (input.getStateCount() == 0 || si->checkMotion(input.getStates().back(), s.get())))
+                input.append(s.get());
+        }
+        og::PathGeometric path = input;
+        const auto summary = LocalPursuit(si).optimize(path);
+        ASSERT_TRUE(summary.isSolutionUsable()) << summary.message;
+        EXPECT_GT(summary.interpolationExcess, LocalPursuit::kMaxInterpolationExcess);
+        EXPECT_TRUE(path.check());
+        EXPECT_LE(path.length(), input.length());
+        EXPECT_TRUE(si->equalStates(path.getState(0), input.getState(0)));
+        EXPECT_TRUE(si->equalStates(path.getStates().back(), input.getStates().back()));
+        for (const auto &it : summary.iterations)
+            EXPECT_EQ(it.separation, summary.initialLength) << "iteration " << it.iteration << "\n"
+                                                            << summary.fullReport();
+        EXPECT_NE(summary.briefReport().find("not the length of its curves"), std::string::npos);
+    }
 }

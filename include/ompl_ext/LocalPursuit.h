@@ -52,6 +52,13 @@ namespace ompl_ext
             refined check twice as fine, up to this factor. */
         static constexpr unsigned int kMaxDiscreteRecheckFactor = 16;
 
+        /** \brief Where a motion of the input detours through its midpoint by more than this fraction
+            (distance(a, m) + distance(m, b) > (1 + k)·distance(a, b), m = interpolate(a, b, ½)), the space's distance
+            is not the length of its interpolation curves (a workspace metric over joint interpolation, say). There a
+            trip at a smaller separation places more states and so lengthens the path: the automatic schedule keeps
+            Δ = L (Summary::interpolationExcess). */
+        static constexpr double kMaxInterpolationExcess = 1e-3;
+
         /** \brief Parameters of a run. Lengths are in the units of the space's distance(). */
         struct Options
         {
@@ -211,6 +218,7 @@ namespace ompl_ext
             unsigned long motionChecks{0};         ///< calls to SpaceInformation::checkMotion
             MotionCheckCounts motionChecksByStep;  ///< the same calls, by the step that made them
             FinalRecheck finalRecheck;             ///< under a refined discrete check: the returned path's recheck
+            double interpolationExcess{0.0};       ///< the input's largest midpoint detour (kMaxInterpolationExcess)
             double inputCheckSeconds{0.0};         ///< time spent validating the input up front (its states, and its
                                                    ///< motions with Options::checkAllInputMotions)
             double totalSeconds{0.0};
