@@ -75,6 +75,12 @@ namespace ompl_ext
 
         using Counts = LocalPursuit::MotionCheckCounts;
 
+        /** Thrown by a MotionChecker before a check once the termination condition it watches has fired: a trip
+            stops at its next motion check, not at its next step. */
+        struct Interrupted
+        {
+        };
+
         /** Counts the motion checks of one run. While \e reversed (pursuing the reversed path), it checks each
             motion in the direction the returned path takes it: a symmetric distance does not make the curve
             from b to a the curve from a to b reversed (Reeds-Shepp words tie). */
@@ -101,6 +107,7 @@ namespace ompl_ext
 
             bool operator()(const ob::State *a, const ob::State *b)
             {
+                throwIfInterrupted();
                 ++count;
                 ++(byStep.*step);
                 return reversed ? si->checkMotion(b, a) : si->checkMotion(a, b);
@@ -138,9 +145,19 @@ namespace ompl_ext
                 return true;
             }
 
+            /** While set, every check first evaluates it and throws Interrupted once it has fired. */
+            const ob::PlannerTerminationCondition *interruptOn{nullptr};
+
         private:
+            void throwIfInterrupted() const
+            {
+                if (interruptOn != nullptr && (*interruptOn)())
+                    throw Interrupted{};
+            }
+
             bool samplesPass(const ob::State *from, const ob::State *to, unsigned int factor, unsigned long &states)
             {
+                throwIfInterrupted();
                 const unsigned int samples = factor * si->getStateSpace()->validSegmentCount(from, to);
                 // On Reeds-Shepp the curve is solved once for all its samples (OMPL solves it anew per interpolate).
                 bool firstTime = true;
@@ -719,7 +736,8 @@ namespace ompl_ext
             neither lengthens the path. A motion \e knownHidden(i, state) says was rejected already (from the path's
             state i) is not checked again. */
         void dropRedundantStates(const ob::SpaceInformationPtr &si, og::PathGeometric &path, MotionChecker &checkMotion,
-                                 bool anyDetour, const std::function<bool(std::size_t, const ob::State *)> &knownHidden)
+                                 bool anyDetour, const std::function<bool(std::size_t, const ob::State *)> &knownHidden,
+                                 const ob::PlannerTerminationCondition &ptc)
         {
             std::vector<ob::State *> &states = path.getStates();
             if (states.size() < 3)
@@ -728,6 +746,11 @@ namespace ompl_ext
             std::size_t keptIndex = 0;  // index in the input of kept.back()
             for (std::size_t i = 1; i + 1 < states.size(); ++i)
             {
+                if (ptc)  // the states not looked at yet stay
+                {
+                    kept.insert(kept.end(), states.begin() + static_cast<std::ptrdiff_t>(i), states.end() - 1);
+                    break;
+                }
                 const double viaState = si->distance(kept.back(), states[i]) + si->distance(states[i], states[i + 1]);
                 const double direct = si->distance(kept.back(), states[i + 1]);
                 const bool redundant =
@@ -877,7 +900,16 @@ namespace ompl_ext
             Pursuit pursuit(si, reversed ? leader : path, reversed ? Trail::arcLengths(*si, leader) : arcs,
                             record.separation, record.step, schedule.searchResolution(), record.placedCorners,
                             checkMotion, motionChecked, follower);
-            const PursuitOutcome outcome = pursuit.run(ptc);
+            PursuitOutcome outcome = PursuitOutcome::INTERRUPTED;
+            checkMotion.interruptOn = &ptc;
+            try
+            {
+                outcome = pursuit.run(ptc);
+            }
+            catch (const Interrupted &)  // the follower's trail is left unfinished; the caller keeps the path
+            {
+            }
+            checkMotion.interruptOn = nullptr;
             if (reversed)
                 std::reverse(motionChecked.begin(), motionChecked.end());
             if (outcome == PursuitOutcome::INVALID_TRAIL_MOTION)
@@ -888,7 +920,7 @@ namespace ompl_ext
                 const StepScope scope(checkMotion, &Counts::cleanup);
                 dropRedundantStates(
                     si, follower, checkMotion, schedule.automatic(),
-                    [&pursuit](std::size_t from, const ob::State *to) { return pursuit.knownHidden(from, to); });
+                    [&pursuit](std::size_t from, const ob::State *to) { return pursuit.knownHidden(from, to); }, ptc);
                 if (reversed)
                     follower.reverse();
                 followerArcs = Trail::arcLengths(*si, follower);
@@ -1203,6 +1235,12 @@ namespace ompl_ext
                 arcs = Trail::arcLengths(*si_, path);
                 if (termination != Termination::INVALID_INPUT)
                     summary.initialLength = arcs.back();
+            }
+            if (termination == Termination::TERMINATION_CONDITION && summary.finalRecheck.factor > 0)
+            {
+                // Past the deadline: the result passed the refined check motion by motion; the finer one is not run.
+                summary.finalRecheck.factor = 0;
+                message += "; the final recheck was not run";
             }
             if (termination != Termination::INVALID_INPUT && termination != Termination::VALIDATION_INTERRUPTED &&
                 summary.finalRecheck.factor > 0)

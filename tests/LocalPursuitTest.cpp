@@ -546,6 +546,44 @@ TEST_F(LocalPursuitWallWorld, ATerminationConditionDuringValidationKeepsTheInput
     EXPECT_LT(p.length(), valid.length());
 }
 
+// A condition that becomes true in the middle of a trip, a search or the cleanup stops the run before its next
+// motion check (the final recheck is not run), and the path is the last accepted one.
+TEST_F(LocalPursuitWallWorld, ATerminationConditionDuringATripStopsBeforeTheNextCheck)
+{
+    si_->setStateValidityCheckingResolution(0.001);
+    si_->setup();
+    const ob::MotionValidatorPtr &validator = si_->getMotionValidator();
+    const auto motionChecks = [&validator] {
+        return validator->getValidMotionCount() + validator->getInvalidMotionCount();
+    };
+    og::PathGeometric input = path({{1, 1}, {1, 9}, {3, 9.5}, {7, 9.5}, {9, 9}, {9, 1}});
+    og::PathGeometric full = input;
+    const unsigned int before = motionChecks();
+    LocalPursuit(si_).optimize(full);
+    const unsigned int fullRun = motionChecks() - before;
+    unsigned int interruptedRuns = 0;
+    for (unsigned int after = 1; after < fullRun; after += std::max(1u, fullRun / 50))
+    {
+        og::PathGeometric p = input;
+        const unsigned int start = motionChecks();
+        const ob::PlannerTerminationCondition ptc([&] { return motionChecks() - start >= after; });
+        const auto summary = LocalPursuit(si_).optimize(p, ptc);
+        EXPECT_TRUE(summary.isSolutionUsable()) << summary.message;
+        EXPECT_EQ(motionChecks() - start, after) << summary.fullReport();
+        EXPECT_TRUE(p.check());
+        EXPECT_LE(p.length(), input.length());
+        EXPECT_TRUE(si_->equalStates(p.getState(0), input.getState(0)));
+        EXPECT_TRUE(si_->equalStates(p.getStates().back(), input.getStates().back()));
+        if (summary.termination == LocalPursuit::Termination::TERMINATION_CONDITION)
+        {
+            ++interruptedRuns;
+            EXPECT_EQ(summary.finalRecheck.factor, 0u);
+            EXPECT_NE(summary.message.find("the final recheck was not run"), std::string::npos) << summary.message;
+        }
+    }
+    EXPECT_GE(interruptedRuns, 30u);
+}
+
 namespace
 {
     /** Exact motion test for the wall of LocalPursuitWallWorld (closed box [4, 6] x [0, 8]): Liang-Barsky

@@ -199,7 +199,8 @@ namespace ompl_ext
         /** \brief The final recheck of a refined discrete check (Options::discreteRecheckFactor). */
         struct FinalRecheck
         {
-            unsigned int factor{0};   ///< its samples per resolution step of the space (0: not run)
+            unsigned int factor{0};   ///< its samples per resolution step of the space (0: not run, as when the
+                                      ///< termination condition ended the run: it stops at the deadline)
             unsigned long states{0};  ///< states it checked (SpaceInformation::isValid, not checkMotion)
             bool fellBack{false};     ///< the path found was less valid than the input: an earlier one is returned
             bool passed{false};       ///< the path returned passes it
