@@ -157,6 +157,13 @@ def stress_section(results, out):
     render.stress(out, rows, compute.stress_totals(rows), load.settings(results, "stress.csv"))
 
 
+def deadlines_section(results, out):
+    if not load.exists(results, "deadlines.csv"):
+        return
+    render.deadlines(out, compute.deadlines(load.rows(results, "deadlines.csv")),
+                     load.settings(results, "deadlines.csv"))
+
+
 def fuzz_section(results, out):
     if not load.exists(results, "fuzz.csv"):
         return
@@ -165,7 +172,8 @@ def fuzz_section(results, out):
 
 
 SECTIONS = (paper_section, open_space_section, obstacle_section, spaces_section, user_checker_section, planner_section,
-            spatial_planner_section, scaling_section, terrain_section, formation_section, stress_section, fuzz_section)
+            spatial_planner_section, scaling_section, terrain_section, formation_section, deadlines_section,
+            stress_section, fuzz_section)
 
 
 def main():

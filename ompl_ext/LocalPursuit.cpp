@@ -68,6 +68,8 @@ namespace ompl_ext
                 to less than this fraction of the relative tolerance, so that the trip that would only show a small
                 gain is not run (a prediction: where gains do not fall geometrically it can stop early). */
             constexpr double kPredictedGainFraction = 0.25;
+            /** The input motions whose midpoint detour is measured (LocalPursuit::kMaxInterpolationExcess). */
+            constexpr std::size_t kExcessProbes = 4;
             /** Under a refined discrete check, the accepted paths (besides the input) the final recheck may fall
                 back on. */
             constexpr std::size_t kEarlierPathsKept = 4;
@@ -940,12 +942,14 @@ namespace ompl_ext
             return std::all_of(reals.begin(), reals.end(), [](double v) { return std::isfinite(v); });
         }
 
-        /** The largest midpoint detour of \e path's motions (LocalPursuit::kMaxInterpolationExcess). */
+        /** The largest midpoint detour of \e path's first kExcessProbes motions
+           (LocalPursuit::kMaxInterpolationExcess): a few suffice to tell the space, and distance can be costly (a
+           terrain geodesic). */
         double interpolationExcess(const ob::SpaceInformation &si, const og::PathGeometric &path)
         {
             ob::State *middle = si.allocState();
             double excess = 0.0;
-            for (std::size_t i = 0; i + 1 < path.getStateCount(); ++i)
+            for (std::size_t i = 0; i + 1 < path.getStateCount() && i < magic::kExcessProbes; ++i)
             {
                 const ob::State *a = path.getState(i), *b = path.getState(i + 1);
                 const double direct = si.distance(a, b);
@@ -1069,11 +1073,15 @@ namespace ompl_ext
             std::size_t accepted = 0;
             for (const auto &it : iterations)
                 accepted += it.accepted ? 1 : 0;
-            out << std::setprecision(7) << "Length " << initialLength << " -> " << finalLength << " ("
-                << std::setprecision(4) << (initialLength > 0 ? 100.0 * (1.0 - finalLength / initialLength) : 0.0)
-                << "% shorter), states " << initialStates << " -> " << finalStates << ", " << iterations.size()
-                << " iterations (" << accepted << " accepted), " << motionChecks << " motion checks, "
-                << std::setprecision(3) << totalSeconds << " s (" << inputCheckSeconds << " s validating the input).";
+            if (std::isnan(initialLength))
+                out << "Length not measured (past the deadline), states ";
+            else
+                out << std::setprecision(7) << "Length " << initialLength << " -> " << finalLength << " ("
+                    << std::setprecision(4) << (initialLength > 0 ? 100.0 * (1.0 - finalLength / initialLength) : 0.0)
+                    << "% shorter), states ";
+            out << initialStates << " -> " << finalStates << ", " << iterations.size() << " iterations (" << accepted
+                << " accepted), " << motionChecks << " motion checks, " << std::setprecision(3) << totalSeconds
+                << " s (" << inputCheckSeconds << " s validating the input).";
             if (finalRecheck.factor > 0)
                 out << " Final recheck at " << finalRecheck.factor << " times the resolution: "
                     << (finalRecheck.fellBack ? "fell back" :
@@ -1230,7 +1238,8 @@ namespace ompl_ext
                 termination = Termination::VALIDATION_INTERRUPTED;
                 message += "; the input is returned unchanged, before all its motions were checked";
             }
-            if (arcs.empty())  // the run ended before the input's arc lengths were summed
+            const bool measured = !arcs.empty() || termination != Termination::VALIDATION_INTERRUPTED;
+            if (arcs.empty() && measured)  // the run ended before the input's arc lengths were summed
             {
                 arcs = Trail::arcLengths(*si_, path);
                 if (termination != Termination::INVALID_INPUT)
@@ -1249,7 +1258,11 @@ namespace ompl_ext
             summary.message = std::move(message);
             if (termination == Termination::INVALID_INPUT)
                 OMPL_ERROR("LocalPursuit: %s; the path is left unchanged", summary.message.c_str());
-            summary.finalLength = termination == Termination::INVALID_INPUT ? summary.initialLength : arcs.back();
+            // Past the deadline the input is not measured either (a distance can be costly: a terrain geodesic).
+            if (!measured)
+                summary.initialLength = std::numeric_limits<double>::quiet_NaN();
+            summary.finalLength =
+                termination == Termination::INVALID_INPUT || !measured ? summary.initialLength : arcs.back();
             summary.finalStates = path.getStateCount();
             summary.motionChecks = checkMotion.count;
             summary.motionChecksByStep = checkMotion.byStep;
@@ -1292,7 +1305,18 @@ namespace ompl_ext
             summary.finalRecheck.factor = kFinalRecheckMultiple * checkMotion.recheckFactor;
             original = path;
         }
-        arcs = Trail::arcLengths(*si_, path);
+        arcs.assign(1, 0.0);
+        for (std::size_t i = 1; i < path.getStateCount(); ++i)
+        {
+            if (ptc)
+            {
+                arcs.clear();
+                interrupted = true;
+                return finish(Termination::VALIDATION_INTERRUPTED,
+                              "the termination condition fired while the input's length was measured");
+            }
+            arcs.push_back(arcs.back() + si_->distance(path.getState(i - 1), path.getState(i)));
+        }
         summary.initialLength = arcs.back();
         summary.interpolationExcess = interpolationExcess(*si_, path);
         SeparationSchedule schedule(options_, summary.initialLength, checkMotion.refinedStep(),

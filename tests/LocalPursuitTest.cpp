@@ -528,7 +528,7 @@ TEST_F(LocalPursuitWallWorld, ATerminationConditionDuringValidationKeepsTheInput
                 EXPECT_NE(summary.message.find("the input is returned unchanged"), std::string::npos)
                     << summary.message;
                 EXPECT_TRUE(test::identicalStates(si_, p, *input));
-                EXPECT_EQ(summary.finalLength, input->length());
+                EXPECT_TRUE(std::isnan(summary.finalLength)) << "not measured past the deadline";
                 EXPECT_EQ(checkedAfter, 0u) << "polls " << polls << ", check all " << checkAll;
             }
     // Fired after the validation and the first trip: a valid, shorter path.

@@ -409,3 +409,21 @@ def stress_totals(rows):
             totals[optional] = sum(int(r[optional]) for r in rows)
     totals["seconds"] = sum(float(r["seconds"]) for r in rows)
     return totals
+
+
+def deadlines(rows):
+    """Per environment and entry point: runs, the p50, p99 and largest overshoot past the budget [ms], the most by
+    which a run exceeded its budget plus its longest motion check, and how many runs returned a usable result."""
+    groups = collections.defaultdict(list)
+    for r in rows:
+        groups[(r["environment"], r["entry_point"])].append(r)
+    table = []
+    for (environment, entry), g in groups.items():
+        overshoot = np.array([float(r["overshoot_ms"]) for r in g])
+        beyond = [float(r["overshoot_ms"]) - float(r["longest_check_ms"]) for r in g]
+        table.append({"environment": environment, "entry_point": entry, "runs": len(g),
+                      "p50": float(np.percentile(overshoot, 50)), "p99": float(np.percentile(overshoot, 99)),
+                      "max": float(overshoot.max()), "beyond_check": max(beyond),
+                      "usable": sum(int(r["valid"]) for r in g)})
+    return table
+

@@ -802,3 +802,24 @@ def fuzz(out, rows, settings):
         out.append(f"| {r['target']} | {r['seconds']} | {r['executions']} | {r['corpus']} | "
                    f"{'yes' if r['failed'] == '1' else 'no'} | {r.get('commit') or 'not recorded'} |")
     out.append("")
+
+
+def deadlines(out, table, settings):
+    out.append("## Deadlines\n")
+    out.append(f"Each optimiser entry point given {settings['runs']:g} time budgets per environment, drawn "
+               f"log-uniformly from {settings['lowest_budget_ms']:g} to {settings['highest_budget_ms']:g} ms "
+               "(ompl::base::timedPlannerTerminationCondition): LocalPursuit::optimize on one of "
+               f"{settings['raw_paths']:g} raw RRTConnect paths in turn, LocalPursuitPlanner::solve from scratch, "
+               "each with the caches of ompl_ext's spaces and validators emptied first. Overshoot = wall time minus "
+               "budget. A motion check in progress is not interrupted (OMPL's MotionValidator cannot be), so a run "
+               "can end up to one check past its budget: 'beyond its longest check' is the largest overshoot minus "
+               "the longest single motion check of that run. 'usable': runs whose result is a valid path (the "
+               "planner: a solution, or none found in time).\n")
+    out.append("| environment | entry point | runs | p50 [ms] | p99 [ms] | max [ms] | beyond its longest check [ms] "
+               "| usable |")
+    out.append("|---|---|---:|---:|---:|---:|---:|---:|")
+    for r in table:
+        out.append(f"| {r['environment']} | {r['entry_point']} | {r['runs']} | {r['p50']:.3f} | {r['p99']:.3f} | "
+                   f"{r['max']:.3f} | {r['beyond_check']:.3f} | {r['usable']}/{r['runs']} |")
+    out.append("")
+

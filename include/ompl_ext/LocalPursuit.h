@@ -52,7 +52,7 @@ namespace ompl_ext
             refined check twice as fine, up to this factor. */
         static constexpr unsigned int kMaxDiscreteRecheckFactor = 16;
 
-        /** \brief Where a motion of the input detours through its midpoint by more than this fraction
+        /** \brief Where one of the input's first four motions detours through its midpoint by more than this fraction
             (distance(a, m) + distance(m, b) > (1 + k)·distance(a, b), m = interpolate(a, b, ½)), the space's distance
             is not the length of its interpolation curves (a workspace metric over joint interpolation, say). There a
             trip at a smaller separation places more states and so lengthens the path: the automatic schedule keeps
@@ -210,16 +210,18 @@ namespace ompl_ext
         struct Summary
         {
             Termination termination{Termination::INVALID_INPUT};
-            std::string message;  ///< human-readable reason for termination
-            double initialLength{0.0};
-            double finalLength{0.0};
+            std::string message;        ///< human-readable reason for termination
+            double initialLength{0.0};  ///< NaN after VALIDATION_INTERRUPTED: past the deadline the path is not
+                                        ///< measured
+            double finalLength{0.0};    ///< NaN after VALIDATION_INTERRUPTED (the path is the input, unchanged)
             std::size_t initialStates{0};
             std::size_t finalStates{0};
             std::vector<IterationSummary> iterations;
             unsigned long motionChecks{0};         ///< calls to SpaceInformation::checkMotion
             MotionCheckCounts motionChecksByStep;  ///< the same calls, by the step that made them
             FinalRecheck finalRecheck;             ///< under a refined discrete check: the returned path's recheck
-            double interpolationExcess{0.0};       ///< the input's largest midpoint detour (kMaxInterpolationExcess)
+            double interpolationExcess{0.0};       ///< the largest midpoint detour of the input's first four motions
+                                                   ///< (kMaxInterpolationExcess)
             double inputCheckSeconds{0.0};         ///< time spent validating the input up front (its states, and its
                                                    ///< motions with Options::checkAllInputMotions)
             double totalSeconds{0.0};

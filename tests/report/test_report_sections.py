@@ -327,6 +327,21 @@ class UserChecker(Section):
         self.assertIn("at steps of 0.02 of the input's length", text)
 
 
+class Deadlines(Section):
+    def test_percentiles_and_the_overshoot_beyond_the_longest_check(self):
+        # LocalPursuit::optimize overshoots by 0.5, -1 and 0.1 ms with longest checks 0.25, 0.25 and 0.05 ms.
+        table = {r["entry_point"]: r for r in compute.deadlines(load.rows(self.results, "deadlines.csv"))}
+        pursuit = table["LocalPursuit::optimize"]
+        self.assertEqual((pursuit["runs"], pursuit["usable"]), (3, 3))
+        self.assertAlmostEqual(pursuit["p50"], 0.1)
+        self.assertAlmostEqual(pursuit["max"], 0.5)
+        self.assertAlmostEqual(pursuit["beyond_check"], 0.25)
+        self.assertAlmostEqual(table["LocalPursuitPlanner::solve"]["beyond_check"], -0.1)
+        text = self.rendered(make_report.deadlines_section)
+        self.assertIn("| boxes_r2 | LocalPursuit::optimize | 3 | 0.100 | 0.492 | 0.500 | 0.250 | 3/3 |", text)
+        self.assertIn("budgets per environment, drawn log-uniformly from 0.1 to 10 ms", text)
+
+
 class Fuzz(Section):
     def test_rows_and_unrecorded_limits(self):
         text = self.rendered(make_report.fuzz_section)
