@@ -85,6 +85,8 @@ endif()
 # The optimisers on the user's own checker, on problems set up as OMPL's tests and demos set them up.
 add_executable(ompl_ext_deadlines DeadlineBenchmark.cpp)
 target_link_libraries(ompl_ext_deadlines PRIVATE ompl_ext_run_settings ompl_ext CLI11::CLI11 ompl_ext_warnings)
+add_executable(ompl_ext_throughput ThroughputBenchmark.cpp)
+target_link_libraries(ompl_ext_throughput PRIVATE ompl_ext_run_settings ompl_ext CLI11::CLI11 ompl_ext_warnings)
 add_executable(ompl_ext_user_checker UserCheckerComparison.cpp RopeShortcut.cpp)
 target_include_directories(ompl_ext_user_checker SYSTEM PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/third_party/ompl)
 target_link_libraries(ompl_ext_user_checker PRIVATE ompl_ext_run_settings ompl_ext_benchmark_problems CLI11::CLI11

@@ -22,6 +22,8 @@ ompl_ext_test_binary(ompl_ext_environment_tests ompl_ext::environment environmen
 ompl_ext_test_binary(ompl_ext_formation_tests ompl_ext_reference formation/FormationSimulatorTest.cpp)
 ompl_ext_test_binary(ompl_ext_spaces_tests ompl_ext::core spaces/DubinsStateSpaceTest.cpp spaces/SphereStateSpaceTest.cpp)
 ompl_ext_test_binary(ompl_ext_terrain_tests ompl_ext::core terrain/TerrainTest.cpp)
+# Threads sharing one SpaceInformation (built alone under ThreadSanitizer with OMPL_EXT_TSAN, see .ci/run).
+ompl_ext_test_binary(ompl_ext_thread_tests ompl_ext_reference threads/ThreadSafetyTest.cpp)
 
 # A seeded slice of the stress campaign: every output never longer, independently valid, endpoints kept.
 add_test(NAME StressCampaign.SeededSlice

@@ -1,5 +1,7 @@
 #include "ompl_ext/collision/CertifiedMotionValidator.h"
 
+#include "../detail/CountMotion.h"
+
 #include "ompl_ext/spaces/DubinsStateSpace.h"
 #include "ompl_ext/spaces/SphereStateSpace.h"
 #include "ompl_ext/spaces/PoseBounds.h"
@@ -228,7 +230,7 @@ namespace ompl_ext::collision
     bool CertifiedMotionValidator::checkMotion(const ob::State *s1, const ob::State *s2) const
     {
         const bool valid = certify(s1, s2).certified();
-        valid ? ++valid_ : ++invalid_;
+        detail::countMotion(valid ? valid_ : invalid_);
         return valid;
     }
 
@@ -238,10 +240,10 @@ namespace ompl_ext::collision
         const MotionCertificate result = certify(s1, s2, true);
         if (result.certified())
         {
-            ++valid_;
+            detail::countMotion(valid_);
             return true;
         }
-        ++invalid_;
+        detail::countMotion(invalid_);
         lastValid.second = result.certifiedFraction;
         if (lastValid.first != nullptr)
             si_->getStateSpace()->interpolate(s1, s2, result.certifiedFraction, lastValid.first);

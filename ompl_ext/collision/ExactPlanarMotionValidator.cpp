@@ -1,5 +1,7 @@
 #include "ompl_ext/collision/ExactPlanarMotionValidator.h"
 
+#include "../detail/CountMotion.h"
+
 #include "ompl_ext/collision/Geometry2D.h"
 
 #include <ompl/base/SpaceInformation.h>
@@ -49,9 +51,9 @@ namespace ompl_ext::collision
         const bool valid =
             si_->isValid(s2) && segmentIsFree(checker_->pose(s1).head<2>(), checker_->pose(s2).head<2>());
         if (valid)
-            ++valid_;
+            detail::countMotion(valid_);
         else
-            ++invalid_;
+            detail::countMotion(invalid_);
         return valid;
     }
 

@@ -1,5 +1,7 @@
 #include "ompl_ext/collision/PlanarWorld.h"
 
+#include "PlacedGeometry.h"
+
 #include "ompl_ext/collision/BvhModel.h"
 
 #include <fcl/broadphase/default_broadphase_callbacks.h>
@@ -82,37 +84,48 @@ namespace ompl_ext::collision
         return meshes_.empty();
     }
 
+    namespace
+    {
+        /** The footprint and FCL geometry of \e robot. */
+        PlanarBody shapedBody(const PlanarRobot &robot)
+        {
+            switch (robot.type)
+            {
+                case PlanarRobot::Type::POINT:
+                    return {{{Eigen::Vector2d::Zero()}, 0.0}, std::make_shared<fcl::Sphered>(0.0)};
+                case PlanarRobot::Type::DISC:
+                {
+                    // For meshes, a 32-gon circumscribing the disc: a superset, so distances stay lower bounds.
+                    constexpr int kSides = 32;
+                    const double circumradius = robot.radius / std::cos(M_PI / kSides);
+                    std::vector<Eigen::Vector2d> gon;
+                    for (int i = 0; i < kSides; ++i)
+                        gon.emplace_back(circumradius * std::cos(2.0 * M_PI * i / kSides),
+                                         circumradius * std::sin(2.0 * M_PI * i / kSides));
+                    return {{{Eigen::Vector2d::Zero()}, robot.radius}, prismModel(gon, kRobotHeight)};
+                }
+                case PlanarRobot::Type::BOX:
+                {
+                    const std::vector<Eigen::Vector2d> outline = corners(Box{Eigen::Vector2d::Zero(), robot.size, 0.0});
+                    return {{outline, 0.0}, prismModel(outline, kRobotHeight)};
+                }
+                case PlanarRobot::Type::MESH:
+                {
+                    std::vector<Eigen::Vector2d> points;
+                    for (const Eigen::Vector3d &v : robot.mesh.vertices)
+                        points.push_back(v.head<2>());
+                    return {{convexHull(points), 0.0}, bvhModel(robot.mesh)};
+                }
+            }
+            throw std::invalid_argument("unknown robot type");
+        }
+    }  // namespace
+
     PlanarBody PlanarWorld::body(const PlanarRobot &robot)
     {
-        switch (robot.type)
-        {
-            case PlanarRobot::Type::POINT:
-                return {{{Eigen::Vector2d::Zero()}, 0.0}, std::make_shared<fcl::Sphered>(0.0)};
-            case PlanarRobot::Type::DISC:
-            {
-                // For meshes, a 32-gon circumscribing the disc: a superset, so distances stay lower bounds.
-                constexpr int kSides = 32;
-                const double circumradius = robot.radius / std::cos(M_PI / kSides);
-                std::vector<Eigen::Vector2d> gon;
-                for (int i = 0; i < kSides; ++i)
-                    gon.emplace_back(circumradius * std::cos(2.0 * M_PI * i / kSides),
-                                     circumradius * std::sin(2.0 * M_PI * i / kSides));
-                return {{{Eigen::Vector2d::Zero()}, robot.radius}, prismModel(gon, kRobotHeight)};
-            }
-            case PlanarRobot::Type::BOX:
-            {
-                const std::vector<Eigen::Vector2d> outline = corners(Box{Eigen::Vector2d::Zero(), robot.size, 0.0});
-                return {{outline, 0.0}, prismModel(outline, kRobotHeight)};
-            }
-            case PlanarRobot::Type::MESH:
-            {
-                std::vector<Eigen::Vector2d> points;
-                for (const Eigen::Vector3d &v : robot.mesh.vertices)
-                    points.push_back(v.head<2>());
-                return {{convexHull(points), 0.0}, bvhModel(robot.mesh)};
-            }
-        }
-        throw std::invalid_argument("unknown robot type");
+        PlanarBody placed = shapedBody(robot);
+        placed.geometry->computeLocalAABB();  // once: queries only read it (detail::PlacedGeometry)
+        return placed;
     }
 
     bool PlanarWorld::collides(const PlanarBody &body, double x, double y, double yaw) const
@@ -142,8 +155,7 @@ namespace ompl_ext::collision
 
     double PlanarWorld::meshDistance(const PlanarBody &body, double x, double y, double yaw, double cutoff) const
     {
-        fcl::CollisionObjectd object(body.geometry, planarTransform(x, y, yaw));
-        object.computeAABB();
+        detail::PlacedGeometry object(body.geometry, planarTransform(x, y, yaw));
         fcl::DefaultCollisionData<double> collision;
         manager_->collide(&object, &collision, fcl::DefaultCollisionFunction);
         if (collision.result.isCollision())

@@ -1,5 +1,7 @@
 #include "ompl_ext/collision/SpatialWorld.h"
 
+#include "PlacedGeometry.h"
+
 #include "ompl_ext/collision/BvhModel.h"
 
 #include <fcl/broadphase/default_broadphase_callbacks.h>
@@ -85,6 +87,7 @@ namespace ompl_ext::collision
                 body.geometry = bvhModel(robot.mesh);
                 break;
         }
+        body.geometry->computeLocalAABB();  // once: queries only read it (detail::PlacedGeometry)
         return body;
     }
 
@@ -127,8 +130,7 @@ namespace ompl_ext::collision
             return std::numeric_limits<double>::infinity();
         if (containmentContact(body, pose))
             return 0.0;
-        fcl::CollisionObjectd object(body.geometry, fcl::Transform3d(pose.matrix()));
-        object.computeAABB();
+        detail::PlacedGeometry object(body.geometry, fcl::Transform3d(pose.matrix()));
         fcl::DefaultCollisionData<double> collision;
         manager_->collide(&object, &collision, fcl::DefaultCollisionFunction);
         if (collision.result.isCollision())

@@ -1,5 +1,7 @@
 #include "ompl_ext/spaces/CurveBoundsMotionValidator.h"
 
+#include "../detail/CountMotion.h"
+
 #include "ompl_ext/spaces/DubinsStateSpace.h"
 
 #include <ompl/base/SpaceInformation.h>
@@ -39,7 +41,7 @@ namespace ompl_ext::spaces
     bool CurveBoundsMotionValidator::checkMotion(const ob::State *s1, const ob::State *s2) const
     {
         const bool valid = curveSatisfiesBounds_(s1, s2, nullptr) && inner_->checkMotion(s1, s2);
-        valid ? ++valid_ : ++invalid_;
+        detail::countMotion(valid ? valid_ : invalid_);
         return valid;
     }
 
@@ -51,10 +53,10 @@ namespace ompl_ext::spaces
         const bool innerValid = inner_->checkMotion(s1, s2, lastValid);
         if (innerValid && curveInside)
         {
-            ++valid_;
+            detail::countMotion(valid_);
             return true;
         }
-        ++invalid_;
+        detail::countMotion(invalid_);
         // The earlier of the two last valid points; inner's state stands if it is the earlier.
         if (innerValid || inside < lastValid.second)
         {
