@@ -164,6 +164,13 @@ def deadlines_section(results, out):
                      load.settings(results, "deadlines.csv"))
 
 
+def throughput_section(results, out):
+    if not load.exists(results, "throughput.csv"):
+        return
+    render.throughput(out, compute.throughput(load.rows(results, "throughput.csv")),
+                      load.settings(results, "throughput.csv"))
+
+
 def fuzz_section(results, out):
     if not load.exists(results, "fuzz.csv"):
         return
@@ -173,7 +180,7 @@ def fuzz_section(results, out):
 
 SECTIONS = (paper_section, open_space_section, obstacle_section, spaces_section, user_checker_section, planner_section,
             spatial_planner_section, scaling_section, terrain_section, formation_section, deadlines_section,
-            stress_section, fuzz_section)
+            throughput_section, stress_section, fuzz_section)
 
 
 def main():

@@ -45,9 +45,12 @@ mkdir -p "$out"
 # motion check, no margin), every output re-checked independently.
 ./build/release/benchmarks/ompl_ext_user_checker --out "$out/user_checker_comparison.csv" --runs "$user_checker_runs" \
   --seed 1 --data benchmarks/data --problems "${user_checker_problems[@]}"
-# How far past their time budgets the optimiser's entry points return (the full job only).
+# How far past their time budgets the optimiser's entry points return, and optimisations per second at 1 and 2
+# threads (the full job only).
 if [ "$mode" = full ]; then
   ./build/release/benchmarks/ompl_ext_deadlines environments/*.yaml --runs 1000 --seed 1 --out "$out/deadlines.csv"
+  ./build/release/benchmarks/ompl_ext_throughput environments/*.yaml --optimizations 200 --seed 1 \
+    --out "$out/throughput.csv"
 fi
 ./build/release/benchmarks/ompl_ext_compare_obstacles --out "$out/obstacle_comparison.csv" --runs "$obstacle_runs" \
   --seed 1 environments/boxes_r2.yaml environments/maze_se2.yaml environments/bugtrap_se2.yaml \

@@ -427,3 +427,17 @@ def deadlines(rows):
                       "usable": sum(int(r["valid"]) for r in g)})
     return table
 
+
+def throughput(rows):
+    """Per environment: optimisations per second at 1 and 2 threads, their ratio, and whether every output on 2
+    threads matched its single-thread one."""
+    by_env = collections.defaultdict(dict)
+    for r in rows:
+        by_env[r["environment"]][int(r["threads"])] = r
+    table = []
+    for environment, runs in by_env.items():
+        one, two = float(runs[1]["per_second"]), float(runs[2]["per_second"])
+        table.append({"environment": environment, "one": one, "two": two, "ratio": two / one,
+                      "matching": int(runs[2]["matching_outputs"]), "optimizations": int(runs[2]["optimizations"])})
+    return table
+

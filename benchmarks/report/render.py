@@ -823,3 +823,18 @@ def deadlines(out, table, settings):
                    f"{r['max']:.3f} | {r['beyond_check']:.3f} | {r['usable']}/{r['runs']} |")
     out.append("")
 
+
+def throughput(out, table, settings):
+    out.append("## Threads\n")
+    out.append(f"{settings['optimizations']:g} optimisations per environment (LocalPursuit, default Options, on "
+               f"{settings['raw_paths']:g} raw RRTConnect paths in turn) on 1 thread, then the same on 2 threads "
+               "sharing one SpaceInformation and taking them from one counter, on a machine with "
+               f"{settings['hardware_threads']:g} hardware threads. 'matching': outputs on 2 threads bit-identical "
+               "to the single-thread output of their path.\n")
+    out.append("| environment | per second, 1 thread | per second, 2 threads | ratio | matching |")
+    out.append("|---|---:|---:|---:|---:|")
+    for r in table:
+        out.append(f"| {r['environment']} | {r['one']:.1f} | {r['two']:.1f} | {r['ratio']:.2f} | "
+                   f"{r['matching']}/{r['optimizations']} |")
+    out.append("")
+

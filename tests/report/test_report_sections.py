@@ -342,6 +342,16 @@ class Deadlines(Section):
         self.assertIn("budgets per environment, drawn log-uniformly from 0.1 to 10 ms", text)
 
 
+class Throughput(Section):
+    def test_ratio_and_matching_outputs(self):
+        table = compute.throughput(load.rows(self.results, "throughput.csv"))
+        self.assertEqual(len(table), 1)
+        self.assertAlmostEqual(table[0]["ratio"], 2.0)
+        text = self.rendered(make_report.throughput_section)
+        self.assertIn("| boxes_r2 | 200.0 | 400.0 | 2.00 | 99/100 |", text)
+        self.assertIn("with 2 hardware threads", text)
+
+
 class Fuzz(Section):
     def test_rows_and_unrecorded_limits(self):
         text = self.rendered(make_report.fuzz_section)
