@@ -603,10 +603,12 @@ int main(int argc, char **argv)
     std::cerr << "ompl_ext_user_checker: warning: every problem runs OMPL's discrete motion check with no margin, "
                  "which is not sound: a motion it accepts may touch an obstacle between the states it checks (each "
                  "output is re-checked independently)\n";
-    std::vector<std::function<UserProblem()>> makers{
-        [&] { return circles(data); }, [&] { return ballsRn(3, rng); },  [&] { return ballsRn(7, rng); },
-        [] { return chain(10); },      [] { return chain(20); },         [] { return hypercube(6); },
-        [] { return hypercube(8); },   [&] { return compoundArm(seed); }};
+    // The problems whose raw planning can run into its time limit come last: how far a planner got before its limit
+    // depends on the machine, and so would the random numbers every later problem draws.
+    std::vector<std::function<UserProblem()>> makers{[&] { return circles(data); },   [&] { return ballsRn(3, rng); },
+                                                     [&] { return ballsRn(7, rng); }, [] { return chain(10); },
+                                                     [] { return hypercube(6); },     [&] { return compoundArm(seed); },
+                                                     [] { return chain(20); },        [] { return hypercube(8); }};
     std::ofstream csv(out);
     if (!csv)
     {
