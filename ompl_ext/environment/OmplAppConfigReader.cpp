@@ -372,6 +372,11 @@ namespace ompl_ext::environment
         }
         env.lines["start"] = cfg.get("start.x").line;
         env.lines["goal"] = cfg.get("goal.x").line;
+        // What the setup's errors name: the space is the [problem] section, the obstacles its world, and the margin
+        // and motion check follow from its robot.
+        env.lines["space"] = cfg.problemLine;
+        env.lines["obstacles"] = cfg.get("world").line;
+        env.lines["clearance"] = env.lines["motion_validation"] = cfg.get("robot").line;
         // Sound by default: the strictest check at a small margin (OMPL.app's own check is "omplapp" by name).
         env.motionCheck = strictestMotionCheck(env);
         env.clearance = omplAppDefaultMargin(env);
