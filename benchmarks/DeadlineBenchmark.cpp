@@ -6,6 +6,8 @@
 // check: the target is that a run returns within its budget plus that. Writes deadlines.csv (one row per run) and
 // prints the p50, p99 and largest overshoot per environment and entry point.
 #include "ColdCaches.h"
+#include "CountingMotionValidator.h"
+#include "RawPaths.h"
 #include "RunSettings.h"
 
 #include "ompl_ext/LocalPursuit.h"
@@ -38,19 +40,17 @@ namespace
     constexpr unsigned int kRawPaths = 5;
     constexpr double kRawPlanningSeconds = 10.0;
 
-    /** Times every motion check and keeps the longest since the last reset (a wrapper, as CountingMotionValidator). */
-    class TimingMotionValidator : public ob::MotionValidator
+    /** Times every motion check and keeps the longest since the last reset; a CountingMotionValidator, so that
+        bm::clearCaches reaches the caches of the check it wraps. */
+    class TimingMotionValidator : public bm::CountingMotionValidator
     {
     public:
-        TimingMotionValidator(const ob::SpaceInformationPtr &si, ob::MotionValidatorPtr inner)
-          : ob::MotionValidator(si), inner_(std::move(inner))
-        {
-        }
+        using bm::CountingMotionValidator::CountingMotionValidator;
 
         bool checkMotion(const ob::State *s1, const ob::State *s2) const override
         {
             const ompl::time::point start = ompl::time::now();
-            const bool valid = inner_->checkMotion(s1, s2);
+            const bool valid = bm::CountingMotionValidator::checkMotion(s1, s2);
             longest = std::max(longest, ompl::time::seconds(ompl::time::now() - start));
             return valid;
         }
@@ -58,20 +58,12 @@ namespace
         bool checkMotion(const ob::State *s1, const ob::State *s2, std::pair<ob::State *, double> &last) const override
         {
             const ompl::time::point start = ompl::time::now();
-            const bool valid = inner_->checkMotion(s1, s2, last);
+            const bool valid = bm::CountingMotionValidator::checkMotion(s1, s2, last);
             longest = std::max(longest, ompl::time::seconds(ompl::time::now() - start));
             return valid;
         }
 
-        const ob::MotionValidatorPtr &inner() const
-        {
-            return inner_;
-        }
-
         mutable double longest{0.0};
-
-    private:
-        ob::MotionValidatorPtr inner_;
     };
 
     double percentile(std::vector<double> values, double p)
@@ -130,16 +122,7 @@ int main(int argc, char **argv)
         auto timing = std::make_shared<TimingMotionValidator>(si, si->getMotionValidator());
         si->setMotionValidator(timing);
 
-        std::vector<og::PathGeometric> raw;
-        for (unsigned int k = 0; k < kRawPaths; ++k)
-        {
-            ob::PlannerPtr planner = ompl_ext::makePlanner("rrtconnect", si);
-            setup->getProblemDefinition()->clearSolutionPaths();
-            planner->setProblemDefinition(setup->getProblemDefinition());
-            planner->setup();
-            if (planner->solve(kRawPlanningSeconds) == ob::PlannerStatus::EXACT_SOLUTION)
-                raw.push_back(*setup->getProblemDefinition()->getSolutionPath()->as<og::PathGeometric>());
-        }
+        const std::vector<og::PathGeometric> raw = bm::rawRrtConnectPaths(*setup, kRawPaths, kRawPlanningSeconds);
         if (raw.empty())
         {
             std::cerr << "ompl_ext_deadlines: " << env.name << ": RRTConnect found no path\n";
@@ -155,9 +138,7 @@ int main(int argc, char **argv)
                 kLowestBudgetMs * std::pow(kHighestBudgetMs / kLowestBudgetMs, rng.uniformReal(0.0, 1.0));
             for (const std::string entry : {"LocalPursuit::optimize", "LocalPursuitPlanner::solve"})
             {
-                si->setMotionValidator(timing->inner());  // clearCaches reaches the validators' caches through it
                 bm::clearCaches(*si);
-                si->setMotionValidator(timing);
                 timing->longest = 0.0;
                 std::string termination;
                 bool valid = false;

@@ -3,10 +3,10 @@
 // few raw RRTConnect paths are planned once; then N optimisations (the paths in turn) run on 1 thread, and the same
 // N on 2 threads that take them from one counter. Each output is compared with the single-thread one of its path.
 // Writes throughput.csv.
+#include "RawPaths.h"
 #include "RunSettings.h"
 
 #include "ompl_ext/LocalPursuit.h"
-#include "ompl_ext/PlannerRegistry.h"
 #include "ompl_ext/environment/EnvironmentLoader.h"
 
 #include <CLI/CLI.hpp>
@@ -88,20 +88,11 @@ int main(int argc, char **argv)
             return 2;
         }
         const ob::SpaceInformationPtr &si = setup->getSpaceInformation();
-        std::vector<og::PathGeometric> raw, alone;
-        for (unsigned int k = 0; k < kRawPaths; ++k)
-        {
-            ob::PlannerPtr planner = ompl_ext::makePlanner("rrtconnect", si);
-            setup->getProblemDefinition()->clearSolutionPaths();
-            planner->setProblemDefinition(setup->getProblemDefinition());
-            planner->setup();
-            if (planner->solve(kRawPlanningSeconds) == ob::PlannerStatus::EXACT_SOLUTION)
-            {
-                raw.push_back(*setup->getProblemDefinition()->getSolutionPath()->as<og::PathGeometric>());
-                alone.push_back(raw.back());
-                ompl_ext::LocalPursuit(si).optimize(alone.back());
-            }
-        }
+        const std::vector<og::PathGeometric> raw =
+            ompl_ext::benchmarks::rawRrtConnectPaths(*setup, kRawPaths, kRawPlanningSeconds);
+        std::vector<og::PathGeometric> alone = raw;
+        for (og::PathGeometric &path : alone)
+            ompl_ext::LocalPursuit(si).optimize(path);
         if (raw.empty())
         {
             std::cerr << "ompl_ext_throughput: " << env.name << ": RRTConnect found no path\n";

@@ -1305,17 +1305,12 @@ namespace ompl_ext
             summary.finalRecheck.factor = kFinalRecheckMultiple * checkMotion.recheckFactor;
             original = path;
         }
-        arcs.assign(1, 0.0);
-        for (std::size_t i = 1; i < path.getStateCount(); ++i)
+        arcs = Trail::arcLengths(*si_, path, ptc);
+        if (arcs.empty())
         {
-            if (ptc)
-            {
-                arcs.clear();
-                interrupted = true;
-                return finish(Termination::VALIDATION_INTERRUPTED,
-                              "the termination condition fired while the input's length was measured");
-            }
-            arcs.push_back(arcs.back() + si_->distance(path.getState(i - 1), path.getState(i)));
+            interrupted = true;
+            return finish(Termination::VALIDATION_INTERRUPTED,
+                          "the termination condition fired while the input's length was measured");
         }
         summary.initialLength = arcs.back();
         summary.interpolationExcess = interpolationExcess(*si_, path);

@@ -27,9 +27,20 @@ namespace ompl_ext
     std::vector<double> Trail::arcLengths(const ompl::base::SpaceInformation &si,
                                           const ompl::geometric::PathGeometric &path)
     {
+        return arcLengths(si, path, ompl::base::plannerNonTerminatingCondition());
+    }
+
+    std::vector<double> Trail::arcLengths(const ompl::base::SpaceInformation &si,
+                                          const ompl::geometric::PathGeometric &path,
+                                          const ompl::base::PlannerTerminationCondition &ptc)
+    {
         std::vector<double> arcs(path.getStateCount(), 0.0);
         for (std::size_t i = 1; i < arcs.size(); ++i)
+        {
+            if (ptc)
+                return {};
             arcs[i] = arcs[i - 1] + si.distance(path.getState(i - 1), path.getState(i));
+        }
         return arcs;
     }
 

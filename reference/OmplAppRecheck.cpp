@@ -59,8 +59,15 @@ namespace
         return keys;
     }
 
-    /** Every triangle of \e file, in the scene's frame (node transforms applied), as OMPL.app extracts them. */
-    std::vector<Eigen::Vector3d> triangles(const std::string &file)
+    /** A scene as OMPL.app extracts it: every triangle's corners and the mean of its vertices (each vertex once, as
+        its sceneCenter counts them), node transforms applied. */
+    struct Scene
+    {
+        std::vector<Eigen::Vector3d> corners;
+        Eigen::Vector3d vertexMean{Eigen::Vector3d::Zero()};
+    };
+
+    Scene importScene(const std::string &file)
     {
         Assimp::Importer importer;
         const aiScene *scene =
@@ -68,41 +75,8 @@ namespace
                                         aiProcess_SortByPType | aiProcess_OptimizeGraph);
         if (scene == nullptr || !scene->HasMeshes())
             throw std::runtime_error(file + ": no meshes (" + importer.GetErrorString() + ")");
-        std::vector<Eigen::Vector3d> corners;
-        std::vector<std::pair<const aiNode *, aiMatrix4x4>> nodes{{scene->mRootNode, aiMatrix4x4()}};
-        while (!nodes.empty())
-        {
-            auto [node, parent] = nodes.back();
-            nodes.pop_back();
-            const aiMatrix4x4 transform = parent * node->mTransformation;
-            for (unsigned int m = 0; m < node->mNumMeshes; ++m)
-            {
-                const aiMesh *mesh = scene->mMeshes[node->mMeshes[m]];
-                for (unsigned int f = 0; f < mesh->mNumFaces; ++f)
-                    if (mesh->mFaces[f].mNumIndices == 3)
-                        for (unsigned int k = 0; k < 3; ++k)
-                        {
-                            const aiVector3D v = transform * mesh->mVertices[mesh->mFaces[f].mIndices[k]];
-                            corners.emplace_back(v.x, v.y, v.z);
-                        }
-            }
-            for (unsigned int c = 0; c < node->mNumChildren; ++c)
-                nodes.emplace_back(node->mChildren[c], transform);
-        }
-        return corners;
-    }
-
-    /** The mean of the scene's vertices (each vertex once, as OMPL.app's sceneCenter counts them). */
-    Eigen::Vector3d vertexMean(const std::string &file)
-    {
-        Assimp::Importer importer;
-        const aiScene *scene =
-            importer.ReadFile(file, aiProcess_GenNormals | aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
-                                        aiProcess_SortByPType | aiProcess_OptimizeGraph);
-        if (scene == nullptr)
-            throw std::runtime_error(file + ": " + importer.GetErrorString());
-        Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-        std::size_t count = 0;
+        Scene out;
+        std::size_t vertices = 0;
         std::vector<std::pair<const aiNode *, aiMatrix4x4>> nodes{{scene->mRootNode, aiMatrix4x4()}};
         while (!nodes.empty())
         {
@@ -115,14 +89,22 @@ namespace
                 for (unsigned int v = 0; v < mesh->mNumVertices; ++v)
                 {
                     const aiVector3D p = transform * mesh->mVertices[v];
-                    sum += Eigen::Vector3d(p.x, p.y, p.z);
-                    ++count;
+                    out.vertexMean += Eigen::Vector3d(p.x, p.y, p.z);
+                    ++vertices;
                 }
+                for (unsigned int f = 0; f < mesh->mNumFaces; ++f)
+                    if (mesh->mFaces[f].mNumIndices == 3)
+                        for (unsigned int k = 0; k < 3; ++k)
+                        {
+                            const aiVector3D v = transform * mesh->mVertices[mesh->mFaces[f].mIndices[k]];
+                            out.corners.emplace_back(v.x, v.y, v.z);
+                        }
             }
             for (unsigned int c = 0; c < node->mNumChildren; ++c)
                 nodes.emplace_back(node->mChildren[c], transform);
         }
-        return sum / double(count);
+        out.vertexMean /= double(vertices);
+        return out;
     }
 
     std::shared_ptr<Model> model(const std::vector<Eigen::Vector3d> &corners, const Eigen::Vector3d &shift)
@@ -195,12 +177,13 @@ int main(int argc, char **argv)
                 throw std::runtime_error(cfg + ": no problem." + key);
         const fs::path dir = fs::path(cfg).parent_path();
         const bool threeD = keys.count("start.z") != 0;
-        const std::vector<Eigen::Vector3d> robotCorners = triangles((dir / keys.at("robot")).string());
-        Eigen::Vector3d shift = vertexMean((dir / keys.at("robot")).string());
+        const Scene robotScene = importScene((dir / keys.at("robot")).string());
+        const std::vector<Eigen::Vector3d> &robotCorners = robotScene.corners;
+        Eigen::Vector3d shift = robotScene.vertexMean;
         if (!threeD)
             shift.z() = 0.0;
         const auto robot = model(robotCorners, shift);
-        const auto world = model(triangles((dir / keys.at("world")).string()), Eigen::Vector3d::Zero());
+        const auto world = model(importScene((dir / keys.at("world")).string()).corners, Eigen::Vector3d::Zero());
 
         Eigen::Vector3d low = robotCorners.front() - shift, high = low;
         double radius = 0.0;

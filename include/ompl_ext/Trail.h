@@ -1,6 +1,7 @@
 #ifndef OMPL_EXT_TRAIL_
 #define OMPL_EXT_TRAIL_
 
+#include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/geometric/PathGeometric.h>
 
@@ -27,6 +28,12 @@ namespace ompl_ext
             summed in order, so the last is exactly PathGeometric::length(). */
         static std::vector<double> arcLengths(const ompl::base::SpaceInformation &si,
                                               const ompl::geometric::PathGeometric &path);
+
+        /** \brief arcLengths(), polling \e ptc before each distance (a distance can be costly: a terrain geodesic):
+            empty if it fired before all were summed. */
+        static std::vector<double> arcLengths(const ompl::base::SpaceInformation &si,
+                                              const ompl::geometric::PathGeometric &path,
+                                              const ompl::base::PlannerTerminationCondition &ptc);
 
         /** \brief The total arc length. */
         double length() const
