@@ -26,6 +26,7 @@ find_package(fcl 0.7 QUIET)
 find_package(assimp QUIET)
 find_package(yaml-cpp QUIET)
 find_package(CLI11 QUIET)
+find_package(tinyxml2 QUIET)
 set(OMPL_EXT_COLLISION ${fcl_FOUND})
 if(NOT assimp_FOUND)
   set(OMPL_EXT_COLLISION OFF)
@@ -40,11 +41,18 @@ if(NOT OMPL_EXT_COLLISION)
 elseif(NOT OMPL_EXT_ENVIRONMENT)
   message(STATUS "ompl_ext: yaml-cpp not found: the environment component is off")
 endif()
+set(OMPL_EXT_ARM ${OMPL_EXT_ENVIRONMENT})
+if(NOT tinyxml2_FOUND)
+  set(OMPL_EXT_ARM OFF)
+  if(OMPL_EXT_ENVIRONMENT)
+    message(STATUS "ompl_ext: tinyxml2 not found: the arm component is off")
+  endif()
+endif()
 # The tool, the tests and the laboratory need every component.
-if(NOT OMPL_EXT_ENVIRONMENT OR NOT CLI11_FOUND)
+if(NOT OMPL_EXT_ARM OR NOT CLI11_FOUND)
   foreach(part TESTS BENCHMARKS FUZZERS)
     if(OMPL_EXT_BUILD_${part})
-      message(STATUS "ompl_ext: OMPL_EXT_BUILD_${part} is off: it needs FCL, Assimp, yaml-cpp and CLI11")
+      message(STATUS "ompl_ext: OMPL_EXT_BUILD_${part} is off: it needs FCL, Assimp, yaml-cpp, tinyxml2 and CLI11")
       set(OMPL_EXT_BUILD_${part} OFF)
     endif()
   endforeach()
@@ -70,10 +78,11 @@ if(OMPL_EXT_SANITIZE OR OMPL_EXT_BUILD_FUZZERS)
   target_link_options(ompl_ext_warnings INTERFACE -fsanitize=address,undefined)
 endif()
 
-# Three components, each a library of its own (find_package(ompl_ext COMPONENTS ...)):
+# Four components, each a library of its own (find_package(ompl_ext COMPONENTS ...)):
 #   core:        local pursuit, its planner, the state spaces, terrain and the formation simulator;
 #   collision:   FCL validity checkers, certified and exact motion checks, meshes (Assimp);
-#   environment: YAML environments and OMPL.app .cfg problems (yaml-cpp).
+#   environment: YAML environments and OMPL.app .cfg problems (yaml-cpp);
+#   arm:         sphere-model arms from URDF/SRDF (tinyxml2), MoveIt scenes and MotionBenchMaker problems.
 function(ompl_ext_component name)
   cmake_parse_arguments(ARG "" "" "SOURCES;PUBLIC;PRIVATE" ${ARGN})
   add_library(ompl_ext_${name} ${ARG_SOURCES})
@@ -143,6 +152,18 @@ add_library(ompl_ext INTERFACE)
 add_library(ompl_ext::ompl_ext ALIAS ompl_ext)
 target_link_libraries(ompl_ext INTERFACE ompl_ext_core ompl_ext_collision ompl_ext_environment)
 endif()
+if(OMPL_EXT_ARM)
+list(APPEND OMPL_EXT_COMPONENTS arm)
+ompl_ext_component(arm
+  SOURCES
+    ompl_ext/arm/ArmScene.cpp
+    ompl_ext/arm/ArmSetup.cpp
+    ompl_ext/arm/ArmValidityChecker.cpp
+    ompl_ext/arm/MotionBenchMakerProblem.cpp
+    ompl_ext/arm/SphereArm.cpp
+  PUBLIC ompl_ext_environment
+  PRIVATE yaml-cpp tinyxml2::tinyxml2)
+endif()
 
 # The command-line tool a user tries first.
 if(OMPL_EXT_ENVIRONMENT AND CLI11_FOUND)
@@ -187,7 +208,7 @@ foreach(component IN LISTS OMPL_EXT_COMPONENTS)
   install(EXPORT ompl_ext_${component}Targets NAMESPACE ompl_ext:: DESTINATION ${OMPL_EXT_CMAKE_DIR})
 endforeach()
 set(OMPL_EXT_HEADER_EXCLUDES)
-foreach(component collision environment)
+foreach(component collision environment arm)
   if(NOT component IN_LIST OMPL_EXT_COMPONENTS)
     list(APPEND OMPL_EXT_HEADER_EXCLUDES PATTERN ${component} EXCLUDE)
   endif()

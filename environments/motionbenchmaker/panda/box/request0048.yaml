@@ -1,0 +1,36 @@
+max_acceleration_scaling_factor: 0
+group_name: panda_arm
+allowed_planning_time: 60
+planner_id: BKPIECEGood
+start_state:
+  joint_state:
+    name: [panda_joint1, panda_joint2, panda_joint3, panda_joint4, panda_joint5, panda_joint6, panda_joint7, panda_finger_joint1, panda_finger_joint2]
+    position: [0, -0.785, 0, -2.356, 0, 1.571, 0.785, 0.065, 0.065]
+  multi_dof_joint_state:
+    twist: []
+    wrench: []
+    joint_names: [virtual_joint]
+    transforms: [{rotation: [0, 0, 0, 1], translation: [0, 0, 0]}]
+max_velocity_scaling_factor: 0
+num_planning_attempts: 2
+goal_constraints:
+  - joint_constraints:
+      - position: -0.2519343425779132
+        joint_name: panda_joint1
+      - position: 1.7628
+        joint_name: panda_joint2
+      - joint_name: panda_joint3
+        position: -0.2108345656788775
+      - joint_name: panda_joint4
+        position: -0.9323083033325974
+      - joint_name: panda_joint5
+        position: 0.4631461600497877
+      - position: 2.648123306026224
+        joint_name: panda_joint6
+      - position: -1.219545855185744
+        joint_name: panda_joint7
+workspace_parameters:
+  max_corner: [1, 1, 1]
+  header:
+    frame_id: ""
+  min_corner: [-1, -1, -1]

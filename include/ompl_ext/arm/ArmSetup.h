@@ -1,0 +1,40 @@
+#ifndef OMPL_EXT_ARM_ARM_SETUP_
+#define OMPL_EXT_ARM_ARM_SETUP_
+
+#include "ompl_ext/arm/ArmScene.h"
+#include "ompl_ext/arm/SphereArm.h"
+#include "ompl_ext/collision/CertifiedMotionValidator.h"
+
+#include <ompl/base/SpaceInformation.h>
+
+#include <memory>
+
+namespace ompl_ext::arm
+{
+    /** \brief How an arm's motions are checked. */
+    enum class ArmMotionCheck
+    {
+        CERTIFIED,  ///< collision::CertifiedMotionValidator with armSweepBound(): sound
+        DISCRETE    ///< OMPL's DiscreteMotionValidator at ArmSetupOptions::samplesPerUnit: not sound
+    };
+
+    /** \brief Options of makeArmSpaceInformation(). */
+    struct ArmSetupOptions
+    {
+        double margin{0.0};  ///< clearance margin δ [m]
+        ArmMotionCheck motionCheck{ArmMotionCheck::CERTIFIED};
+        double samplesPerUnit{32.0};  ///< discrete check: samples per unit of joint-space (L2) distance, VAMP's 32
+    };
+
+    /** \brief The sweep bound of SphereArm::sweep() for collision::CertifiedMotionValidator, uniform along the
+        linear joint motion of a RealVectorStateSpace. */
+    collision::CertifiedMotionValidator::SweepBound armSweepBound(std::shared_ptr<const SphereArm> arm);
+
+    /** \brief A SpaceInformation for \e arm in \e scene: a RealVectorStateSpace with the arm's joint limits, an
+        ArmValidityChecker at options.margin and the motion check options.motionCheck names, set up. */
+    ompl::base::SpaceInformationPtr makeArmSpaceInformation(std::shared_ptr<const SphereArm> arm,
+                                                            std::shared_ptr<const ArmScene> scene,
+                                                            const ArmSetupOptions &options = {});
+}  // namespace ompl_ext::arm
+
+#endif

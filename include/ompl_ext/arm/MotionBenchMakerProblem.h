@@ -1,0 +1,32 @@
+#ifndef OMPL_EXT_ARM_MOTION_BENCH_MAKER_PROBLEM_
+#define OMPL_EXT_ARM_MOTION_BENCH_MAKER_PROBLEM_
+
+#include "ompl_ext/arm/ArmScene.h"
+#include "ompl_ext/arm/SphereArm.h"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace ompl_ext::arm
+{
+    /** \brief One MotionBenchMaker problem: a MoveIt motion plan request (requestNNNN.yaml) and the planning scene
+        beside it (sceneNNNN.yaml, same number, same folder), read as VAMP reads them: the start is the request's
+        `start_state.joint_state` and the goal its first goal constraint's `joint_constraints`, each taken by joint
+        name in the arm's joint order. */
+    struct MotionBenchMakerProblem
+    {
+        std::string requestFile;
+        std::string sceneFile;
+        std::vector<double> start;
+        std::vector<double> goal;
+        std::shared_ptr<ArmScene> scene;
+
+        /** \brief Reads \e requestFile and its scene for \e arm. Throws environment::EnvironmentError naming the file,
+            the line and the key for a file that cannot be read or parsed, a request file not named requestNNNN.yaml,
+            a missing key, or an arm joint the start or goal does not give. */
+        static MotionBenchMakerProblem load(const std::string &requestFile, const SphereArm &arm);
+    };
+}  // namespace ompl_ext::arm
+
+#endif

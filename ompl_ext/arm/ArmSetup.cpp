@@ -1,0 +1,54 @@
+#include "ompl_ext/arm/ArmSetup.h"
+
+#include "ompl_ext/arm/ArmValidityChecker.h"
+
+#include <ompl/base/DiscreteMotionValidator.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+
+#include <cmath>
+#include <stdexcept>
+
+namespace ompl_ext::arm
+{
+    namespace ob = ompl::base;
+
+    collision::CertifiedMotionValidator::SweepBound armSweepBound(std::shared_ptr<const SphereArm> arm)
+    {
+        if (!arm)
+            throw std::invalid_argument("armSweepBound: the arm must not be null");
+        return [arm](const ob::State *a, const ob::State *b) {
+            return collision::SweepProfile::uniform(arm->sweep(a->as<ob::RealVectorStateSpace::StateType>()->values,
+                                                               b->as<ob::RealVectorStateSpace::StateType>()->values));
+        };
+    }
+
+    ob::SpaceInformationPtr makeArmSpaceInformation(std::shared_ptr<const SphereArm> arm,
+                                                    std::shared_ptr<const ArmScene> scene,
+                                                    const ArmSetupOptions &options)
+    {
+        if (!arm)
+            throw std::invalid_argument("makeArmSpaceInformation: the arm must not be null");
+        if (!(options.samplesPerUnit > 0.0) || !std::isfinite(options.samplesPerUnit))
+            throw std::invalid_argument("makeArmSpaceInformation: samplesPerUnit must be finite and positive");
+        auto space = std::make_shared<ob::RealVectorStateSpace>(arm->dimension());
+        ob::RealVectorBounds bounds(arm->dimension());
+        for (unsigned int j = 0; j < arm->dimension(); ++j)
+        {
+            bounds.setLow(j, arm->joints()[j].lower);
+            bounds.setHigh(j, arm->joints()[j].upper);
+            space->setDimensionName(j, arm->joints()[j].name);
+        }
+        space->setBounds(bounds);
+        auto si = std::make_shared<ob::SpaceInformation>(space);
+        si->setStateValidityChecker(std::make_shared<ArmValidityChecker>(si, arm, std::move(scene), options.margin));
+        if (options.motionCheck == ArmMotionCheck::CERTIFIED)
+            si->setMotionValidator(std::make_shared<collision::CertifiedMotionValidator>(si, armSweepBound(arm)));
+        else
+        {
+            si->setStateValidityCheckingResolution(1.0 / (options.samplesPerUnit * space->getMaximumExtent()));
+            si->setMotionValidator(std::make_shared<ob::DiscreteMotionValidator>(si));
+        }
+        si->setup();
+        return si;
+    }
+}  // namespace ompl_ext::arm
