@@ -175,9 +175,11 @@ endif()
 # The independent reference checks (reference/): built once for the experiments and tests, never installed.
 # The stress campaign (benchmarks/StressCampaign.cpp) is also a test, a seeded slice, so the tests build it too.
 if(OMPL_EXT_BUILD_BENCHMARKS OR OMPL_EXT_BUILD_TESTS)
-  add_library(ompl_ext_reference STATIC reference/FineCollisionCheck.cpp)
+  find_package(urdfdom REQUIRED)
+  add_library(ompl_ext_reference STATIC reference/FineCollisionCheck.cpp reference/ArmReference.cpp)
   target_include_directories(ompl_ext_reference PUBLIC ${PROJECT_SOURCE_DIR}/reference)
-  target_link_libraries(ompl_ext_reference PUBLIC ompl_ext PRIVATE ompl_ext_warnings)
+  target_link_libraries(ompl_ext_reference PUBLIC ompl_ext PRIVATE urdfdom::urdfdom_model tinyxml2::tinyxml2 yaml-cpp
+                                                                 ompl_ext_warnings)
   # OMPL.app problems re-checked with meshes read by Assimp here, not by the library's loader.
   add_executable(ompl_ext_omplapp_recheck reference/OmplAppRecheck.cpp)
   target_link_libraries(ompl_ext_omplapp_recheck PRIVATE fcl assimp::assimp Eigen3::Eigen CLI11::CLI11

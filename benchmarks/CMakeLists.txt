@@ -91,3 +91,8 @@ add_executable(ompl_ext_user_checker UserCheckerComparison.cpp RopeShortcut.cpp)
 target_include_directories(ompl_ext_user_checker SYSTEM PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/third_party/ompl)
 target_link_libraries(ompl_ext_user_checker PRIVATE ompl_ext_run_settings ompl_ext_benchmark_problems CLI11::CLI11
                                                      ompl_ext_warnings)
+
+# One state check of the sphere-model Panda per bundled MotionBenchMaker scene (Google Benchmark).
+add_executable(ompl_ext_arm_checks ArmCheckBenchmark.cpp)
+target_compile_definitions(ompl_ext_arm_checks PRIVATE OMPL_EXT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(ompl_ext_arm_checks PRIVATE ompl_ext::arm ompl_ext_reference benchmark::benchmark ompl_ext_warnings)

@@ -6,7 +6,7 @@ packages=(
   g++ cmake make git
   libompl-dev ompl-demos libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
   libeigen3-dev libgtest-dev libbenchmark-dev libcli11-dev nlohmann-json3-dev
-  libfcl-dev libccd-dev liboctomap-dev libyaml-cpp-dev libassimp-dev libtinyxml2-dev
+  libfcl-dev libccd-dev liboctomap-dev libyaml-cpp-dev libassimp-dev libtinyxml2-dev liburdfdom-dev
   python3-matplotlib python3-numpy python3-yaml
   "$@"
 )

@@ -19,7 +19,7 @@ ompl_ext_test_binary(ompl_ext_collision_tests ompl_ext::collision collision/Clea
   collision/SpatialWorldTest.cpp)
 ompl_ext_test_binary(ompl_ext_environment_tests ompl_ext::environment environment/EnvironmentLoaderTest.cpp
   environment/PoseEdgesTest.cpp)
-ompl_ext_test_binary(ompl_ext_arm_tests ompl_ext::arm arm/SphereArmTest.cpp arm/ArmSceneTest.cpp)
+ompl_ext_test_binary(ompl_ext_arm_tests "ompl_ext::arm;ompl_ext_reference" arm/SphereArmTest.cpp arm/ArmSceneTest.cpp)
 ompl_ext_test_binary(ompl_ext_formation_tests ompl_ext_reference formation/FormationSimulatorTest.cpp)
 ompl_ext_test_binary(ompl_ext_spaces_tests ompl_ext::core spaces/DubinsStateSpaceTest.cpp spaces/SphereStateSpaceTest.cpp)
 ompl_ext_test_binary(ompl_ext_terrain_tests ompl_ext::core terrain/TerrainTest.cpp)

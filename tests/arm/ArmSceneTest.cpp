@@ -7,6 +7,7 @@
 #include "ompl_ext/arm/MotionBenchMakerProblem.h"
 #include "ompl_ext/environment/Environment.h"
 
+#include "ArmReference.h"
 #include "ScratchDirectory.h"
 #include "TestScale.h"
 
@@ -431,4 +432,41 @@ TEST(MotionBenchMakerProblem, MalformedFilesNameTheFileLineAndKey)
         errorOf(dir.path(), [&] { oa::MotionBenchMakerProblem::load((dir.path() / "problem.yaml").string(), *arm); })
             .find("problem.yaml:0: file: a MotionBenchMaker request is named requestNNNN.yaml"),
         std::string::npos);
+}
+
+TEST(ArmReference, AgreesWithTheCheckerAwayFromContact)
+{
+    // The experiments' independent re-check (urdfdom, its own kinematics, FCL) and the checker must call the same
+    // states colliding wherever the exact clearance is not within 1e-6 of contact: random states in every bundled
+    // scene, both kinds present.
+    const auto arm = panda();
+    ompl::RNG rng(9);
+    int colliding = 0, free = 0, disagreements = 0;
+    for (const std::string &scene : kScenes)
+    {
+        const auto problem = oa::MotionBenchMakerProblem::load((kPanda / scene / "request0002.yaml").string(), *arm);
+        std::vector<std::string> joints;
+        for (const auto &joint : arm->joints())
+            joints.push_back(joint.name);
+        const ompl_ext::reference::ArmReference reference((kPanda / "panda_spherized.urdf").string(),
+                                                          (kPanda / "panda.srdf").string(), problem.sceneFile, joints);
+        const auto si = oa::makeArmSpaceInformation(arm, problem.scene);
+        const auto checker = std::static_pointer_cast<oa::ArmValidityChecker>(si->getStateValidityChecker());
+        for (int k = 0; k < ompl_ext::test::scaledForSanitizers(1000); ++k)
+        {
+            double q[7];
+            for (unsigned int j = 0; j < 7; ++j)
+                q[j] = rng.uniformReal(arm->joints()[j].lower, arm->joints()[j].upper);
+            const double clearance = checker->sphereClearance(q);
+            if (std::abs(clearance) < 1e-6)
+                continue;
+            const bool collides = reference.collides(q);
+            disagreements += collides != (clearance < 0.0);
+            colliding += collides;
+            free += !collides;
+        }
+    }
+    EXPECT_EQ(disagreements, 0);
+    EXPECT_GT(colliding, 100);
+    EXPECT_GT(free, 100);
 }
