@@ -96,3 +96,7 @@ target_link_libraries(ompl_ext_user_checker PRIVATE ompl_ext_run_settings ompl_e
 add_executable(ompl_ext_arm_checks ArmCheckBenchmark.cpp)
 target_compile_definitions(ompl_ext_arm_checks PRIVATE OMPL_EXT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(ompl_ext_arm_checks PRIVATE ompl_ext::arm ompl_ext_reference benchmark::benchmark ompl_ext_warnings)
+# The optimisers on MotionBenchMaker's Panda problems, every output re-checked by the FCL reference.
+add_executable(ompl_ext_arm_compare ArmComparison.cpp RopeShortcut.cpp)
+target_link_libraries(ompl_ext_arm_compare PRIVATE ompl_ext_run_settings ompl_ext::arm ompl_ext_reference CLI11::CLI11
+                                                   ompl_ext_warnings)
