@@ -50,6 +50,17 @@ def user_checker_section(results, out):
                                    load.settings(results, name))
 
 
+def arm_section(results, out):
+    if not load.exists(results, "arm_comparison.csv"):
+        return
+    checks = context = None
+    if load.exists(results, "arm_checks.json"):
+        bench = load.json_file(results, "arm_checks.json")
+        checks, context = compute.arm_checks(bench["benchmarks"]), bench["context"]
+    render.arm_comparison(out, compute.arm_comparison(load.rows(results, "arm_comparison.csv")),
+                          load.settings(results, "arm_comparison.csv"), checks, context)
+
+
 def obstacle_section(results, out):
     files = sorted(f for f in os.listdir(results) if f.startswith("obstacle_comparison") and f.endswith(".csv"))
     if not files:
@@ -178,9 +189,9 @@ def fuzz_section(results, out):
     render.fuzz(out, load.rows(results, "fuzz.csv"), settings)
 
 
-SECTIONS = (paper_section, open_space_section, obstacle_section, spaces_section, user_checker_section, planner_section,
-            spatial_planner_section, scaling_section, terrain_section, formation_section, deadlines_section,
-            throughput_section, stress_section, fuzz_section)
+SECTIONS = (paper_section, open_space_section, obstacle_section, spaces_section, user_checker_section, arm_section,
+            planner_section, spatial_planner_section, scaling_section, terrain_section, formation_section,
+            deadlines_section, throughput_section, stress_section, fuzz_section)
 
 
 def main():

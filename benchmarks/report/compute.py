@@ -441,3 +441,51 @@ def throughput(rows):
                       "matching": int(runs[2]["matching_outputs"]), "optimizations": int(runs[2]["optimizations"])})
     return table
 
+
+
+def arm_comparison(rows):
+    """Per scene, motion check and method, over the problems every method ran on: the median joint-space length and
+    time, the median per-problem ratios to simplifyMax's length and time, the median motion checks and microseconds
+    per motion check, the outputs the independent re-check finds colliding, and those failing their own check or the
+    certified check at half the margin."""
+    groups = collections.defaultdict(list)
+    for r in rows:
+        groups[(r["scene"], r["check"], r["method"])].append(r)
+    keys = list(dict.fromkeys((r["scene"], r["check"]) for r in rows))
+    methods = list(dict.fromkeys(r["method"] for r in rows))
+    table = []
+    for scene, check in keys:
+        base = {r["problem"]: r for r in groups[(scene, check, "simplifyMax")]}
+        for m in methods:
+            g = [r for r in groups[(scene, check, m)] if r["problem"] in base]
+            if not g:
+                continue
+            table.append({
+                "scene": scene, "check": check, "method": m, "count": len(g),
+                "length": median(float(r["length"]) for r in g),
+                "length_ratio": median(float(r["length"]) / float(base[r["problem"]]["length"]) for r in g),
+                "shorter": sum(float(r["length"]) < float(base[r["problem"]]["length"]) for r in g),
+                "seconds": median(float(r["seconds"]) for r in g),
+                "time_ratio": median(float(r["seconds"]) / float(base[r["problem"]]["seconds"]) for r in g),
+                "checks": median(int(r["motion_checks"]) for r in g),
+                "us_per_check": median(1e6 * float(r["seconds"]) / max(1, int(r["motion_checks"])) for r in g),
+                "colliding": sum(int(r["reference_colliding_samples"]) > 0 for r in g),
+                "own_check": sum(int(r["own_check"]) for r in g),
+                "half_margin": sum(int(r["certified_half_margin"]) for r in g),
+            })
+    return table
+
+
+def arm_checks(benchmarks):
+    """Google Benchmark's rows of ompl_ext_arm_checks: {scene: {benchmark: microseconds}}, and the valid fraction of
+    the states isValid was timed on."""
+    table = collections.defaultdict(dict)
+    for b in benchmarks:
+        if b.get("run_type", "iteration") != "iteration":
+            continue
+        kind, _, scene = b["name"].partition("/")
+        scale = {"ns": 1e-3, "us": 1.0, "ms": 1e3}[b["time_unit"]]
+        table[scene or "all"][kind] = b["real_time"] * scale
+        if "valid_fraction" in b:
+            table[scene]["valid_fraction"] = b["valid_fraction"]
+    return dict(table)

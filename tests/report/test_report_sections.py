@@ -327,6 +327,27 @@ class UserChecker(Section):
         self.assertIn("at steps of 0.02 of the input's length", text)
 
 
+class Arm(Section):
+    def test_ratios_recheck_counts_and_state_checks(self):
+        # LocalPursuit against simplifyMax: lengths 3/4 and 5.5/5 (median of two ratios 0.925), times 2x and 0.5x
+        # (median 1.25); on problem 2 the re-check finds 3 colliding samples and the half-margin check fails.
+        table = {r["method"]: r for r in compute.arm_comparison(load.rows(self.results, "arm_comparison.csv"))}
+        pursuit = table["LocalPursuit"]
+        self.assertAlmostEqual(pursuit["length_ratio"], 0.925)
+        self.assertAlmostEqual(pursuit["time_ratio"], 1.25)
+        self.assertEqual((pursuit["shorter"], pursuit["colliding"], pursuit["half_margin"]), (1, 1, 1))
+        self.assertAlmostEqual(pursuit["us_per_check"], 0.5 * (400 + 250))
+        text = self.rendered(make_report.arm_section)
+        self.assertIn("| box | certified | LocalPursuit | 2 | 4.250 | 0.9250 | 1/2 | 15.00 | 1.25 | 45 | 325.0 | "
+                      "1/2 | 2/2 | 1/2 |", text)
+        self.assertIn("| box | 1.50 | 2.50 | 10.00 | 0.75 |", text)
+        self.assertIn("The first 2 requests", text)
+        self.assertIn("at most 7 s", text)
+        self.assertIn("a margin of 0.003 m", text)
+        self.assertIn("at 99 samples per unit", text)
+        self.assertIn("at steps of 0.02 of the input's length", text)
+
+
 class Deadlines(Section):
     def test_percentiles_and_the_overshoot_beyond_the_longest_check(self):
         # LocalPursuit::optimize overshoots by 0.5, -1 and 0.1 ms with longest checks 0.25, 0.25 and 0.05 ms.
@@ -368,7 +389,7 @@ class WholeReport(Section):
         for heading in ("## The paper's experiments", "## Optimiser comparison v1", "## Optimiser comparison among "
                         "obstacles", "## Optimiser comparison on spaces a user brings", "## Cost against input size",
                         "## Uneven terrain", "## The robot formation", "## Reliability at scale", "## Fuzzing",
-                        "## On the user's own checker"):
+                        "## On the user's own checker", "## Manipulators: MotionBenchMaker's Panda"):
             self.assertIn(heading, report)
 
 
