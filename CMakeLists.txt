@@ -166,9 +166,9 @@ ompl_ext_component(arm
 endif()
 
 # The command-line tool a user tries first.
-if(OMPL_EXT_ENVIRONMENT AND CLI11_FOUND)
+if(OMPL_EXT_ARM AND CLI11_FOUND)
   add_executable(ompl_ext_optimize ompl_ext/tools/OptimizeTool.cpp)
-  target_link_libraries(ompl_ext_optimize PRIVATE ompl_ext CLI11::CLI11 ompl_ext_warnings)
+  target_link_libraries(ompl_ext_optimize PRIVATE ompl_ext ompl_ext::arm CLI11::CLI11 ompl_ext_warnings)
   install(TARGETS ompl_ext_optimize RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()
 

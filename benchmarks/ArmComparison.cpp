@@ -6,7 +6,6 @@
 // certified check at half the margin.
 #include "ompl_ext/LocalPursuit.h"
 #include "ompl_ext/arm/ArmSetup.h"
-#include "ompl_ext/arm/ArmValidityChecker.h"
 #include "ompl_ext/arm/MotionBenchMakerProblem.h"
 
 #include "ArmReference.h"
@@ -150,16 +149,15 @@ int main(int argc, char **argv)
             char name[32];
             std::snprintf(name, sizeof(name), "/request%04u.yaml", index);
             const auto problem = oa::MotionBenchMakerProblem::load(folder + "/" + scene + name, *arm);
-            const auto probe = oa::makeArmSpaceInformation(arm, problem.scene);
-            const auto checker = std::static_pointer_cast<oa::ArmValidityChecker>(probe->getStateValidityChecker());
-            const double closest =
-                std::min(checker->sphereClearance(problem.start.data()), checker->sphereClearance(problem.goal.data()));
-            if (!(closest > 0.0))
+            // As VAMP, problems whose start or goal the spheres put in collision are left out.
+            const std::optional<double> fitted =
+                oa::armProblemMargin(arm, problem.scene, problem.start, problem.goal, margin);
+            if (!fitted)
             {
                 ++skipped[scene];
                 continue;
             }
-            const double delta = std::min(margin, 0.5 * closest);
+            const double delta = *fitted;
             const ompl_ext::reference::ArmReference reference(urdf, srdf, problem.sceneFile, joints);
             oa::ArmSetupOptions halfOptions;
             halfOptions.margin = 0.5 * delta;

@@ -88,3 +88,16 @@ add_test(NAME Tools.OmplAppFilesAreCheckedSoundlyByDefault
 set_tests_properties(Tools.OmplAppFilesAreCheckedSoundlyByDefault PROPERTIES
                      PASS_REGULAR_EXPRESSION "motion check certified, clearance 0\\.0[0-9]*[1-9]"
                      FAIL_REGULAR_EXPRESSION "not sound")
+# A MotionBenchMaker request is a problem file: the Panda beside it, the certified arm check at the default margin;
+# the discrete check at VAMP's resolution is said not to be sound.
+add_test(NAME Tools.OptimizesAMotionBenchMakerRequest
+         COMMAND ompl_ext_optimize ${PROJECT_SOURCE_DIR}/environments/motionbenchmaker/panda/box/request0003.yaml
+                 --seed 1 --time 30 --out ${CMAKE_CURRENT_BINARY_DIR}/panda_box_3.path)
+set_tests_properties(Tools.OptimizesAMotionBenchMakerRequest PROPERTIES
+                     PASS_REGULAR_EXPRESSION "motion check certified, clearance 0\\.002.*LocalPursuit: CONVERGED"
+                     FAIL_REGULAR_EXPRESSION "not sound")
+add_test(NAME Tools.SaysTheArmsDiscreteCheckIsNotSound
+         COMMAND ompl_ext_optimize ${PROJECT_SOURCE_DIR}/environments/motionbenchmaker/panda/box/request0003.yaml
+                 --seed 1 --time 5 --motion-check discrete --out ${CMAKE_CURRENT_BINARY_DIR}/panda_box_3_discrete.path)
+set_tests_properties(Tools.SaysTheArmsDiscreteCheckIsNotSound PROPERTIES
+                     PASS_REGULAR_EXPRESSION "32 samples per unit of joint-space distance\\) is not sound")

@@ -5,6 +5,7 @@
 #include <ompl/base/DiscreteMotionValidator.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -20,6 +21,21 @@ namespace ompl_ext::arm
             return collision::SweepProfile::uniform(arm->sweep(a->as<ob::RealVectorStateSpace::StateType>()->values,
                                                                b->as<ob::RealVectorStateSpace::StateType>()->values));
         };
+    }
+
+    std::optional<double> armProblemMargin(std::shared_ptr<const SphereArm> arm, std::shared_ptr<const ArmScene> scene,
+                                           const std::vector<double> &start, const std::vector<double> &goal,
+                                           double margin)
+    {
+        const ob::SpaceInformationPtr si = makeArmSpaceInformation(arm, std::move(scene));
+        const auto checker = std::static_pointer_cast<ArmValidityChecker>(si->getStateValidityChecker());
+        if (start.size() != arm->dimension() || goal.size() != arm->dimension())
+            throw std::invalid_argument("armProblemMargin: the start and the goal need " +
+                                        std::to_string(arm->dimension()) + " joint angles");
+        const double closest = std::min(checker->sphereClearance(start.data()), checker->sphereClearance(goal.data()));
+        if (!(closest > 0.0))
+            return std::nullopt;
+        return std::min(margin, 0.5 * closest);
     }
 
     ob::SpaceInformationPtr makeArmSpaceInformation(std::shared_ptr<const SphereArm> arm,

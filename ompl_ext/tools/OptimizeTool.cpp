@@ -1,23 +1,77 @@
 // ompl_ext_optimize ENV [--initial PATH] [--planner NAME] [--motion-check NAME] [--seed N] [--out FILE]: plan (or read)
-// an initial path in an environment file, shorten it by local pursuit, print the Summary and write the path
-// (printAsMatrix).
+// an initial path in an environment file or a MotionBenchMaker request, shorten it by local pursuit, print the
+// Summary and write the path (printAsMatrix).
 #include "ompl_ext/LocalPursuit.h"
 #include "ompl_ext/PlannerRegistry.h"
+#include "ompl_ext/arm/ArmSetup.h"
+#include "ompl_ext/arm/MotionBenchMakerProblem.h"
 #include "ompl_ext/environment/EnvironmentLoader.h"
 
 #include <CLI/CLI.hpp>
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
+#include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <optional>
+#include <regex>
 
 namespace
 {
     namespace ob = ompl::base;
     namespace og = ompl::geometric;
     namespace oe = ompl_ext::environment;
+    namespace oa = ompl_ext::arm;
+
+    bool isMotionBenchMakerRequest(const std::string &file)
+    {
+        return std::regex_match(std::filesystem::path(file).filename().string(), std::regex("request[0-9]+\\.yaml"));
+    }
+
+    /** The problem of a MotionBenchMaker request for the sphere-model arm in \e urdf and \e srdf (default: the
+        Panda beside the request's scene folder), with the certified arm check at the default margin (or
+        \e clearance), or with the discrete check at VAMP's resolution. */
+    og::SimpleSetupPtr armSetup(const std::string &request, std::string urdf, std::string srdf,
+                                const std::string &motionCheck, double clearance)
+    {
+        const std::filesystem::path robot = std::filesystem::path(request).parent_path().parent_path();
+        if (urdf.empty())
+            urdf = (robot / "panda_spherized.urdf").string();
+        if (srdf.empty())
+            srdf = (robot / "panda.srdf").string();
+        const auto arm = oa::SphereArm::fromUrdf(urdf, srdf);
+        const auto problem = oa::MotionBenchMakerProblem::load(request, *arm);
+        oa::ArmSetupOptions options;
+        if (motionCheck == "discrete")
+            options.motionCheck = oa::ArmMotionCheck::DISCRETE;
+        else if (motionCheck != "file" && motionCheck != "certified" && motionCheck != "strict")
+            throw std::invalid_argument("--motion-check " + motionCheck +
+                                        ": an arm is checked 'certified' (the default) or 'discrete'");
+        const std::optional<double> margin = oa::armProblemMargin(arm, problem.scene, problem.start, problem.goal);
+        if (!margin)
+            throw oe::EnvironmentError(request, 0, "start_state",
+                                       "the start or the goal is in collision under the arm's spheres");
+        options.margin = clearance >= 0.0 ? clearance : *margin;
+        std::cerr << "ompl_ext_optimize: motion check "
+                  << (options.motionCheck == oa::ArmMotionCheck::CERTIFIED ? "certified" : "discrete") << ", clearance "
+                  << options.margin << "\n";
+        if (options.motionCheck == oa::ArmMotionCheck::DISCRETE)
+            std::cerr << "ompl_ext_optimize: warning: the discrete check (" << options.samplesPerUnit
+                      << " samples per unit of joint-space distance) is not sound: a motion it accepts may collide "
+                         "between its samples\n";
+        auto setup = std::make_shared<og::SimpleSetup>(oa::makeArmSpaceInformation(arm, problem.scene, options));
+        ob::ScopedState<> start(setup->getSpaceInformation()), goal(setup->getSpaceInformation());
+        for (unsigned int j = 0; j < arm->dimension(); ++j)
+        {
+            start[j] = problem.start[j];
+            goal[j] = problem.goal[j];
+        }
+        setup->setStartAndGoalStates(start, goal);
+        setup->setup();
+        return setup;
+    }
 }  // namespace
 
 int main(int argc, char **argv)
@@ -27,7 +81,12 @@ int main(int argc, char **argv)
     unsigned int seed = 1;
     double planTime = 5.0, optimizeTime = 10.0, clearance = -1.0;
     bool verbose = false;
-    app.add_option("environment", environmentFile, "environment file (.yaml, .yml or .cfg)")->required();
+    std::string urdf, srdf;
+    app.add_option("environment", environmentFile,
+                   "environment file (.yaml, .yml or .cfg), or a MotionBenchMaker request (requestNNNN.yaml)")
+        ->required();
+    app.add_option("--urdf", urdf, "MotionBenchMaker request: the spherised arm (default: the Panda beside it)");
+    app.add_option("--srdf", srdf, "MotionBenchMaker request: the arm's SRDF (default: the Panda's beside it)");
     app.add_option("--initial", initialFile,
                    "initial path (printAsMatrix rows); default: the file's initial_path, else plan one");
     // Any registered planner but LocalPursuitPlanner, whose paths are already pursued.
@@ -61,25 +120,35 @@ int main(int argc, char **argv)
     ompl::RNG::setSeed(seed);
     try
     {
-        oe::Environment env = oe::loadEnvironment(environmentFile);
-        if (!initialFile.empty())
-            env.initialPath = initialFile;
-        oe::chooseMotionCheck(env, motionCheck, clearance);
-        const double defaultMargin = env.clearance;
-        const bool lowered = oe::fitMarginToInitialPath(env);
-        std::cerr << "ompl_ext_optimize: motion check " << oe::toString(env.motionCheck) << ", clearance "
-                  << env.clearance;
-        if (lowered)
-            std::cerr << " (the default " << defaultMargin << " lowered to where the initial path is valid)";
-        std::cerr << "\n";
-        if (const std::string warning = oe::unsoundCheckWarning(env); !warning.empty())
-            std::cerr << "ompl_ext_optimize: " << warning << "\n";
-        og::SimpleSetupPtr setup = env.makeSimpleSetup();
+        const bool arm = isMotionBenchMakerRequest(environmentFile);
+        if (arm && !initialFile.empty())
+            throw std::invalid_argument("--initial is not available for a MotionBenchMaker request");
+        std::optional<oe::Environment> env;
+        og::SimpleSetupPtr setup;
+        if (arm)
+            setup = armSetup(environmentFile, urdf, srdf, motionCheck, clearance);
+        else
+        {
+            env = oe::loadEnvironment(environmentFile);
+            if (!initialFile.empty())
+                env->initialPath = initialFile;
+            oe::chooseMotionCheck(*env, motionCheck, clearance);
+            const double defaultMargin = env->clearance;
+            const bool lowered = oe::fitMarginToInitialPath(*env);
+            std::cerr << "ompl_ext_optimize: motion check " << oe::toString(env->motionCheck) << ", clearance "
+                      << env->clearance;
+            if (lowered)
+                std::cerr << " (the default " << defaultMargin << " lowered to where the initial path is valid)";
+            std::cerr << "\n";
+            if (const std::string warning = oe::unsoundCheckWarning(*env); !warning.empty())
+                std::cerr << "ompl_ext_optimize: " << warning << "\n";
+            setup = env->makeSimpleSetup();
+        }
         const ob::SpaceInformationPtr &si = setup->getSpaceInformation();
 
         og::PathGeometric path(si);
-        if (!env.initialPath.empty())
-            path = env.loadInitialPath(si);
+        if (env && !env->initialPath.empty())
+            path = env->loadInitialPath(si);
         else
         {
             ob::PlannerPtr planner = ompl_ext::makePlanner(plannerName, si);
@@ -99,9 +168,9 @@ int main(int argc, char **argv)
         const ompl_ext::LocalPursuit::Summary summary =
             pursuit.optimize(path, ob::timedPlannerTerminationCondition(optimizeTime));
         std::cerr << summary.fullReport() << "\n";
-        if (!std::isnan(env.referenceLength()))
-            std::cerr << "length / reference (" << (env.optimum ? "optimum" : "best known")
-                      << "): " << path.length() / env.referenceLength() << "\n";
+        if (env && !std::isnan(env->referenceLength()))
+            std::cerr << "length / reference (" << (env->optimum ? "optimum" : "best known")
+                      << "): " << path.length() / env->referenceLength() << "\n";
         if (outFile.empty())
             path.printAsMatrix(std::cout << std::setprecision(17));
         else

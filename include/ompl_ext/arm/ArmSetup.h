@@ -8,6 +8,8 @@
 #include <ompl/base/SpaceInformation.h>
 
 #include <memory>
+#include <optional>
+#include <vector>
 
 namespace ompl_ext::arm
 {
@@ -25,6 +27,16 @@ namespace ompl_ext::arm
         ArmMotionCheck motionCheck{ArmMotionCheck::CERTIFIED};
         double samplesPerUnit{32.0};  ///< discrete check: samples per unit of joint-space (L2) distance, VAMP's 32
     };
+
+    /** \brief The default clearance margin δ of an arm problem [m], before armProblemMargin() lowers it. */
+    constexpr double kDefaultArmMargin = 0.002;
+
+    /** \brief \e margin, lowered to half the smaller sphere clearance of \e start and \e goal (joint angles) in
+        \e scene where that is smaller, so that both stay valid; nothing if either is in collision. Throws
+        std::invalid_argument if \e start or \e goal does not have arm->dimension() angles. */
+    std::optional<double> armProblemMargin(std::shared_ptr<const SphereArm> arm, std::shared_ptr<const ArmScene> scene,
+                                           const std::vector<double> &start, const std::vector<double> &goal,
+                                           double margin = kDefaultArmMargin);
 
     /** \brief The sweep bound of SphereArm::sweep() for collision::CertifiedMotionValidator, uniform along the
         linear joint motion of a RealVectorStateSpace. */
