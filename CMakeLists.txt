@@ -160,6 +160,7 @@ ompl_ext_component(arm
     ompl_ext/arm/ArmSetup.cpp
     ompl_ext/arm/ArmValidityChecker.cpp
     ompl_ext/arm/MotionBenchMakerProblem.cpp
+    ompl_ext/arm/MotionBenchMakerSetup.cpp
     ompl_ext/arm/SphereArm.cpp
   PUBLIC ompl_ext_environment
   PRIVATE yaml-cpp tinyxml2::tinyxml2)

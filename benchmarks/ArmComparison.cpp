@@ -169,8 +169,21 @@ int main(int argc, char **argv)
                 options.motionCheck =
                     check == "certified" ? oa::ArmMotionCheck::CERTIFIED : oa::ArmMotionCheck::DISCRETE;
                 const auto si = oa::makeArmSpaceInformation(arm, problem.scene, options);
-                auto counter = std::make_shared<bm::CountingMotionValidator>(si, si->getMotionValidator());
-                si->setMotionValidator(counter);
+                // Counted so that LocalPursuit still sees the discrete check as one (it refines it and rechecks
+                // its output at a finer resolution).
+                std::function<unsigned long()> count;
+                if (options.motionCheck == oa::ArmMotionCheck::DISCRETE)
+                {
+                    auto counter = std::make_shared<bm::CountingDiscreteMotionValidator>(si);
+                    si->setMotionValidator(counter);
+                    count = [counter] { return counter->count; };
+                }
+                else
+                {
+                    auto counter = std::make_shared<bm::CountingMotionValidator>(si, si->getMotionValidator());
+                    si->setMotionValidator(counter);
+                    count = [counter] { return counter->count; };
+                }
                 og::SimpleSetup ss(si);
                 ob::ScopedState<> start(si), goal(si);
                 for (unsigned int j = 0; j < arm->dimension(); ++j)
@@ -190,11 +203,11 @@ int main(int argc, char **argv)
                 {
                     og::PathGeometric path = raw;
                     bm::clearCaches(*si);
-                    const unsigned long before = counter->count;
+                    const unsigned long before = count();
                     const ompl::time::point begin = ompl::time::now();
                     optimize(si, path);
                     const double elapsed = ompl::time::seconds(ompl::time::now() - begin);
-                    const unsigned long used = counter->count - before;
+                    const unsigned long used = count() - before;
                     const bool own = path.check();
                     const unsigned int hits =
                         reference.collidingSamples(waypoints(path, arm->dimension()), denseSamples);

@@ -13,6 +13,7 @@
 
 #include "ompl_ext/LocalPursuitPlanner.h"
 #include "ompl_ext/PlannerRegistry.h"
+#include "ompl_ext/arm/MotionBenchMakerSetup.h"
 #include "ompl_ext/environment/EnvironmentLoader.h"
 
 #include <CLI/CLI.hpp>
@@ -27,6 +28,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iomanip>
 #include <iostream>
 #include <map>
@@ -190,6 +192,38 @@ namespace
         return params;
     }
 
+    /** \brief One problem of the harness under the settings' motion check and margin, and how to set it up. */
+    struct Problem
+    {
+        std::string name;     ///< the log's name: the environment file's stem, or a request's scene and number
+        std::string check;    ///< the motion check's name
+        double clearance{0};  ///< the margin δ it runs at
+        std::string warning;  ///< one line if the check is not sound, else empty
+        /** The SimpleSetup. Only a unit's process calls it: a SimpleSetup draws OMPL's random seeds, which the
+            parent must not do before it forks the seeded units. */
+        std::function<og::SimpleSetupPtr()> setUp;
+    };
+
+    /** \brief \e file (an environment file or a MotionBenchMaker request) as \e settings ask. */
+    Problem loadProblem(const Settings &settings, const std::string &file)
+    {
+        if (ompl_ext::arm::isMotionBenchMakerRequest(file))
+        {
+            ompl_ext::arm::MotionBenchMakerSetupOptions options;
+            options.motionCheck = ompl_ext::arm::armMotionCheckNamed(settings.check);
+            if (settings.clearance >= 0.0)
+                options.margin = settings.clearance;
+            const auto arm = std::make_shared<const ompl_ext::arm::MotionBenchMakerSetup>(
+                ompl_ext::arm::makeMotionBenchMakerSetup(file, options));
+            return {"panda_" + arm->name, ompl_ext::arm::toString(arm->motionCheck), arm->margin,
+                    ompl_ext::arm::unsoundCheckWarning(arm->motionCheck), [arm] { return arm->makeSimpleSetup(); }};
+        }
+        auto env = std::make_shared<oe::Environment>(oe::loadEnvironment(file));
+        oe::chooseMotionCheck(*env, settings.check, settings.clearance);
+        return {fs::path(file).stem().string(), oe::toString(env->motionCheck), env->clearance,
+                oe::unsoundCheckWarning(*env), [env] { return env->makeSimpleSetup(); }};
+    }
+
     /** Checks every parameter against a planner built on the first problem, in a child process: building a
         planner starts OMPL's generator, which then could not be seeded. Exits with a message on the first
         unknown parameter or rejected value. */
@@ -202,7 +236,7 @@ namespace
         if (pid == 0)
         {
             ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
-            const og::SimpleSetupPtr setup = oe::loadEnvironment(settings.files.front()).makeSimpleSetup();
+            const og::SimpleSetupPtr setup = loadProblem(settings, settings.files.front()).setUp();
             for (const auto &[planner, params] : settings.plannerParams)
             {
                 const ob::PlannerPtr probe = makePlanner(planner, setup->getSpaceInformation());
@@ -248,18 +282,17 @@ namespace
     {
         ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
         ompl::RNG::setSeed(settings.seed * 1000003u + static_cast<unsigned int>(unit.index));
-        oe::Environment env = oe::loadEnvironment(file);
-        oe::chooseMotionCheck(env, settings.check, settings.clearance);
-        og::SimpleSetupPtr setup = env.makeSimpleSetup();
+        const Problem loaded = loadProblem(settings, file);
+        const og::SimpleSetupPtr setup = loaded.setUp();
         ompl::tools::Benchmark benchmark(*setup, problem);
         // The settings the report states, stored in the log (and by ompl_benchmark_statistics in the experiments
         // table).
         std::ostringstream interval, margin;
         interval << settings.progressInterval;
-        margin << std::setprecision(17) << env.clearance;
+        margin << std::setprecision(17) << loaded.clearance;
         benchmark.addExperimentParameter("jobs", "INTEGER", std::to_string(settings.jobs));
         benchmark.addExperimentParameter("progress_interval", "REAL", interval.str());
-        benchmark.addExperimentParameter("motion_check", "TEXT", oe::toString(env.motionCheck));
+        benchmark.addExperimentParameter("motion_check", "TEXT", loaded.check);
         benchmark.addExperimentParameter("clearance", "REAL", margin.str());
         const ob::PlannerPtr planner = makePlanner(unit.planner, setup->getSpaceInformation());
         if (const auto params = settings.plannerParams.find(unit.planner); params != settings.plannerParams.end())
@@ -383,7 +416,7 @@ namespace
     void benchmarkProblem(const Settings &settings, const std::string &file, const fs::path &scratch,
                           unsigned long &nextUnit)
     {
-        const std::string problem = fs::path(file).stem().string();
+        const std::string problem = loadProblem(settings, file).name;
         const std::vector<Unit> units = unitsOf(settings, problem, scratch, nextUnit);
         const UnitResults results = runUnits(settings, file, problem, units);
         if (results.logs.empty() && results.crashes.empty())
@@ -410,7 +443,8 @@ int main(int argc, char **argv)
 {
     CLI::App app{"Benchmark planners on environment files with ompl::tools::Benchmark; one .log per problem"};
     Settings settings;
-    app.add_option("environments", settings.files, "environment files (.yaml or OMPL.app .cfg)")
+    app.add_option("environments", settings.files,
+                   "environment files (.yaml or OMPL.app .cfg) or MotionBenchMaker requests (requestNNNN.yaml)")
         ->required()
         ->check(CLI::ExistingFile);
     app.add_option("--planners", settings.planners, "planners to run")
@@ -444,10 +478,9 @@ int main(int argc, char **argv)
     for (const std::string &file : settings.files)
         try
         {
-            oe::Environment env = oe::loadEnvironment(file);
-            oe::chooseMotionCheck(env, settings.check, settings.clearance);
-            if (const std::string warning = oe::unsoundCheckWarning(env); !warning.empty())
-                std::cerr << "ompl_ext_benchmark: " << env.name << ": " << warning << std::endl;
+            const Problem problem = loadProblem(settings, file);
+            if (!problem.warning.empty())
+                std::cerr << "ompl_ext_benchmark: " << problem.name << ": " << problem.warning << std::endl;
         }
         catch (const std::exception &e)
         {

@@ -29,7 +29,8 @@ target_include_directories(ompl_ext_benchmark_log PUBLIC ${CMAKE_CURRENT_SOURCE_
 target_link_libraries(ompl_ext_benchmark_log PUBLIC ompl::ompl PRIVATE ompl_ext_warnings)
 
 add_executable(ompl_ext_benchmark BenchmarkHarness.cpp)
-target_link_libraries(ompl_ext_benchmark PRIVATE ompl_ext_benchmark_log ompl_ext::ompl_ext CLI11::CLI11 ompl_ext_warnings)
+target_link_libraries(ompl_ext_benchmark PRIVATE ompl_ext_benchmark_log ompl_ext::ompl_ext ompl_ext::arm CLI11::CLI11
+                                                 ompl_ext_warnings)
 
 if(OMPL_EXT_BUILD_TESTS)
   add_test(NAME BenchmarkHarness.ArgumentsShardsAndSeeds

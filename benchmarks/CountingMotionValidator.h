@@ -1,6 +1,7 @@
 #ifndef OMPL_EXT_BENCHMARKS_COUNTING_MOTION_VALIDATOR_
 #define OMPL_EXT_BENCHMARKS_COUNTING_MOTION_VALIDATOR_
 
+#include <ompl/base/DiscreteMotionValidator.h>
 #include <ompl/base/MotionValidator.h>
 
 #include <utility>
@@ -39,6 +40,28 @@ namespace ompl_ext::benchmarks
 
     private:
         ompl::base::MotionValidatorPtr inner_;
+    };
+
+    /** OMPL's discrete motion check, counting its calls; a DiscreteMotionValidator still, as the user's is. */
+    class CountingDiscreteMotionValidator : public ompl::base::DiscreteMotionValidator
+    {
+    public:
+        using ompl::base::DiscreteMotionValidator::DiscreteMotionValidator;
+
+        bool checkMotion(const ompl::base::State *s1, const ompl::base::State *s2) const override
+        {
+            ++count;
+            return ompl::base::DiscreteMotionValidator::checkMotion(s1, s2);
+        }
+
+        bool checkMotion(const ompl::base::State *s1, const ompl::base::State *s2,
+                         std::pair<ompl::base::State *, double> &lastValid) const override
+        {
+            ++count;
+            return ompl::base::DiscreteMotionValidator::checkMotion(s1, s2, lastValid);
+        }
+
+        mutable unsigned long count{0};
     };
 }  // namespace ompl_ext::benchmarks
 

@@ -511,28 +511,6 @@ namespace
         return p;
     }
 
-    /** OMPL's discrete motion check, counting its calls; a DiscreteMotionValidator still, as the user's is. */
-    class CountingDiscreteMotionValidator : public ob::DiscreteMotionValidator
-    {
-    public:
-        using ob::DiscreteMotionValidator::DiscreteMotionValidator;
-
-        bool checkMotion(const ob::State *s1, const ob::State *s2) const override
-        {
-            ++count;
-            return ob::DiscreteMotionValidator::checkMotion(s1, s2);
-        }
-
-        bool checkMotion(const ob::State *s1, const ob::State *s2,
-                         std::pair<ob::State *, double> &lastValid) const override
-        {
-            ++count;
-            return ob::DiscreteMotionValidator::checkMotion(s1, s2, lastValid);
-        }
-
-        mutable unsigned long count{0};
-    };
-
     // ---- the methods ----
 
     /** LocalPursuit with the user's checker behind collision::ClearanceMotionValidator (problems whose checker tells
@@ -626,7 +604,7 @@ int main(int argc, char **argv)
         if (!only.empty() && std::find(only.begin(), only.end(), p.name) == only.end())
             continue;
         problemNames.push_back(p.name);
-        auto counter = std::make_shared<CountingDiscreteMotionValidator>(p.si);
+        auto counter = std::make_shared<bm::CountingDiscreteMotionValidator>(p.si);
         p.si->setMotionValidator(counter);
         std::vector<std::pair<std::string, og::PathGeometric>> inputs;
         for (std::size_t k = 0; k < p.givenPaths.size(); ++k)

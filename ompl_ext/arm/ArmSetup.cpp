@@ -23,16 +23,41 @@ namespace ompl_ext::arm
         };
     }
 
+    namespace
+    {
+        std::shared_ptr<ob::RealVectorStateSpace> jointSpace(const SphereArm &arm)
+        {
+            auto space = std::make_shared<ob::RealVectorStateSpace>(arm.dimension());
+            ob::RealVectorBounds bounds(arm.dimension());
+            for (unsigned int j = 0; j < arm.dimension(); ++j)
+            {
+                bounds.setLow(j, arm.joints()[j].lower);
+                bounds.setHigh(j, arm.joints()[j].upper);
+                space->setDimensionName(j, arm.joints()[j].name);
+            }
+            space->setBounds(bounds);
+            return space;
+        }
+    }  // namespace
+
+    double armEndpointClearance(std::shared_ptr<const SphereArm> arm, std::shared_ptr<const ArmScene> scene,
+                                const std::vector<double> &start, const std::vector<double> &goal)
+    {
+        if (!arm)
+            throw std::invalid_argument("armEndpointClearance: the arm must not be null");
+        if (start.size() != arm->dimension() || goal.size() != arm->dimension())
+            throw std::invalid_argument("armEndpointClearance: the start and the goal need " +
+                                        std::to_string(arm->dimension()) + " joint angles");
+        const auto si = std::make_shared<ob::SpaceInformation>(jointSpace(*arm));
+        const ArmValidityChecker checker(si, arm, std::move(scene), 0.0);
+        return std::min(checker.sphereClearance(start.data()), checker.sphereClearance(goal.data()));
+    }
+
     std::optional<double> armProblemMargin(std::shared_ptr<const SphereArm> arm, std::shared_ptr<const ArmScene> scene,
                                            const std::vector<double> &start, const std::vector<double> &goal,
                                            double margin)
     {
-        const ob::SpaceInformationPtr si = makeArmSpaceInformation(arm, std::move(scene));
-        const auto checker = std::static_pointer_cast<ArmValidityChecker>(si->getStateValidityChecker());
-        if (start.size() != arm->dimension() || goal.size() != arm->dimension())
-            throw std::invalid_argument("armProblemMargin: the start and the goal need " +
-                                        std::to_string(arm->dimension()) + " joint angles");
-        const double closest = std::min(checker->sphereClearance(start.data()), checker->sphereClearance(goal.data()));
+        const double closest = armEndpointClearance(std::move(arm), std::move(scene), start, goal);
         if (!(closest > 0.0))
             return std::nullopt;
         return std::min(margin, 0.5 * closest);
@@ -46,15 +71,7 @@ namespace ompl_ext::arm
             throw std::invalid_argument("makeArmSpaceInformation: the arm must not be null");
         if (!(options.samplesPerUnit > 0.0) || !std::isfinite(options.samplesPerUnit))
             throw std::invalid_argument("makeArmSpaceInformation: samplesPerUnit must be finite and positive");
-        auto space = std::make_shared<ob::RealVectorStateSpace>(arm->dimension());
-        ob::RealVectorBounds bounds(arm->dimension());
-        for (unsigned int j = 0; j < arm->dimension(); ++j)
-        {
-            bounds.setLow(j, arm->joints()[j].lower);
-            bounds.setHigh(j, arm->joints()[j].upper);
-            space->setDimensionName(j, arm->joints()[j].name);
-        }
-        space->setBounds(bounds);
+        const auto space = jointSpace(*arm);
         auto si = std::make_shared<ob::SpaceInformation>(space);
         si->setStateValidityChecker(std::make_shared<ArmValidityChecker>(si, arm, std::move(scene), options.margin));
         if (options.motionCheck == ArmMotionCheck::CERTIFIED)

@@ -3,20 +3,17 @@
 // Summary and write the path (printAsMatrix).
 #include "ompl_ext/LocalPursuit.h"
 #include "ompl_ext/PlannerRegistry.h"
-#include "ompl_ext/arm/ArmSetup.h"
-#include "ompl_ext/arm/MotionBenchMakerProblem.h"
+#include "ompl_ext/arm/MotionBenchMakerSetup.h"
 #include "ompl_ext/environment/EnvironmentLoader.h"
 
 #include <CLI/CLI.hpp>
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
-#include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <optional>
-#include <regex>
 
 namespace
 {
@@ -24,59 +21,12 @@ namespace
     namespace og = ompl::geometric;
     namespace oe = ompl_ext::environment;
     namespace oa = ompl_ext::arm;
-
-    bool isMotionBenchMakerRequest(const std::string &file)
-    {
-        return std::regex_match(std::filesystem::path(file).filename().string(), std::regex("request[0-9]+\\.yaml"));
-    }
-
-    /** The problem of a MotionBenchMaker request for the sphere-model arm in \e urdf and \e srdf (default: the
-        Panda beside the request's scene folder), with the certified arm check at the default margin (or
-        \e clearance), or with the discrete check at VAMP's resolution. */
-    og::SimpleSetupPtr armSetup(const std::string &request, std::string urdf, std::string srdf,
-                                const std::string &motionCheck, double clearance)
-    {
-        const std::filesystem::path robot = std::filesystem::path(request).parent_path().parent_path();
-        if (urdf.empty())
-            urdf = (robot / "panda_spherized.urdf").string();
-        if (srdf.empty())
-            srdf = (robot / "panda.srdf").string();
-        const auto arm = oa::SphereArm::fromUrdf(urdf, srdf);
-        const auto problem = oa::MotionBenchMakerProblem::load(request, *arm);
-        oa::ArmSetupOptions options;
-        if (motionCheck == "discrete")
-            options.motionCheck = oa::ArmMotionCheck::DISCRETE;
-        else if (motionCheck != "file" && motionCheck != "certified" && motionCheck != "strict")
-            throw std::invalid_argument("--motion-check " + motionCheck +
-                                        ": an arm is checked 'certified' (the default) or 'discrete'");
-        const std::optional<double> margin = oa::armProblemMargin(arm, problem.scene, problem.start, problem.goal);
-        if (!margin)
-            throw oe::EnvironmentError(request, 0, "start_state",
-                                       "the start or the goal is in collision under the arm's spheres");
-        options.margin = clearance >= 0.0 ? clearance : *margin;
-        std::cerr << "ompl_ext_optimize: motion check "
-                  << (options.motionCheck == oa::ArmMotionCheck::CERTIFIED ? "certified" : "discrete") << ", clearance "
-                  << options.margin << "\n";
-        if (options.motionCheck == oa::ArmMotionCheck::DISCRETE)
-            std::cerr << "ompl_ext_optimize: warning: the discrete check (" << options.samplesPerUnit
-                      << " samples per unit of joint-space distance) is not sound: a motion it accepts may collide "
-                         "between its samples\n";
-        auto setup = std::make_shared<og::SimpleSetup>(oa::makeArmSpaceInformation(arm, problem.scene, options));
-        ob::ScopedState<> start(setup->getSpaceInformation()), goal(setup->getSpaceInformation());
-        for (unsigned int j = 0; j < arm->dimension(); ++j)
-        {
-            start[j] = problem.start[j];
-            goal[j] = problem.goal[j];
-        }
-        setup->setStartAndGoalStates(start, goal);
-        setup->setup();
-        return setup;
-    }
 }  // namespace
 
 int main(int argc, char **argv)
 {
-    CLI::App app{"Shorten a path by local pursuit in an environment (YAML or OMPL.app .cfg)"};
+    CLI::App app{
+        "Shorten a path by local pursuit in an environment (YAML or OMPL.app .cfg) or a MotionBenchMaker request"};
     std::string environmentFile, initialFile, plannerName = "rrtconnect", outFile, motionCheck = "file";
     unsigned int seed = 1;
     double planTime = 5.0, optimizeTime = 10.0, clearance = -1.0;
@@ -120,13 +70,23 @@ int main(int argc, char **argv)
     ompl::RNG::setSeed(seed);
     try
     {
-        const bool arm = isMotionBenchMakerRequest(environmentFile);
+        const bool arm = oa::isMotionBenchMakerRequest(environmentFile);
         if (arm && !initialFile.empty())
             throw std::invalid_argument("--initial is not available for a MotionBenchMaker request");
         std::optional<oe::Environment> env;
         og::SimpleSetupPtr setup;
         if (arm)
-            setup = armSetup(environmentFile, urdf, srdf, motionCheck, clearance);
+        {
+            oa::MotionBenchMakerSetupOptions options{urdf, srdf, oa::armMotionCheckNamed(motionCheck), std::nullopt};
+            if (clearance >= 0.0)
+                options.margin = clearance;
+            const oa::MotionBenchMakerSetup problem = oa::makeMotionBenchMakerSetup(environmentFile, options);
+            std::cerr << "ompl_ext_optimize: motion check " << oa::toString(problem.motionCheck) << ", clearance "
+                      << problem.margin << "\n";
+            if (const std::string warning = oa::unsoundCheckWarning(problem.motionCheck); !warning.empty())
+                std::cerr << "ompl_ext_optimize: " << warning << "\n";
+            setup = problem.makeSimpleSetup();
+        }
         else
         {
             env = oe::loadEnvironment(environmentFile);

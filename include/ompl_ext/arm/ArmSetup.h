@@ -31,9 +31,15 @@ namespace ompl_ext::arm
     /** \brief The default clearance margin δ of an arm problem [m], before armProblemMargin() lowers it. */
     constexpr double kDefaultArmMargin = 0.002;
 
+    /** \brief The smaller sphere clearance (ArmValidityChecker::sphereClearance) of \e start and \e goal in \e scene,
+        negative if either collides. Sets nothing up (OMPL's setup draws random seeds). Throws std::invalid_argument
+        if \e start or \e goal does not have arm->dimension() angles. */
+    double armEndpointClearance(std::shared_ptr<const SphereArm> arm, std::shared_ptr<const ArmScene> scene,
+                                const std::vector<double> &start, const std::vector<double> &goal);
+
     /** \brief \e margin, lowered to half the smaller sphere clearance of \e start and \e goal (joint angles) in
-        \e scene where that is smaller, so that both stay valid; nothing if either is in collision. Throws
-        std::invalid_argument if \e start or \e goal does not have arm->dimension() angles. */
+        \e scene where that is smaller, so that both stay valid; nothing if either is in collision
+        (armEndpointClearance()). */
     std::optional<double> armProblemMargin(std::shared_ptr<const SphereArm> arm, std::shared_ptr<const ArmScene> scene,
                                            const std::vector<double> &start, const std::vector<double> &goal,
                                            double margin = kDefaultArmMargin);
