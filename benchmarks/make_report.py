@@ -108,6 +108,11 @@ def spatial_planner_section(results, out):
     planners_from(results, out, "se3_benchmark.db", "logs_se3", "Planners on SE(3) rigid bodies", "se3_planners")
 
 
+def arm_planner_section(results, out):
+    planners_from(results, out, "arm_benchmark.db", "logs_arm", "Planners on MotionBenchMaker's Panda",
+                  "arm_planners")
+
+
 def scaling_section(results, out):
     if not load.exists(results, "scaling.csv"):
         return
@@ -190,8 +195,8 @@ def fuzz_section(results, out):
 
 
 SECTIONS = (paper_section, open_space_section, obstacle_section, spaces_section, user_checker_section, arm_section,
-            planner_section, spatial_planner_section, scaling_section, terrain_section, formation_section,
-            deadlines_section, throughput_section, stress_section, fuzz_section)
+            planner_section, spatial_planner_section, arm_planner_section, scaling_section, terrain_section,
+            formation_section, deadlines_section, throughput_section, stress_section, fuzz_section)
 
 
 def main():

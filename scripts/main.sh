@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs missing dependencies, builds, runs the paper reproductions, the optimiser comparisons (open space,
-# among obstacles, on SE(3), on terrain), the planner benchmarks (planar, SE(3), terrain), the terrain scenario
+# among obstacles, on SE(3), on terrain, on the Panda), the planner benchmarks (planar, SE(3), terrain, the Panda:
+# the arm parts in the full job only), the terrain scenario
 # and the formation simulation, and writes a report (CSV, OMPL logs, Planner Arena databases, REPORT.md, PNG
 # plots, formation.html).
 #
@@ -79,6 +80,17 @@ rm -rf "$out/logs_se3" "$out/se3_benchmark.db"
 ./build/release/benchmarks/ompl_ext_benchmark --out "$out/logs_se3" --runs "$bench_runs" --time "$bench_time" \
   --jobs "$jobs" --seed 1 --motion-check strict "${se3_worlds[@]}"
 ompl_benchmark_statistics "$out"/logs_se3/*.log -d "$out/se3_benchmark.db"
+# Arms (the full job only): MotionBenchMaker's Panda problems, the optimisers under the certified and the discrete
+# check, every output re-checked by the FCL reference; the cost of one state check; the planners on each scene's
+# first problem.
+if [ "$mode" = full ]; then
+  ./build/release/benchmarks/ompl_ext_arm_compare --out "$out/arm_comparison.csv" --seed 1
+  ./build/release/benchmarks/ompl_ext_arm_checks --benchmark_out="$out/arm_checks.json" --benchmark_out_format=json
+  rm -rf "$out/logs_arm" "$out/arm_benchmark.db"
+  ./build/release/benchmarks/ompl_ext_benchmark environments/motionbenchmaker/panda/*/request0001.yaml \
+    --out "$out/logs_arm" --runs "$bench_runs" --time "$bench_time" --jobs "$jobs" --seed 1
+  ompl_benchmark_statistics "$out"/logs_arm/*.log -d "$out/arm_benchmark.db"
+fi
 # Uneven terrain: the paper's scenario (trips from long trails), optimisers on the same raw paths, planners at
 # equal time, and the cost of one geodesic solve.
 ./build/release/benchmarks/ompl_ext_terrain --out "$out" environments/terrain_*.yaml

@@ -37,11 +37,15 @@ if(NOT OMPL_EXT_SANITIZE)
   set(consumer_prefix ${CMAKE_CURRENT_BINARY_DIR}/consumer/install)
   add_test(NAME Consumer.Install COMMAND ${CMAKE_COMMAND} --install ${PROJECT_BINARY_DIR} --prefix ${consumer_prefix})
   set_tests_properties(Consumer.Install PROPERTIES FIXTURES_SETUP installed_package)
-  foreach(component core collision environment)
+  foreach(component core collision environment arm)
+    set(argument ${PROJECT_SOURCE_DIR}/environments/boxes_r2.yaml)
+    if(component STREQUAL "arm")
+      set(argument ${PROJECT_SOURCE_DIR}/environments/motionbenchmaker/panda/box/request0001.yaml)
+    endif()
     add_test(NAME Consumer.${component}
              COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer -DPREFIX=${consumer_prefix}
                      -DBINARY_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer/${component} -DCOMPONENT=${component}
-                     -DARGUMENT=${PROJECT_SOURCE_DIR}/environments/boxes_r2.yaml
+                     -DARGUMENT=${argument}
                      -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
     set_tests_properties(Consumer.${component} PROPERTIES FIXTURES_REQUIRED installed_package TIMEOUT 600)
   endforeach()

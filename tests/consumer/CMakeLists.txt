@@ -1,5 +1,5 @@
 # A downstream project that builds against an installed ompl_ext, one component at a time:
-#   cmake -S tests/consumer -B B -DCMAKE_PREFIX_PATH=PREFIX -DCOMPONENT=core|collision|environment
+#   cmake -S tests/consumer -B B -DCMAKE_PREFIX_PATH=PREFIX -DCOMPONENT=core|collision|environment|arm
 cmake_minimum_required(VERSION 3.16)
 project(ompl_ext_consumer LANGUAGES CXX)
 set(COMPONENT core CACHE STRING "The ompl_ext component to build against")
