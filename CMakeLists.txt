@@ -97,6 +97,7 @@ endfunction()
 
 ompl_ext_component(core
   SOURCES
+    ompl_ext/AORRTC.cpp
     ompl_ext/LocalPursuit.cpp
     ompl_ext/LocalPursuitPlanner.cpp
     ompl_ext/PlannerRegistry.cpp

@@ -1,5 +1,6 @@
 #include "ompl_ext/PlannerRegistry.h"
 
+#include "ompl_ext/AORRTC.h"
 #include "ompl_ext/LocalPursuitPlanner.h"
 
 #include <ompl/geometric/planners/est/EST.h>
@@ -39,6 +40,7 @@ namespace ompl_ext
             entry<og::BITstar>("bitstar", "BITstar", true),
             entry<og::ABITstar>("abitstar", "ABITstar", true),
             entry<og::AITstar>("aitstar", "AITstar", true),
+            entry<AORRTC>("aorrtc", "AORRTC", true),
             entry<og::PRM>("prm", "PRM", false),
             entry<og::LazyPRM>("lazyprm", "LazyPRM", false),
             entry<og::EST>("est", "EST", false),

@@ -26,6 +26,8 @@ if [ "$mode" = full ]; then
   stress_runs=100000
   user_checker_runs=10
   user_checker_problems=(circles balls_r3 balls_r7 chain10 chain20 hypercube6 hypercube8 arm_r2_so2_r)
+  # AORRTC (this project's, after Wilson et al. 2025) joins every planner benchmark of the full job.
+  extra_planners=(aorrtc)
 else
   out=build/results-quick command="bash scripts/main.sh"
   compare_runs=5 obstacle_runs=5 certified_runs=5 terrain_runs=3 optimal_class_worlds=5
@@ -34,7 +36,10 @@ else
   terrain_bench_worlds=(environments/terrain_corrugated.yaml environments/terrain_hills.yaml)
   stress_runs=2000
   user_checker_runs=3 user_checker_problems=(circles balls_r3 balls_r7 chain10)
+  extra_planners=()
 fi
+planners=(rrtconnect rrtstar informedrrtstar bitstar abitstar aitstar "${extra_planners[@]}" localpursuit
+          localpursuit_rrtconnect localpursuit_simplify)
 bash scripts/install-deps.sh
 jobs=${JOBS:-2}
 cmake -S . -B build/release -DCMAKE_BUILD_TYPE=Release -DOMPL_EXT_BUILD_TESTS=OFF
@@ -68,7 +73,7 @@ fi
 # the Planner Arena database.
 rm -rf "$out/logs" "$out/benchmark.db"
 ./build/release/benchmarks/ompl_ext_benchmark --out "$out/logs" --runs "$bench_runs" --time "$bench_time" \
-  --jobs "$jobs" --seed 1 --motion-check strict \
+  --jobs "$jobs" --seed 1 --motion-check strict --planners "${planners[@]}" \
   environments/boxes_r2.yaml environments/maze_se2.yaml environments/bugtrap_se2.yaml \
   environments/random_polygons_se2.yaml environments/barriers_se2.yaml environments/dubins_barriers.yaml
 ompl_benchmark_statistics "$out"/logs/*.log -d "$out/benchmark.db"
@@ -78,7 +83,7 @@ se3_worlds=(environments/office_se3.yaml environments/twisting_passage_se3.yaml 
   --seed 1 "${se3_worlds[@]}"
 rm -rf "$out/logs_se3" "$out/se3_benchmark.db"
 ./build/release/benchmarks/ompl_ext_benchmark --out "$out/logs_se3" --runs "$bench_runs" --time "$bench_time" \
-  --jobs "$jobs" --seed 1 --motion-check strict "${se3_worlds[@]}"
+  --jobs "$jobs" --seed 1 --motion-check strict --planners "${planners[@]}" "${se3_worlds[@]}"
 ompl_benchmark_statistics "$out"/logs_se3/*.log -d "$out/se3_benchmark.db"
 # Arms (the full job only): MotionBenchMaker's Panda problems, the optimisers under the certified and the discrete
 # check, every output re-checked by the FCL reference; the cost of one state check; the planners on each scene's
@@ -88,7 +93,8 @@ if [ "$mode" = full ]; then
   ./build/release/benchmarks/ompl_ext_arm_checks --benchmark_out="$out/arm_checks.json" --benchmark_out_format=json
   rm -rf "$out/logs_arm" "$out/arm_benchmark.db"
   ./build/release/benchmarks/ompl_ext_benchmark environments/motionbenchmaker/panda/*/request0001.yaml \
-    --out "$out/logs_arm" --runs "$bench_runs" --time "$bench_time" --jobs "$jobs" --seed 1
+    --out "$out/logs_arm" --runs "$bench_runs" --time "$bench_time" --jobs "$jobs" --seed 1 \
+    --planners "${planners[@]}"
   ompl_benchmark_statistics "$out"/logs_arm/*.log -d "$out/arm_benchmark.db"
 fi
 # Uneven terrain: the paper's scenario (trips from long trails), optimisers on the same raw paths, planners at
@@ -99,7 +105,8 @@ fi
 rm -rf "$out/logs_terrain" "$out/terrain_benchmark.db"
 ./build/release/benchmarks/ompl_ext_benchmark "${terrain_bench_worlds[@]}" --out "$out/logs_terrain" \
   --runs "$terrain_bench_runs" --time "$terrain_bench_time" --jobs "$jobs" --seed 1 \
-  --planners rrtconnect rrtstar informedrrtstar bitstar abitstar aitstar localpursuit localpursuit_rrtconnect
+  --planners rrtconnect rrtstar informedrrtstar bitstar abitstar aitstar "${extra_planners[@]}" localpursuit \
+  localpursuit_rrtconnect
 ompl_benchmark_statistics "$out"/logs_terrain/*.log -d "$out/terrain_benchmark.db"
 ./build/release/benchmarks/ompl_ext_terrain_distance --benchmark_out="$out/terrain_distance.json" \
   --benchmark_out_format=json

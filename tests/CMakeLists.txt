@@ -12,7 +12,7 @@ function(ompl_ext_test_binary name library)
 endfunction()
 
 ompl_ext_test_binary(ompl_ext_pursuit_tests ompl_ext_reference
-  DiscreteRecheckTest.cpp LocalPursuitObstacleTest.cpp LocalPursuitPlannerTest.cpp LocalPursuitTest.cpp
+  AORRTCTest.cpp DiscreteRecheckTest.cpp LocalPursuitObstacleTest.cpp LocalPursuitPlannerTest.cpp LocalPursuitTest.cpp
   PlannerRegistryTest.cpp TrailTest.cpp)
 ompl_ext_test_binary(ompl_ext_collision_tests ompl_ext::collision collision/ClearanceMotionValidatorTest.cpp
   collision/ClearanceTest.cpp collision/PlanarCheckerTest.cpp collision/SphereCapCheckerTest.cpp collision/VisibilityGraphTest.cpp

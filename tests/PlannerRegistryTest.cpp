@@ -72,7 +72,7 @@ TEST(PlannerRegistry, UnknownNamesAreErrorsListingTheKnownOnes)
         EXPECT_EQ(error.empty(), seed) << entry.name << ": " << error;
         if (!seed)
         {
-            EXPECT_NE(error.find("rrtconnect, rrt, rrtstar, informedrrtstar, bitstar, abitstar, aitstar, prm, lazyprm, "
+            EXPECT_NE(error.find("rrtconnect, rrt, rrtstar, informedrrtstar, bitstar, abitstar, aitstar, aorrtc, prm, lazyprm, "
                                  "est, kpiece"),
                       std::string::npos)
                 << error;

@@ -7,7 +7,7 @@ from statistics import median
 import numpy as np
 
 # The asymptotically optimal rivals; OMPL names BIT* and ABIT* kBITstar and kABITstar (k-nearest, the default).
-COMPETITORS = ("RRTstar", "InformedRRTstar", "BITstar", "kBITstar", "ABITstar", "kABITstar", "AITstar")
+COMPETITORS = ("RRTstar", "InformedRRTstar", "BITstar", "kBITstar", "ABITstar", "kABITstar", "AITstar", "AORRTC")
 # Budgets of the planner tables and of the headline [s].
 PLANNER_BUDGETS = (0.1, 0.5, 1.0, 2.0, 5.0, 10.0)
 HEADLINE_BUDGETS = (0.1, 1.0, 10.0)
@@ -292,7 +292,10 @@ def headline(curves, limits, optima):
         ours_last, _ = best_of(ours, last)
         others_last, _ = best_of([p for p in planners if not is_ours(p)], last)
         rrtc = planners.get("RRTConnect")
+        aorrtc_last = median_ratio(planners["AORRTC"], last, reference) if "AORRTC" in planners else None
         rows.append({"problem": problem, "cells": cells, "ours_1s": ours_1s_name,
+                     "aorrtc_ratio": ours_1s / aorrtc_last if aorrtc_last and aorrtc_last < math.inf
+                     and ours_1s < math.inf else None,
                      "ratio": ours_1s / rival_last if rival_last < math.inf and ours_1s < math.inf else None,
                      "at_or_below": ours_1s <= rival_last, "lowest_at_last": ours_last <= others_last,
                      "solved_1s": (solved_at(planners[ours_1s_name], 1.0), len(planners[ours_1s_name]),

@@ -389,15 +389,18 @@ def headline(out, head):
                f"of LPP*'s median at 1 s to the best of them at {last:g} s; whether LPP* at 1 s is at or below every "
                f"one of them at {last:g} s; whether LPP* is the lowest median of all planners at {last:g} s; and the "
                "runs solved by 1 s of the configuration best at 1 s, against RRTConnect's.\n")
+    aorrtc = any(row.get("aorrtc_ratio") is not None for row in head["rows"])
     out.append("| problem | " + " | ".join(f"LPP* {b:g} s | best other {b:g} s" for b in budgets) +
-               f" | LPP* 1 s / best other {last:g} s | LPP* 1 s <= all at {last:g} s | lowest at {last:g} s "
-               "| solved by 1 s: LPP* / RRTC |")
-    out.append("|---|" + "---:|---:|" * len(budgets) + "---:|---|---|---|")
+               f" | LPP* 1 s / best other {last:g} s |" + (f" LPP* 1 s / AORRTC {last:g} s |" if aorrtc else "") +
+               f" LPP* 1 s <= all at {last:g} s | lowest at {last:g} s | solved by 1 s: LPP* / RRTC |")
+    out.append("|---|" + "---:|---:|" * len(budgets) + "---:|" + ("---:|" if aorrtc else "") + "---|---|---|")
     for row in head["rows"]:
         cells = []
         for ours, ours_name, best, name in row["cells"]:
             cells += [f"{fmt(ours)} ({short_name(ours_name)})", f"{fmt(best)} ({name})"]
         cells.append(fmt(row["ratio"]))
+        if aorrtc:
+            cells.append(fmt(row.get("aorrtc_ratio")))
         cells.append("yes" if row["at_or_below"] else "no")
         cells.append("yes" if row["lowest_at_last"] else "no")
         solved, runs, rrtc_solved, rrtc_runs = row["solved_1s"]

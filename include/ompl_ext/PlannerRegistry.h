@@ -20,7 +20,7 @@ namespace ompl_ext
     };
 
     /** \brief Every registered planner, in a fixed order: RRTConnect, RRT, RRT*, Informed RRT*, BIT*, ABIT*,
-        AIT*, PRM, LazyPRM, EST, KPIECE1 and LocalPursuitPlanner ("localpursuit"). */
+        AIT*, AORRTC, PRM, LazyPRM, EST, KPIECE1 and LocalPursuitPlanner ("localpursuit"). */
     const std::vector<RegisteredPlanner> &registeredPlanners();
 
     /** \brief The planner named \e name, built on \e si. Throws std::invalid_argument naming the known names. */
