@@ -72,9 +72,11 @@ TEST(PlannerRegistry, UnknownNamesAreErrorsListingTheKnownOnes)
         EXPECT_EQ(error.empty(), seed) << entry.name << ": " << error;
         if (!seed)
         {
-            EXPECT_NE(error.find("rrtconnect, rrt, rrtstar, informedrrtstar, bitstar, abitstar, aitstar, aorrtc, prm, lazyprm, "
-                                 "est, kpiece"),
-                      std::string::npos)
+            EXPECT_NE(
+                error.find(
+                    "rrtconnect, rrt, rrtstar, informedrrtstar, bitstar, abitstar, aitstar, aorrtc, prm, lazyprm, "
+                    "est, kpiece"),
+                std::string::npos)
                 << error;
         }
     }
