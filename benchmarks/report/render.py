@@ -846,8 +846,8 @@ def arm_comparison(out, table, settings, checks=None, context=None):
     """\\checks, \\context: ompl_ext_arm_checks' per-scene times (compute.arm_checks) and Google Benchmark's context,
     or None."""
     out.append("## Manipulators: MotionBenchMaker's Panda\n")
-    out.append(f"The first {settings['problems']} requests of each MotionBenchMaker scene bundled in "
-               f"{settings['folder']} ({describe(settings['scenes'])}), for the 59-sphere Panda of VAMP's "
+    out.append(f"The first {int(settings['problems'])} requests of each MotionBenchMaker scene bundled in "
+               f"{settings['folder']} ({', '.join(settings['scenes'])}), for the 59-sphere Panda of VAMP's "
                "panda_spherized.urdf; problems whose start or goal the spheres put in collision are left out, as VAMP "
                f"leaves them out. One RRTConnect path per problem (at most {settings['time']:g} s) under each motion "
                "check, then every method on copies of it under the same check: 'certified' is "
@@ -861,7 +861,8 @@ def arm_comparison(out, table, settings, checks=None, context=None):
                "reference/ArmReference (urdfdom, its own kinematics, FCL spheres against FCL boxes and cylinders), "
                f"which shares no code with the checker, at {settings['dense']:g} samples per unit of joint-space "
                "distance ('colliding': outputs with a colliding sample), and by the certified check at half the "
-               "margin ('certified at δ/2').\n")
+               "margin ('certified at δ/2'). 'pass own check' is PathGeometric::check() under the check the method ran "
+               "with; 'µs per check' is the method's time divided by its motion checks.\n")
     out.append("| scene | check | method | problems | median length | length / simplifyMax | shorter | "
                "median time [ms] | time / simplifyMax | motion checks | µs per check | colliding | "
                "pass own check | certified at δ/2 |")
