@@ -11,7 +11,7 @@
 #include "ArmReference.h"
 #include "ColdCaches.h"
 #include "CountingMotionValidator.h"
-#include "RopeShortcut.h"
+#include "ShorteningMethods.h"
 #include "RunSettings.h"
 
 #include <CLI/CLI.hpp>
@@ -37,32 +37,19 @@ namespace bm = ompl_ext::benchmarks;
 
 namespace
 {
-    /** Rope shortcutting's resampling step, as a fraction of the input's length (as in ompl_ext_user_checker). */
-    constexpr double kRopeStepFraction = 0.01;
-
-    using Optimizer = std::function<void(const ob::SpaceInformationPtr &, og::PathGeometric &)>;
-
-    const std::vector<std::pair<std::string, Optimizer>> &methods()
+    /** The comparison's methods, and simplifyMax + smoothBSpline, what VAMP's SHORTCUT+BSPLINE does. */
+    const std::vector<std::pair<std::string, bm::ShorteningMethod>> &methods()
     {
-        static const std::vector<std::pair<std::string, Optimizer>> all{
-            {"simplifyMax",
-             [](const ob::SpaceInformationPtr &si, og::PathGeometric &p) { og::PathSimplifier(si).simplifyMax(p); }},
-            {"rope", [](const ob::SpaceInformationPtr &si,
-                        og::PathGeometric &p) { bm::ropeShortcut(si, p, kRopeStepFraction * p.length()); }},
-            {"LocalPursuit",
-             [](const ob::SpaceInformationPtr &si, og::PathGeometric &p) { ompl_ext::LocalPursuit(si).optimize(p); }},
-            {"simplifyMax+LocalPursuit",
-             [](const ob::SpaceInformationPtr &si, og::PathGeometric &p) {
-                 og::PathSimplifier(si).simplifyMax(p);
-                 ompl_ext::LocalPursuit(si).optimize(p);
-             }},
-            {"simplifyMax+smoothBSpline",
-             [](const ob::SpaceInformationPtr &si, og::PathGeometric &p) {
-                 og::PathSimplifier simplifier(si);
-                 simplifier.simplifyMax(p);
-                 simplifier.smoothBSpline(p);
-             }},
-        };
+        static const std::vector<std::pair<std::string, bm::ShorteningMethod>> all = [] {
+            auto methods = bm::shorteningMethods();
+            methods.emplace_back("simplifyMax+smoothBSpline",
+                                 [](const ob::SpaceInformationPtr &si, og::PathGeometric &p) {
+                                     og::PathSimplifier simplifier(si);
+                                     simplifier.simplifyMax(p);
+                                     simplifier.smoothBSpline(p);
+                                 });
+            return methods;
+        }();
         return all;
     }
 
@@ -247,6 +234,6 @@ int main(int argc, char **argv)
                           << lengths[key].size() << "  half-margin failures " << halfMarginFailures[key] << "\n";
             }
     }
-    bm::RunSettings(app).set("rope_step_fraction", kRopeStepFraction).writeBeside(out);
+    bm::RunSettings(app).set("rope_step_fraction", bm::kRopeStepFraction).writeBeside(out);
     return 0;
 }

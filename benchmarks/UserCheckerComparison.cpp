@@ -13,7 +13,7 @@
 //   arm_r2_so2_r the spaces comparison's compound R² × SO(2) × R disc robot with an arm among discs, no margin
 #include "ColdCaches.h"
 #include "Problems.h"
-#include "RopeShortcut.h"
+#include "ShorteningMethods.h"
 #include "RunSettings.h"
 #include "SegmentPointDistance.h"
 
@@ -57,8 +57,6 @@ namespace
     constexpr double kHardRawPlanningSeconds = 60.0;
     /** The chain's independent re-check: samples per sample of the discrete check. */
     constexpr unsigned int kDenseFactor = 20;
-    /** Rope shortcutting's step, as a fraction of the input's length. */
-    constexpr double kRopeStepFraction = 0.01;
 
     /** What the independent re-check found: whether the path leaves the valid set between or at its states, and
         how far (the deepest penetration where a closed form gives it, else the fraction of dense samples that are
@@ -517,23 +515,9 @@ namespace
         an exact clearance). */
     const std::string kCertifiedMethod = "LocalPursuit (ClearanceMotionValidator)";
 
-    using Optimizer = std::function<void(const ob::SpaceInformationPtr &, og::PathGeometric &)>;
-
-    const std::vector<std::pair<std::string, Optimizer>> &methods()
+    const std::vector<std::pair<std::string, bm::ShorteningMethod>> &methods()
     {
-        static const std::vector<std::pair<std::string, Optimizer>> all{
-            {"simplifyMax",
-             [](const ob::SpaceInformationPtr &si, og::PathGeometric &p) { og::PathSimplifier(si).simplifyMax(p); }},
-            {"rope", [](const ob::SpaceInformationPtr &si,
-                        og::PathGeometric &p) { bm::ropeShortcut(si, p, kRopeStepFraction * p.length()); }},
-            {"LocalPursuit",
-             [](const ob::SpaceInformationPtr &si, og::PathGeometric &p) { ompl_ext::LocalPursuit(si).optimize(p); }},
-            {"simplifyMax+LocalPursuit",
-             [](const ob::SpaceInformationPtr &si, og::PathGeometric &p) {
-                 og::PathSimplifier(si).simplifyMax(p);
-                 ompl_ext::LocalPursuit(si).optimize(p);
-             }},
-        };
+        static const std::vector<std::pair<std::string, bm::ShorteningMethod>> all = bm::shorteningMethods();
         return all;
     }
 
@@ -701,7 +685,7 @@ int main(int argc, char **argv)
         .set("raw_planning_seconds", kRawPlanningSeconds)
         .set("hard_raw_planning_seconds", kHardRawPlanningSeconds)
         .set("dense_factor", kDenseFactor)
-        .set("rope_step_fraction", kRopeStepFraction)
+        .set("rope_step_fraction", bm::kRopeStepFraction)
         .writeBeside(out);
     return 0;
 }

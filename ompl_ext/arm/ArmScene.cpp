@@ -1,8 +1,6 @@
 #include "ompl_ext/arm/ArmScene.h"
 
-#include "ompl_ext/environment/Environment.h"
-
-#include <yaml-cpp/yaml.h>
+#include "YamlKeys.h"
 
 #include <algorithm>
 #include <cmath>
@@ -14,73 +12,8 @@ namespace ompl_ext::arm
 
     namespace
     {
-        /** Keys of a MoveIt YAML file, each error naming the file, the node's line and the key. */
-        class YamlKeys
-        {
-        public:
-            explicit YamlKeys(std::string file) : file_(std::move(file))
-            {
-            }
 
-            [[noreturn]] void fail(const YAML::Node &node, const std::string &key, const std::string &problem) const
-            {
-                throw EnvironmentError(file_, std::max(1, node.Mark().line + 1), key, problem);
-            }
-
-            YAML::Node child(const YAML::Node &parent, const std::string &name, const std::string &key) const
-            {
-                if (!parent.IsMap() || !parent[name])
-                    fail(parent, key, "missing");
-                return parent[name];
-            }
-
-            YAML::Node sequence(const YAML::Node &parent, const std::string &name, const std::string &key) const
-            {
-                YAML::Node node = child(parent, name, key);
-                if (!node.IsSequence())
-                    fail(node, key, "must be a list");
-                return node;
-            }
-
-            double number(const YAML::Node &node, const std::string &key) const
-            {
-                double value = 0.0;
-                if (!node.IsScalar() || !YAML::convert<double>::decode(node, value) || !std::isfinite(value))
-                    fail(node, key, "must be a finite number");
-                return value;
-            }
-
-            std::vector<double> numbers(const YAML::Node &node, std::size_t count, const std::string &key) const
-            {
-                if (!node.IsSequence() || node.size() != count)
-                    fail(node, key, "must be a list of " + std::to_string(count) + " numbers");
-                std::vector<double> out;
-                for (std::size_t i = 0; i < count; ++i)
-                    out.push_back(number(node[i], key + "[" + std::to_string(i) + "]"));
-                return out;
-            }
-
-            /** A geometry_msgs/Pose: position [x, y, z] and orientation [x, y, z, w] (unit, within 1e-3). */
-            Eigen::Isometry3d pose(const YAML::Node &node, const std::string &key) const
-            {
-                const std::vector<double> p = numbers(child(node, "position", key + ".position"), 3, key + ".position");
-                const YAML::Node orientation = child(node, "orientation", key + ".orientation");
-                const std::vector<double> q = numbers(orientation, 4, key + ".orientation");
-                Eigen::Quaterniond rotation(q[3], q[0], q[1], q[2]);
-                if (std::abs(rotation.norm() - 1.0) > 1e-3)
-                    fail(orientation, key + ".orientation", "must be a unit quaternion [x, y, z, w]");
-                rotation.normalize();
-                Eigen::Isometry3d out = Eigen::Isometry3d::Identity();
-                out.translation() = Eigen::Vector3d(p[0], p[1], p[2]);
-                out.linear() = rotation.toRotationMatrix();
-                return out;
-            }
-
-        private:
-            std::string file_;
-        };
-
-        ScenePrimitive primitive(const YamlKeys &keys, const YAML::Node &node, const std::string &key)
+        ScenePrimitive primitive(const detail::YamlKeys &keys, const YAML::Node &node, const std::string &key)
         {
             ScenePrimitive out;
             const YAML::Node type = keys.child(node, "type", key + ".type");
@@ -171,20 +104,8 @@ namespace ompl_ext::arm
 
     std::shared_ptr<ArmScene> ArmScene::fromMoveItScene(const std::string &file)
     {
-        const YamlKeys keys(file);
-        YAML::Node root;
-        try
-        {
-            root = YAML::LoadFile(file);
-        }
-        catch (const YAML::BadFile &)
-        {
-            throw EnvironmentError(file, 0, "file", "cannot be read");
-        }
-        catch (const YAML::Exception &e)
-        {
-            throw EnvironmentError(file, e.mark.line + 1, "yaml", e.msg);
-        }
+        const detail::YamlKeys keys(file);
+        const YAML::Node root = keys.load();
         const YAML::Node objects =
             keys.sequence(keys.child(root, "world", "world"), "collision_objects", "world.collision_objects");
         std::vector<ScenePrimitive> primitives;
