@@ -5,22 +5,33 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <regex>
 
 namespace ompl_ext::arm
 {
     using environment::EnvironmentError;
+
+    std::optional<std::string> MotionBenchMakerProblem::requestNumber(const std::string &file)
+    {
+        const std::string name = std::filesystem::path(file).filename().string();
+        const std::string prefix = "request", suffix = ".yaml";
+        if (name.size() <= prefix.size() + suffix.size() || name.compare(0, prefix.size(), prefix) != 0 ||
+            name.compare(name.size() - suffix.size(), suffix.size(), suffix) != 0)
+            return std::nullopt;
+        const std::string digits = name.substr(prefix.size(), name.size() - prefix.size() - suffix.size());
+        if (!std::all_of(digits.begin(), digits.end(), [](char c) { return c >= '0' && c <= '9'; }))
+            return std::nullopt;
+        return digits;
+    }
 
     MotionBenchMakerProblem MotionBenchMakerProblem::load(const std::string &requestFile, const SphereArm &arm)
     {
         namespace fs = std::filesystem;
         MotionBenchMakerProblem problem;
         problem.requestFile = requestFile;
-        std::smatch number;
-        const std::string name = fs::path(requestFile).filename().string();
-        if (!std::regex_match(name, number, std::regex("request([0-9]+)\\.yaml")))
+        const std::optional<std::string> number = requestNumber(requestFile);
+        if (!number)
             throw EnvironmentError(requestFile, 0, "file", "a MotionBenchMaker request is named requestNNNN.yaml");
-        problem.sceneFile = (fs::path(requestFile).parent_path() / ("scene" + number[1].str() + ".yaml")).string();
+        problem.sceneFile = (fs::path(requestFile).parent_path() / ("scene" + *number + ".yaml")).string();
 
         const detail::YamlKeys keys(requestFile);
         const YAML::Node root = keys.load();

@@ -5,7 +5,6 @@
 #include <ompl/base/ScopedState.h>
 
 #include <filesystem>
-#include <regex>
 #include <stdexcept>
 
 namespace ompl_ext::arm
@@ -16,7 +15,7 @@ namespace ompl_ext::arm
 
     bool isMotionBenchMakerRequest(const std::string &file)
     {
-        return std::regex_match(fs::path(file).filename().string(), std::regex("request[0-9]+\\.yaml"));
+        return MotionBenchMakerProblem::requestNumber(file).has_value();
     }
 
     ArmMotionCheck armMotionCheckNamed(const std::string &name)

@@ -467,6 +467,7 @@ TEST(ArmReference, AgreesWithTheCheckerAwayFromContact)
         }
     }
     EXPECT_EQ(disagreements, 0);
-    EXPECT_GT(colliding, 100);
-    EXPECT_GT(free, 100);
+    const int states = 5 * ompl_ext::test::scaledForSanitizers(1000);
+    EXPECT_GT(colliding, states / 10);
+    EXPECT_GT(free, states / 10);
 }

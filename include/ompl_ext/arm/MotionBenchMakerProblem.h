@@ -5,6 +5,7 @@
 #include "ompl_ext/arm/SphereArm.h"
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -26,6 +27,9 @@ namespace ompl_ext::arm
             the line and the key for a file that cannot be read or parsed, a request file not named requestNNNN.yaml,
             a missing key, or an arm joint the start or goal does not give. */
         static MotionBenchMakerProblem load(const std::string &requestFile, const SphereArm &arm);
+
+        /** \brief NNNN if \e file (a path) is named requestNNNN.yaml (one or more digits), else nothing. */
+        static std::optional<std::string> requestNumber(const std::string &file);
     };
 }  // namespace ompl_ext::arm
 
