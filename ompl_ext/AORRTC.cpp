@@ -37,6 +37,17 @@ namespace ompl_ext
     AORRTC::~AORRTC()
     {
         freeTrees();
+        freeEnds();
+    }
+
+    void AORRTC::freeEnds()
+    {
+        for (ob::State **end : {&start_, &goal_})
+            if (*end != nullptr)
+            {
+                si_->freeState(*end);
+                *end = nullptr;
+            }
     }
 
     void AORRTC::setup()
@@ -81,6 +92,7 @@ namespace ompl_ext
     {
         ob::Planner::clear();
         freeTrees();
+        freeEnds();
         bestCost_ = std::numeric_limits<double>::infinity();
         searches_ = 0;
         samples_ = 0;
@@ -191,14 +203,20 @@ namespace ompl_ext
     ob::PlannerStatus AORRTC::solve(const ob::PlannerTerminationCondition &ptc)
     {
         checkValidity();
-        const ob::State *start = pis_.nextStart();
-        if (start == nullptr)
+        // The start and goal of the first call are kept: a call that resumes the search finds the planner's input
+        // states already read.
+        if (const ob::State *next = pis_.nextStart(); next != nullptr && start_ == nullptr)
+            start_ = si_->cloneState(next);
+        if (start_ == nullptr)
             return ob::PlannerStatus::INVALID_START;
         if (dynamic_cast<const ob::GoalSampleableRegion *>(pdef_->getGoal().get()) == nullptr)
             return ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE;
-        const ob::State *goal = pis_.nextGoal(ptc);
-        if (goal == nullptr)
+        if (goal_ == nullptr)
+            if (const ob::State *next = pis_.nextGoal(ptc); next != nullptr)
+                goal_ = si_->cloneState(next);
+        if (goal_ == nullptr)
             return ob::PlannerStatus::INVALID_GOAL;
+        const ob::State *start = start_, *goal = goal_;
         if (!informed_)
             informed_ = objective_->allocInformedStateSampler(pdef_, 100);
 
@@ -239,6 +257,8 @@ namespace ompl_ext
                        ob::Cost(cost));
         }
         freeTrees();
-        return solved ? ob::PlannerStatus::EXACT_SOLUTION : ob::PlannerStatus::TIMEOUT;
+        // A call that resumes an earlier one's search (LocalPursuitPlanner resumes its seed planner in slices) and
+        // finds nothing better still has that solution.
+        return solved || pdef_->hasExactSolution() ? ob::PlannerStatus::EXACT_SOLUTION : ob::PlannerStatus::TIMEOUT;
     }
 }  // namespace ompl_ext

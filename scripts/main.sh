@@ -72,18 +72,20 @@ fi
 # Planners at equal time budgets, all under each problem's strictest motion check: one .log per problem, then
 # the Planner Arena database.
 rm -rf "$out/logs" "$out/benchmark.db"
-./build/release/benchmarks/ompl_ext_benchmark --out "$out/logs" --runs "$bench_runs" --time "$bench_time" \
-  --jobs "$jobs" --seed 1 --motion-check strict --planners "${planners[@]}" \
+# (--planners takes every word after it: the problems come first.)
+./build/release/benchmarks/ompl_ext_benchmark \
   environments/boxes_r2.yaml environments/maze_se2.yaml environments/bugtrap_se2.yaml \
-  environments/random_polygons_se2.yaml environments/barriers_se2.yaml environments/dubins_barriers.yaml
+  environments/random_polygons_se2.yaml environments/barriers_se2.yaml environments/dubins_barriers.yaml \
+  --out "$out/logs" --runs "$bench_runs" --time "$bench_time" --jobs "$jobs" --seed 1 --motion-check strict \
+  --planners "${planners[@]}"
 ompl_benchmark_statistics "$out"/logs/*.log -d "$out/benchmark.db"
 # SE(3) rigid bodies: the optimisers on the same raw paths and the planners at equal time, all certified.
 se3_worlds=(environments/office_se3.yaml environments/twisting_passage_se3.yaml environments/apartment_se3.yaml)
 ./build/release/benchmarks/ompl_ext_compare_obstacles --out "$out/obstacle_comparison_se3.csv" --runs "$obstacle_runs" \
   --seed 1 "${se3_worlds[@]}"
 rm -rf "$out/logs_se3" "$out/se3_benchmark.db"
-./build/release/benchmarks/ompl_ext_benchmark --out "$out/logs_se3" --runs "$bench_runs" --time "$bench_time" \
-  --jobs "$jobs" --seed 1 --motion-check strict --planners "${planners[@]}" "${se3_worlds[@]}"
+./build/release/benchmarks/ompl_ext_benchmark "${se3_worlds[@]}" --out "$out/logs_se3" --runs "$bench_runs" \
+  --time "$bench_time" --jobs "$jobs" --seed 1 --motion-check strict --planners "${planners[@]}"
 ompl_benchmark_statistics "$out"/logs_se3/*.log -d "$out/se3_benchmark.db"
 # Arms (the full job only): MotionBenchMaker's Panda problems, the optimisers under the certified and the discrete
 # check, every output re-checked by the FCL reference; the cost of one state check; the planners on each scene's

@@ -134,6 +134,9 @@ TEST(AORRTC, CostFallsTowardTheOptimumAsSearchesAccumulate)
     EXPECT_LT(late[2] / kSquareOptimum, 1.05);
 
     std::vector<double> reported;
-    run(squareWorld(false), 10, reported);
+    const auto open = squareWorld(false);
+    run(open, 10, reported);
     EXPECT_NEAR(reported.back(), 0.8 * std::sqrt(2.0), 1e-9);
+    // Resumed with nothing left to improve, it still reports the solution it has.
+    EXPECT_EQ(open->solve(0.05), ob::PlannerStatus::EXACT_SOLUTION);
 }

@@ -79,12 +79,14 @@ namespace ompl_ext
                                                       double bound, const ompl::base::PlannerTerminationCondition &ptc,
                                                       double &cost);
         void freeTrees();
+        void freeEnds();
 
         double range_{0.0};
         ompl::base::OptimizationObjectivePtr objective_;
         ompl::base::InformedSamplerPtr informed_;
         ompl::base::StateSamplerPtr uniform_;
         Tree startTree_, goalTree_;
+        ompl::base::State *start_{nullptr}, *goal_{nullptr};  ///< of the first call, for calls that resume it
         std::vector<Vertex *> vertices_;
         std::atomic<double> bestCost_;
         std::atomic<unsigned int> searches_{0};
