@@ -43,7 +43,14 @@ planners=(rrtconnect rrtstar informedrrtstar bitstar abitstar aitstar "${extra_p
 bash scripts/install-deps.sh
 jobs=${JOBS:-2}
 cmake -S . -B build/release -DCMAKE_BUILD_TYPE=Release -DOMPL_EXT_BUILD_TESTS=OFF
-cmake --build build/release -j"$jobs"
+# The quick job builds only the programs it runs; the full job builds everything.
+quick_targets=(ompl_ext_paper ompl_ext_compare ompl_ext_user_checker ompl_ext_compare_obstacles ompl_ext_optimal_class
+               ompl_ext_benchmark ompl_ext_terrain ompl_ext_terrain_distance ompl_ext_formation ompl_ext_stress)
+if [ "$mode" = full ]; then
+  cmake --build build/release -j"$jobs"
+else
+  cmake --build build/release -j"$jobs" --target "${quick_targets[@]}"
+fi
 mkdir -p "$out"
 ./build/release/benchmarks/ompl_ext_paper --out "$out"
 ./build/release/benchmarks/ompl_ext_compare --out "$out" --runs "$compare_runs" --seed 1
