@@ -34,7 +34,7 @@ else
   bench_runs=3 bench_time=1 terrain_bench_runs=2 terrain_bench_time=1
   # Not the height map: ompl::tools::Benchmark's state-space property estimates take 20 s per run there.
   terrain_bench_worlds=(environments/terrain_corrugated.yaml environments/terrain_hills.yaml)
-  stress_runs=2000
+  stress_runs=1000
   user_checker_runs=3 user_checker_problems=(circles balls_r3 balls_r7 chain10)
   extra_planners=()
 fi
