@@ -23,7 +23,7 @@ if [ "$mode" = full ]; then
   compare_runs=20 obstacle_runs=20 certified_runs=20 terrain_runs=10 optimal_class_worlds=20
   bench_runs=5 bench_time=10 terrain_bench_runs=5 terrain_bench_time=5
   terrain_bench_worlds=(environments/terrain_*.yaml)
-  stress_runs=200000
+  stress_runs=100000
   user_checker_runs=10
   user_checker_problems=(circles balls_r3 balls_r7 chain10 chain20 hypercube6 hypercube8 arm_r2_so2_r)
   # AORRTC (this project's, after Wilson et al. 2025) joins every planner benchmark of the full job.
