@@ -53,6 +53,12 @@ endif()
 if(OMPL_EXT_BUILD_TESTS)
   add_test(NAME Report.SectionsOnFixtures
            COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/report/test_report_sections.py ${PROJECT_SOURCE_DIR})
+  # The planar benchmark database in Planner Arena itself (scripts/plannerarena.sh), rendered by headless Chromium;
+  # skipped where Chromium or R is not installed (the README's test command installs them).
+  add_test(NAME Report.OpensInPlannerArena
+           COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/report/test_plannerarena.py ${PROJECT_SOURCE_DIR}
+                   ${PROJECT_SOURCE_DIR}/results/benchmark.db ${CMAKE_CURRENT_BINARY_DIR}/plannerarena_progress.png)
+  set_tests_properties(Report.OpensInPlannerArena PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
 endif()
 
 add_executable(ompl_ext_terrain TerrainExperiment.cpp)

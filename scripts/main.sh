@@ -31,9 +31,10 @@ if [ "$mode" = full ]; then
 else
   out=build/results-quick command="bash scripts/main.sh"
   compare_runs=5 obstacle_runs=5 certified_runs=5 terrain_runs=3 optimal_class_worlds=5
-  bench_runs=3 bench_time=1 terrain_bench_runs=2 terrain_bench_time=1
-  # Not the height map: ompl::tools::Benchmark's state-space property estimates take 20 s per run there.
-  terrain_bench_worlds=(environments/terrain_corrugated.yaml environments/terrain_hills.yaml)
+  bench_runs=2 bench_time=1 terrain_bench_runs=2 terrain_bench_time=1
+  # One terrain world: ompl::tools::Benchmark's state-space property estimates (SpaceInformation::printProperties
+  # samples motions, each a geodesic solve) take about 4 s of every run there, 20 s on the height map.
+  terrain_bench_worlds=(environments/terrain_corrugated.yaml)
   stress_runs=2000
   user_checker_runs=3 user_checker_problems=(circles balls_r3 balls_r7 chain10)
   extra_planners=()

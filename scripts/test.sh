@@ -4,6 +4,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh slurm-wlm munge clang-format   # a single-node Slurm for the sharding test; the style test
+bash scripts/plannerarena.sh --install   # Planner Arena, R and Chromium, for the test that opens results/benchmark.db
 jobs=${JOBS:-2}
 
 cmake -S . -B build/werror -DCMAKE_BUILD_TYPE=RelWithDebInfo -DOMPL_EXT_WERROR=ON
