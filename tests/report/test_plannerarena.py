@@ -128,7 +128,9 @@ def main():
     planners, progress_planners = planner_names(db)
     app_port, debug_port = free_port(), free_port()
     deadline = time.monotonic() + TIMEOUT
-    with tempfile.TemporaryDirectory() as profile, tempfile.TemporaryFile("w+") as server_log:
+    # (Chromium's helper processes may still be writing to its profile as they exit.)
+    with tempfile.TemporaryDirectory(ignore_cleanup_errors=True) as profile, \
+            tempfile.TemporaryFile("w+") as server_log:
         server = subprocess.Popen(["bash", os.path.join(source, "scripts", "plannerarena.sh"), db],
                                   env=dict(os.environ, PORT=str(app_port)), cwd=source, start_new_session=True,
                                   stdout=server_log, stderr=subprocess.STDOUT)
@@ -139,7 +141,7 @@ def main():
             browser = subprocess.Popen([chromium, "--headless", "--no-sandbox", "--disable-gpu",
                                         "--disable-dev-shm-usage", f"--user-data-dir={profile}",
                                         f"--remote-debugging-port={debug_port}", "--window-size=1400,1000", url],
-                                       stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+                                       stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True)
             page = Page(debug_port, deadline)
             page.call("Runtime.enable")
 
@@ -175,7 +177,7 @@ def main():
             raise
         finally:
             if browser is not None:
-                browser.kill()
+                os.killpg(browser.pid, 9)
                 browser.wait()
             os.killpg(server.pid, 15)
             server.wait()
