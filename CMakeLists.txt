@@ -109,7 +109,6 @@ ompl_ext_component(core
     ompl_ext/spaces/SphereStateSpace.cpp
     ompl_ext/spaces/TerrainStateSpace.cpp
     ompl_ext/terrain/Geodesic.cpp
-    ompl_ext/terrain/GridGeodesic.cpp
     ompl_ext/terrain/GridHeightMap.cpp
     ompl_ext/terrain/HeightField.cpp
   PUBLIC ompl::ompl Eigen3::Eigen)
@@ -131,7 +130,6 @@ ompl_ext_component(collision
     ompl_ext/collision/SpatialValidityChecker.cpp
     ompl_ext/collision/SpatialWorld.cpp
     ompl_ext/collision/SphereCapValidityChecker.cpp
-    ompl_ext/collision/VisibilityGraph.cpp
   PUBLIC ompl_ext_core fcl
   PRIVATE assimp::assimp)
 endif()
@@ -167,30 +165,38 @@ ompl_ext_component(arm
   PRIVATE yaml-cpp tinyxml2::tinyxml2)
 endif()
 
-# The command-line tool a user tries first.
-if(OMPL_EXT_ARM AND CLI11_FOUND)
-  add_executable(ompl_ext_optimize ompl_ext/tools/OptimizeTool.cpp)
-  target_link_libraries(ompl_ext_optimize PRIVATE ompl_ext ompl_ext::arm CLI11::CLI11 ompl_ext_warnings)
-  install(TARGETS ompl_ext_optimize RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# The public headers' API documentation (Doxygen): `cmake --build B --target ompl_ext_docs` writes B/docs/html and
+# fails on any warning, an undocumented member included (.ci/run builds it).
+find_package(Doxygen QUIET)
+if(DOXYGEN_FOUND)
+  set(DOXYGEN_PROJECT_NAME ompl_ext)
+  set(DOXYGEN_PROJECT_BRIEF "Local pursuit for OMPL: path optimisation by robot formations")
+  set(DOXYGEN_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/docs)
+  set(DOXYGEN_STRIP_FROM_PATH ${PROJECT_SOURCE_DIR}/include)
+  set(DOXYGEN_STRIP_FROM_INC_PATH ${PROJECT_SOURCE_DIR}/include)
+  set(DOXYGEN_FILE_PATTERNS *.h)
+  set(DOXYGEN_RECURSIVE YES)
+  set(DOXYGEN_EXTRACT_ALL NO)
+  set(DOXYGEN_WARN_IF_UNDOCUMENTED YES)
+  set(DOXYGEN_WARN_AS_ERROR FAIL_ON_WARNINGS)
+  set(DOXYGEN_DISTRIBUTE_GROUP_DOC YES)  # a setter's documentation also documents its getter
+  set(DOXYGEN_HAVE_DOT NO)
+  set(DOXYGEN_GENERATE_LATEX NO)
+  set(DOXYGEN_QUIET YES)
+  doxygen_add_docs(ompl_ext_docs ${PROJECT_SOURCE_DIR}/include/ompl_ext COMMENT "API documentation (Doxygen)")
 endif()
 
-# The independent reference checks (reference/): built once for the experiments and tests, never installed.
-# The stress campaign (benchmarks/StressCampaign.cpp) is also a test, a seeded slice, so the tests build it too.
+# Beside the library (what find_package(ompl_ext) installs), the laboratory, never installed:
+#   tools/        the command-line tool a user tries first (installed), and the generator of environments/;
+#   reference/    the independent oracles: re-checks that share no code with the validators, exact optima;
+#   experiments/  one program per study, with their support code (the stress campaign is also a test);
+#   benchmarks/   the planner benchmark harness (ompl::tools::Benchmark logs) and its Slurm scripts;
+#   report/       the report (Python) written from their outputs; tests/ holds every test.
 if(OMPL_EXT_BUILD_BENCHMARKS OR OMPL_EXT_BUILD_TESTS)
-  find_package(urdfdom REQUIRED)
-  add_library(ompl_ext_reference STATIC reference/FineCollisionCheck.cpp reference/ArmReference.cpp)
-  target_include_directories(ompl_ext_reference PUBLIC ${PROJECT_SOURCE_DIR}/reference)
-  target_link_libraries(ompl_ext_reference PUBLIC ompl_ext PRIVATE urdfdom::urdfdom_model tinyxml2::tinyxml2 yaml-cpp
-                                                                 ompl_ext_warnings)
-  # OMPL.app problems re-checked with meshes read by Assimp here, not by the library's loader.
-  add_executable(ompl_ext_omplapp_recheck reference/OmplAppRecheck.cpp)
-  target_link_libraries(ompl_ext_omplapp_recheck PRIVATE fcl assimp::assimp Eigen3::Eigen CLI11::CLI11
-                                                         ompl_ext_warnings)
-  find_package(nlohmann_json 3 REQUIRED)
-  add_executable(ompl_ext_stress benchmarks/StressCampaign.cpp benchmarks/RunSettings.cpp)
-  target_link_libraries(ompl_ext_stress PRIVATE ompl_ext_reference CLI11::CLI11 nlohmann_json::nlohmann_json
-                                                ompl_ext_warnings)
+  add_subdirectory(reference)
+  add_subdirectory(experiments)
 endif()
+add_subdirectory(tools)
 if(OMPL_EXT_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -37,6 +37,15 @@
 
 namespace
 {
+    /** \e names comma-separated, for messages. */
+    std::string joinNames(const std::vector<std::string> &names)
+    {
+        std::string text;
+        for (const std::string &name : names)
+            text += (text.empty() ? "" : ", ") + name;
+        return text;
+    }
+
     namespace fs = std::filesystem;
     namespace ob = ompl::base;
     namespace og = ompl::geometric;
@@ -185,8 +194,7 @@ namespace
                 usageError("--param must be planner.name=value, got '" + text + "'");
             const std::string planner = text.substr(0, dot);
             if (std::find(known.begin(), known.end(), planner) == known.end())
-                usageError("--param " + text + ": unknown planner '" + planner +
-                           "' (known: " + ompl_ext::joinNames(known) + ")");
+                usageError("--param " + text + ": unknown planner '" + planner + "' (known: " + joinNames(known) + ")");
             params[planner].emplace_back(text.substr(dot + 1, equals - dot - 1), text.substr(equals + 1));
         }
         return params;
@@ -248,8 +256,7 @@ namespace
                         std::cerr << "ompl_ext_benchmark: --param " << planner << "." << name << "=" << value << ": "
                                   << (probe->params().hasParam(name) ?
                                           planner + " rejects value '" + value + "' for '" + name + "'" :
-                                          planner + " has no parameter '" + name +
-                                              "'; it has: " + ompl_ext::joinNames(known))
+                                          planner + " has no parameter '" + name + "'; it has: " + joinNames(known))
                                   << "\n";
                         _exit(2);
                     }
@@ -412,11 +419,11 @@ namespace
             }
     }
 
-    /** Runs this shard's units of one problem and writes its log (none if every run crashed). */
-    void benchmarkProblem(const Settings &settings, const std::string &file, const fs::path &scratch,
-                          unsigned long &nextUnit)
+    /** Runs this shard's units of one problem (\e file, named \e problem) and writes its log (none if every run
+        crashed). */
+    void benchmarkProblem(const Settings &settings, const std::string &file, const std::string &problem,
+                          const fs::path &scratch, unsigned long &nextUnit)
     {
-        const std::string problem = loadProblem(settings, file).name;
         const std::vector<Unit> units = unitsOf(settings, problem, scratch, nextUnit);
         const UnitResults results = runUnits(settings, file, problem, units);
         if (results.logs.empty() && results.crashes.empty())
@@ -475,10 +482,12 @@ int main(int argc, char **argv)
     CLI11_PARSE(app, argc, argv);
 
     settings.shard = parseShard(settings.shardText);
+    std::vector<std::string> problemNames;  // each file is loaded here once, to check it and name its log
     for (const std::string &file : settings.files)
         try
         {
             const Problem problem = loadProblem(settings, file);
+            problemNames.push_back(problem.name);
             if (!problem.warning.empty())
                 std::cerr << "ompl_ext_benchmark: " << problem.name << ": " << problem.warning << std::endl;
         }
@@ -493,8 +502,8 @@ int main(int argc, char **argv)
     const fs::path scratch = fs::path(settings.out) / (".units." + std::to_string(::getpid()));
     fs::create_directories(scratch);
     unsigned long nextUnit = 0;
-    for (const std::string &file : settings.files)
-        benchmarkProblem(settings, file, scratch, nextUnit);
+    for (std::size_t i = 0; i < settings.files.size(); ++i)
+        benchmarkProblem(settings, settings.files[i], problemNames[i], scratch, nextUnit);
     fs::remove_all(scratch);
     return 0;
 }

@@ -1,6 +1,7 @@
 #include "ompl_ext/LocalPursuitPlanner.h"
 
 #include "ExtrapolatedGain.h"
+#include "detail/JoinNames.h"
 
 #include "ompl_ext/PlannerRegistry.h"
 
@@ -15,6 +16,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 
 namespace ompl_ext
@@ -98,7 +100,7 @@ namespace ompl_ext
         const std::vector<std::string> seeds = plannerNames(isSeedPlanner);
         if (std::find(seeds.begin(), seeds.end(), name) == seeds.end())
             throw std::invalid_argument("LocalPursuitPlanner: unknown seed planner '" + name + "' (" +
-                                        joinNames(seeds) + ")");
+                                        detail::joinNames(seeds) + ")");
         seedPlanner_ = name;
         globalSeed_.reset();
         globalSeedProblem_.reset();
@@ -129,42 +131,51 @@ namespace ompl_ext
         globalSeedProblem_.reset();
     }
 
+    struct LocalPursuitPlanner::SolveContext
+    {
+        const ob::PlannerTerminationCondition &ptc;
+        ob::OptimizationObjectivePtr objective;
+        ob::ProblemDefinitionPtr seedProblem;  ///< the seed planners' own, so that only this planner's paths reach
+                                               ///< pdef_
+        std::optional<LocalPursuit> pursuit;   ///< pursuit_'s options, its iteration callback offering each path
+        bool satisfied{false};                 ///< the objective is satisfied (set by the iteration callback)
+    };
+
     ob::PlannerStatus LocalPursuitPlanner::solve(const ob::PlannerTerminationCondition &ptc)
     {
         checkValidity();
-        const ob::OptimizationObjectivePtr objective = pdef_->hasOptimizationObjective() ?
-                                                           pdef_->getOptimizationObjective() :
-                                                           std::make_shared<ob::PathLengthOptimizationObjective>(si_);
-        // The seed planners get a problem of their own, so only this planner's paths reach pdef_.
-        auto seedProblem = std::make_shared<ob::ProblemDefinition>(si_);
+        SolveContext context{ptc,
+                             pdef_->hasOptimizationObjective() ?
+                                 pdef_->getOptimizationObjective() :
+                                 std::make_shared<ob::PathLengthOptimizationObjective>(si_),
+                             std::make_shared<ob::ProblemDefinition>(si_), std::nullopt, false};
         for (unsigned int i = 0; i < pdef_->getStartStateCount(); ++i)
-            seedProblem->addStartState(pdef_->getStartState(i));
-        seedProblem->setGoal(pdef_->getGoal());
-        seedProblem->setOptimizationObjective(objective);
+            context.seedProblem->addStartState(pdef_->getStartState(i));
+        context.seedProblem->setGoal(pdef_->getGoal());
+        context.seedProblem->setOptimizationObjective(context.objective);
         // Every accepted pursuit iteration is reported as it comes; pursuit stops once the objective is met.
-        bool satisfied = false;
         LocalPursuit::Options options = pursuit_.options();
         const bool lengthObjective =
-            dynamic_cast<const ob::PathLengthOptimizationObjective *>(objective.get()) != nullptr;
-        options.iterationCallback = [&](const og::PathGeometric &path) {
-            satisfied = offer(path, objective);
+            dynamic_cast<const ob::PathLengthOptimizationObjective *>(context.objective.get()) != nullptr;
+        options.iterationCallback = [this, &context, lengthObjective](const og::PathGeometric &path) {
+            context.satisfied = offer(path, context.objective);
             const bool hopeless = abandonHopelessSeeds_ && lengthObjective && seedIsHopeless(path.length());
-            return satisfied || hopeless ? CallbackReturn::STOP : CallbackReturn::CONTINUE;
+            return context.satisfied || hopeless ? CallbackReturn::STOP : CallbackReturn::CONTINUE;
         };
-        const LocalPursuit pursuit(si_, options);
+        context.pursuit.emplace(si_, options);
         const bool informed = seedPlanner_ != "rrtstar";
         if (globalSeeds() && informed && !informedSamplingSupported(si_->getStateSpace()))
         {
             OMPL_WARN("%s: the seed planner %s samples informed sets, which OMPL supports only on R^n, SE(2) and "
                       "SE(3), not on space '%s'; seeding with RRTConnect instead",
                       getName().c_str(), seedPlanner_.c_str(), si_->getStateSpace()->getName().c_str());
-            solveWithFreshSeeds(seedProblem, pursuit, objective, ptc, satisfied, "rrtconnect");
+            solveWithFreshSeeds(context, "rrtconnect");
         }
         else if (globalSeeds())
         {
             try
             {
-                solveWithGlobalSeeds(seedProblem, pursuit, objective, ptc, satisfied);
+                solveWithGlobalSeeds(context);
             }
             catch (const ompl::Exception &e)
             {
@@ -173,35 +184,33 @@ namespace ompl_ext
                           getName().c_str(), seedPlanner_.c_str(), e.what());
                 globalSeed_.reset();
                 globalSeedProblem_.reset();
-                if (!satisfied)
-                    solveWithFreshSeeds(seedProblem, pursuit, objective, ptc, satisfied, "rrtconnect");
+                if (!context.satisfied)
+                    solveWithFreshSeeds(context, "rrtconnect");
             }
         }
         else
-            solveWithFreshSeeds(seedProblem, pursuit, objective, ptc, satisfied, seedPlanner_);
+            solveWithFreshSeeds(context, seedPlanner_);
         if (!best_)
             return ob::PlannerStatus::TIMEOUT;
         OMPL_INFORM("%s: best cost %f after %u seed paths", getName().c_str(), bestCost_.load(), iterations_.load());
         return ob::PlannerStatus::EXACT_SOLUTION;
     }
 
-    bool LocalPursuitPlanner::pursueSeed(og::PathGeometric path, const LocalPursuit &pursuit,
-                                         const ob::OptimizationObjectivePtr &objective,
-                                         const ob::PlannerTerminationCondition &ptc, const bool &satisfied)
+    bool LocalPursuitPlanner::pursueSeed(og::PathGeometric path, SolveContext &context)
     {
-        seedCost_ = std::min(seedCost_.load(), path.cost(objective).value());
+        seedCost_ = std::min(seedCost_.load(), path.cost(context.objective).value());
         bestBeforeSeed_ = bestCost_;
         // The seed is a solution already: report it at once, then the pursued path when it is better.
-        if (offer(path, objective))
+        if (offer(path, context.objective))
             return true;
         if (simplifySeed_)
             og::PathSimplifier(si_, pdef_->getGoal()).simplifyMax(path);
         seedLengths_ = {path.length()};
-        const LocalPursuit::Summary summary = pursuit.optimize(path, ptc);
+        const LocalPursuit::Summary summary = context.pursuit->optimize(path, context.ptc);
         ++iterations_;
-        if (summary.termination == LocalPursuit::Termination::CALLBACK_STOP && !satisfied)
+        if (summary.termination == LocalPursuit::Termination::CALLBACK_STOP && !context.satisfied)
             ++abandonedSeeds_;
-        return satisfied || offer(path, objective);
+        return context.satisfied || offer(path, context.objective);
     }
 
     bool LocalPursuitPlanner::seedIsHopeless(double length)
@@ -215,40 +224,28 @@ namespace ompl_ext
         return length * (1.0 - detail::extrapolatedRemainingGain(previousGain, lastGain)) >= bestBeforeSeed_;
     }
 
-    void LocalPursuitPlanner::solveWithFreshSeeds(const ob::ProblemDefinitionPtr &seedProblem,
-                                                  const LocalPursuit &pursuit,
-                                                  const ob::OptimizationObjectivePtr &objective,
-                                                  const ob::PlannerTerminationCondition &ptc, const bool &satisfied,
-                                                  const std::string &seedPlanner)
+    void LocalPursuitPlanner::solveWithFreshSeeds(SolveContext &context, const std::string &seedPlanner)
     {
-        while (!ptc)
-            if (pursueFreshSeed(seedPlanner, seedProblem, pursuit, objective, ptc, satisfied) != FreshSeed::PURSUED)
+        while (!context.ptc)
+            if (pursueFreshSeed(seedPlanner, context) != FreshSeed::PURSUED)
                 break;
     }
 
     LocalPursuitPlanner::FreshSeed LocalPursuitPlanner::pursueFreshSeed(const std::string &seedPlanner,
-                                                                        const ob::ProblemDefinitionPtr &seedProblem,
-                                                                        const LocalPursuit &pursuit,
-                                                                        const ob::OptimizationObjectivePtr &objective,
-                                                                        const ob::PlannerTerminationCondition &ptc,
-                                                                        const bool &satisfied)
+                                                                        SolveContext &context)
     {
         ob::PlannerPtr seed = makePlanner(seedPlanner, si_);
-        seed->setProblemDefinition(seedProblem);
+        seed->setProblemDefinition(context.seedProblem);
         seed->setup();
-        seedProblem->clearSolutionPaths();
-        if (seed->solve(ptc) != ob::PlannerStatus::EXACT_SOLUTION)
+        context.seedProblem->clearSolutionPaths();
+        if (seed->solve(context.ptc) != ob::PlannerStatus::EXACT_SOLUTION)
             return FreshSeed::NOT_FOUND;
-        return pursueSeed(*seedProblem->getSolutionPath()->as<og::PathGeometric>(), pursuit, objective, ptc,
-                          satisfied) ?
+        return pursueSeed(*context.seedProblem->getSolutionPath()->as<og::PathGeometric>(), context) ?
                    FreshSeed::SATISFIED :
                    FreshSeed::PURSUED;
     }
 
-    void LocalPursuitPlanner::solveWithGlobalSeeds(const ob::ProblemDefinitionPtr &seedProblem,
-                                                   const LocalPursuit &pursuit,
-                                                   const ob::OptimizationObjectivePtr &objective,
-                                                   const ob::PlannerTerminationCondition &ptc, const bool &satisfied)
+    void LocalPursuitPlanner::solveWithGlobalSeeds(SolveContext &context)
     {
         // The seed planner and its tree live on across solve() calls while the problem is the same.
         bool sameProblem = globalSeed_ && globalSeedProblem_->getGoal() == pdef_->getGoal() &&
@@ -258,21 +255,20 @@ namespace ompl_ext
         if (!sameProblem)
         {
             globalSeedCost_ = std::numeric_limits<double>::infinity();
-            globalSeedProblem_ = seedProblem;
+            globalSeedProblem_ = context.seedProblem;
             globalSeed_ = makePlanner(seedPlanner_, si_);
             globalSeed_->setProblemDefinition(globalSeedProblem_);
             globalSeed_->setup();
         }
-        globalSeedProblem_->setOptimizationObjective(objective);
+        globalSeedProblem_->setOptimizationObjective(context.objective);
         // A first path as fast as RRTConnect finds one, pursued at once, then the global search.
-        if (quickFirstSeed_ && !best_ &&
-            pursueFreshSeed("rrtconnect", seedProblem, pursuit, objective, ptc, satisfied) == FreshSeed::SATISFIED)
+        if (quickFirstSeed_ && !best_ && pursueFreshSeed("rrtconnect", context) == FreshSeed::SATISFIED)
             return;
-        while (!ptc)
+        while (!context.ptc)
         {
             globalSeedProblem_->clearSolutionPaths();
             const ob::PlannerStatus status = globalSeed_->solve(
-                ob::plannerOrTerminationCondition(ptc, ob::timedPlannerTerminationCondition(seedSlice_)));
+                ob::plannerOrTerminationCondition(context.ptc, ob::timedPlannerTerminationCondition(seedSlice_)));
             if (status != ob::PlannerStatus::EXACT_SOLUTION && status != ob::PlannerStatus::APPROXIMATE_SOLUTION &&
                 status != ob::PlannerStatus::TIMEOUT)
             {
@@ -284,11 +280,11 @@ namespace ompl_ext
                 continue;
             const og::PathGeometric &found = *globalSeedProblem_->getSolutionPath()->as<og::PathGeometric>();
             // Only a better solution is worth pursuing: pursuit of the same one would give the same path.
-            const ob::Cost cost = found.cost(objective);
-            if (!objective->isCostBetterThan(cost, ob::Cost(globalSeedCost_)))
+            const ob::Cost cost = found.cost(context.objective);
+            if (!context.objective->isCostBetterThan(cost, ob::Cost(globalSeedCost_)))
                 continue;
             globalSeedCost_ = cost.value();
-            if (pursueSeed(found, pursuit, objective, ptc, satisfied))
+            if (pursueSeed(found, context))
                 break;
         }
     }

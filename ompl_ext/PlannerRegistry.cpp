@@ -3,6 +3,8 @@
 #include "ompl_ext/AORRTC.h"
 #include "ompl_ext/LocalPursuitPlanner.h"
 
+#include "detail/JoinNames.h"
+
 #include <ompl/geometric/planners/est/EST.h>
 #include <ompl/geometric/planners/informedtrees/ABITstar.h>
 #include <ompl/geometric/planners/informedtrees/AITstar.h>
@@ -54,7 +56,8 @@ namespace ompl_ext
         for (const RegisteredPlanner &planner : registeredPlanners())
             if (planner.name == name)
                 return planner;
-        throw std::invalid_argument("unknown planner '" + name + "' (known: " + joinNames(plannerNames()) + ")");
+        throw std::invalid_argument("unknown planner '" + name + "' (known: " + detail::joinNames(plannerNames()) +
+                                    ")");
     }
 
     ompl::base::PlannerPtr makePlanner(const std::string &name, const ompl::base::SpaceInformationPtr &si)
@@ -69,13 +72,5 @@ namespace ompl_ext
             if (!include || include(planner))
                 names.push_back(planner.name);
         return names;
-    }
-
-    std::string joinNames(const std::vector<std::string> &names)
-    {
-        std::string text;
-        for (const std::string &name : names)
-            text += (text.empty() ? "" : ", ") + name;
-        return text;
     }
 }  // namespace ompl_ext

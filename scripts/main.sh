@@ -53,29 +53,29 @@ else
   cmake --build build/release -j"$jobs" --target "${quick_targets[@]}"
 fi
 mkdir -p "$out"
-./build/release/benchmarks/ompl_ext_paper --out "$out"
-./build/release/benchmarks/ompl_ext_compare --out "$out" --runs "$compare_runs" --seed 1
+./build/release/experiments/ompl_ext_paper --out "$out"
+./build/release/experiments/ompl_ext_compare --out "$out" --runs "$compare_runs" --seed 1
 # On the user's own checker: problems set up as OMPL's tests and demos set them up (their checker, OMPL's discrete
 # motion check, no margin), every output re-checked independently.
-./build/release/benchmarks/ompl_ext_user_checker --out "$out/user_checker_comparison.csv" --runs "$user_checker_runs" \
-  --seed 1 --data benchmarks/data --problems "${user_checker_problems[@]}"
+./build/release/experiments/ompl_ext_user_checker --out "$out/user_checker_comparison.csv" --runs "$user_checker_runs" \
+  --seed 1 --data experiments/data --problems "${user_checker_problems[@]}"
 # How far past their time budgets the optimiser's entry points return, and optimisations per second at 1 and 2
 # threads (the full job only).
 if [ "$mode" = full ]; then
-  ./build/release/benchmarks/ompl_ext_deadlines environments/*.yaml --runs 1000 --seed 1 --out "$out/deadlines.csv"
-  ./build/release/benchmarks/ompl_ext_throughput environments/*.yaml --optimizations 200 --seed 1 \
+  ./build/release/experiments/ompl_ext_deadlines environments/*.yaml --runs 1000 --seed 1 --out "$out/deadlines.csv"
+  ./build/release/experiments/ompl_ext_throughput environments/*.yaml --optimizations 200 --seed 1 \
     --out "$out/throughput.csv"
 fi
-./build/release/benchmarks/ompl_ext_compare_obstacles --out "$out/obstacle_comparison.csv" --runs "$obstacle_runs" \
+./build/release/experiments/ompl_ext_compare_obstacles --out "$out/obstacle_comparison.csv" --runs "$obstacle_runs" \
   --seed 1 environments/boxes_r2.yaml environments/maze_se2.yaml environments/bugtrap_se2.yaml \
   environments/random_polygons_se2.yaml environments/barriers_se2.yaml environments/dubins_barriers.yaml \
   environments/s2_caps.yaml
 # The rigid-body SE(2) worlds again with certified motion checks for every optimiser, on the same raw paths.
-./build/release/benchmarks/ompl_ext_compare_obstacles --out "$out/obstacle_comparison_certified.csv" \
+./build/release/experiments/ompl_ext_compare_obstacles --out "$out/obstacle_comparison_certified.csv" \
   --runs "$certified_runs" --seed 1 --time 5 --motion-check certified environments/maze_se2.yaml \
   environments/bugtrap_se2.yaml environments/random_polygons_se2.yaml environments/barriers_se2.yaml
 # From the optimal homotopy class: how close pursuit ends to the visibility-graph optimum on box worlds.
-./build/release/benchmarks/ompl_ext_optimal_class environments/boxes_r2.yaml --out "$out/optimal_class.csv" \
+./build/release/experiments/ompl_ext_optimal_class environments/boxes_r2.yaml --out "$out/optimal_class.csv" \
   --worlds "$optimal_class_worlds" --seed 1
 # Planners at equal time budgets, all under each problem's strictest motion check: one .log per problem, then
 # the Planner Arena database.
@@ -89,7 +89,7 @@ rm -rf "$out/logs" "$out/benchmark.db"
 ompl_benchmark_statistics "$out"/logs/*.log -d "$out/benchmark.db"
 # SE(3) rigid bodies: the optimisers on the same raw paths and the planners at equal time, all certified.
 se3_worlds=(environments/office_se3.yaml environments/twisting_passage_se3.yaml environments/apartment_se3.yaml)
-./build/release/benchmarks/ompl_ext_compare_obstacles --out "$out/obstacle_comparison_se3.csv" --runs "$obstacle_runs" \
+./build/release/experiments/ompl_ext_compare_obstacles --out "$out/obstacle_comparison_se3.csv" --runs "$obstacle_runs" \
   --seed 1 "${se3_worlds[@]}"
 rm -rf "$out/logs_se3" "$out/se3_benchmark.db"
 ./build/release/benchmarks/ompl_ext_benchmark "${se3_worlds[@]}" --out "$out/logs_se3" --runs "$bench_runs" \
@@ -99,8 +99,8 @@ ompl_benchmark_statistics "$out"/logs_se3/*.log -d "$out/se3_benchmark.db"
 # check, every output re-checked by the FCL reference; the cost of one state check; the planners on each scene's
 # first problem.
 if [ "$mode" = full ]; then
-  ./build/release/benchmarks/ompl_ext_arm_compare --out "$out/arm_comparison.csv" --seed 1
-  ./build/release/benchmarks/ompl_ext_arm_checks --benchmark_out="$out/arm_checks.json" --benchmark_out_format=json
+  ./build/release/experiments/ompl_ext_arm_compare --out "$out/arm_comparison.csv" --seed 1
+  ./build/release/experiments/ompl_ext_arm_checks --benchmark_out="$out/arm_checks.json" --benchmark_out_format=json
   rm -rf "$out/logs_arm" "$out/arm_benchmark.db"
   ./build/release/benchmarks/ompl_ext_benchmark environments/motionbenchmaker/panda/*/request0001.yaml \
     --out "$out/logs_arm" --runs "$bench_runs" --time "$bench_time" --jobs "$jobs" --seed 1 \
@@ -109,8 +109,8 @@ if [ "$mode" = full ]; then
 fi
 # Uneven terrain: the paper's scenario (trips from long trails), optimisers on the same raw paths, planners at
 # equal time, and the cost of one geodesic solve.
-./build/release/benchmarks/ompl_ext_terrain --out "$out" environments/terrain_*.yaml
-./build/release/benchmarks/ompl_ext_compare_obstacles --out "$out/terrain_comparison.csv" --runs "$terrain_runs" \
+./build/release/experiments/ompl_ext_terrain --out "$out" environments/terrain_*.yaml
+./build/release/experiments/ompl_ext_compare_obstacles --out "$out/terrain_comparison.csv" --runs "$terrain_runs" \
   --seed 1 environments/terrain_*.yaml
 rm -rf "$out/logs_terrain" "$out/terrain_benchmark.db"
 ./build/release/benchmarks/ompl_ext_benchmark "${terrain_bench_worlds[@]}" --out "$out/logs_terrain" \
@@ -118,14 +118,14 @@ rm -rf "$out/logs_terrain" "$out/terrain_benchmark.db"
   --planners rrtconnect rrtstar informedrrtstar bitstar abitstar aitstar "${extra_planners[@]}" localpursuit \
   localpursuit_rrtconnect
 ompl_benchmark_statistics "$out"/logs_terrain/*.log -d "$out/terrain_benchmark.db"
-./build/release/benchmarks/ompl_ext_terrain_distance --benchmark_out="$out/terrain_distance.json" \
+./build/release/experiments/ompl_ext_terrain_distance --benchmark_out="$out/terrain_distance.json" \
   --benchmark_out_format=json
 # The robots themselves: the paper's 3 robots and 7 trips, the Δ / N / turn-rate sweeps, a run among obstacles.
-./build/release/benchmarks/ompl_ext_formation --out "$out"
+./build/release/experiments/ompl_ext_formation --out "$out"
 # The guarantees at scale: randomised runs on every kind of space, each output re-checked independently.
 # A failure there, or in the fuzzing, still writes the report, then fails the job.
 failed=()
-./build/release/ompl_ext_stress --runs "$stress_runs" --jobs "$jobs" --seed 1 --out "$out/stress.csv" \
+./build/release/experiments/ompl_ext_stress --runs "$stress_runs" --jobs "$jobs" --seed 1 --out "$out/stress.csv" \
   || failed+=("ompl_ext_stress (see $out/stress.csv and the report)")
 # The full campaign also fuzzes the file readers (libFuzzer, clang 14; see scripts/fuzz.sh) for the report:
 # 10^6 inputs per target, at most 60 minutes each (FUZZ=0 skips it).
@@ -134,7 +134,7 @@ if [ "$mode" = full ] && [ "${FUZZ:-1}" != 0 ]; then
   cp build/fuzz/summary.csv "$out/fuzz.csv"
   cp build/fuzz/summary.settings.json "$out/fuzz.settings.json"
 fi
-/usr/bin/python3 benchmarks/make_report.py "$out" "$command" "$SECONDS"
+/usr/bin/python3 report/make_report.py "$out" "$command" "$SECONDS"
 if [ "${#failed[@]}" -gt 0 ]; then
   printf 'main job (%s) FAILED: %s\n' "$mode" "${failed[*]}" >&2
   exit 1

@@ -3,7 +3,8 @@
 # fuzzes the file readers for 60 s per target. CI (.ci/run) then runs the tests again under ASan + UBSan.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bash scripts/install-deps.sh slurm-wlm munge clang-format   # a single-node Slurm for the sharding test; the style test
+# A single-node Slurm for the sharding test; clang-format for the style test; Doxygen for the API documentation.
+bash scripts/install-deps.sh slurm-wlm munge clang-format doxygen
 bash scripts/plannerarena.sh --install   # Planner Arena, R and Chromium, for the test that opens results/benchmark.db
 jobs=${JOBS:-2}
 

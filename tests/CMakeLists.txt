@@ -15,14 +15,15 @@ ompl_ext_test_binary(ompl_ext_pursuit_tests ompl_ext_reference
   AORRTCTest.cpp DiscreteRecheckTest.cpp LocalPursuitObstacleTest.cpp LocalPursuitPlannerTest.cpp LocalPursuitTest.cpp
   PlannerRegistryTest.cpp TrailTest.cpp)
 ompl_ext_test_binary(ompl_ext_collision_tests ompl_ext::collision collision/ClearanceMotionValidatorTest.cpp
-  collision/ClearanceTest.cpp collision/PlanarCheckerTest.cpp collision/SphereCapCheckerTest.cpp collision/VisibilityGraphTest.cpp
+  collision/ClearanceTest.cpp collision/PlanarCheckerTest.cpp collision/SphereCapCheckerTest.cpp
   collision/SpatialWorldTest.cpp)
 ompl_ext_test_binary(ompl_ext_environment_tests ompl_ext::environment environment/EnvironmentLoaderTest.cpp
   environment/PoseEdgesTest.cpp)
 ompl_ext_test_binary(ompl_ext_arm_tests "ompl_ext::arm;ompl_ext_reference" arm/SphereArmTest.cpp arm/ArmSceneTest.cpp)
 ompl_ext_test_binary(ompl_ext_formation_tests ompl_ext_reference formation/FormationSimulatorTest.cpp)
 ompl_ext_test_binary(ompl_ext_spaces_tests ompl_ext::core spaces/DubinsStateSpaceTest.cpp spaces/SphereStateSpaceTest.cpp)
-ompl_ext_test_binary(ompl_ext_terrain_tests ompl_ext::core terrain/TerrainTest.cpp)
+ompl_ext_test_binary(ompl_ext_terrain_tests "ompl_ext::core;ompl_ext_reference" terrain/TerrainTest.cpp)
+ompl_ext_test_binary(ompl_ext_reference_tests ompl_ext_reference reference/VisibilityGraphTest.cpp)
 # Threads sharing one SpaceInformation (built alone under ThreadSanitizer with OMPL_EXT_TSAN, see .ci/run).
 ompl_ext_test_binary(ompl_ext_thread_tests ompl_ext_reference threads/ThreadSafetyTest.cpp)
 
@@ -62,6 +63,8 @@ endif()
 add_test(NAME Style.ClangFormatAndColumns
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_style.py ${PROJECT_SOURCE_DIR})
 set_tests_properties(Style.ClangFormatAndColumns PROPERTIES SKIP_RETURN_CODE 77)
+# The layering: the library includes only itself, and reference/ includes no validator of the library.
+add_test(NAME Style.Layering COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_layering.py ${PROJECT_SOURCE_DIR})
 
 # ompl_ext_optimize on every solution OMPL.app ships and on RRTConnect paths, each output re-checked independently
 # (skipped unless OMPL_APP_RESOURCES names its resources folder).

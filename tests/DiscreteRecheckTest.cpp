@@ -35,10 +35,10 @@ namespace
         double x, y, r;
     };
 
-    /** OMPL's tests/resources/circle_obstacles.txt (bundled in benchmarks/data): id x y r after two header lines. */
+    /** OMPL's tests/resources/circle_obstacles.txt (bundled in experiments/data): id x y r after two header lines. */
     std::vector<Circle> omplTestCircles()
     {
-        std::ifstream in(std::string(OMPL_EXT_SOURCE_DIR) + "/benchmarks/data/circle_obstacles.txt");
+        std::ifstream in(std::string(OMPL_EXT_SOURCE_DIR) + "/experiments/data/circle_obstacles.txt");
         std::string header;
         std::getline(in, header);
         std::getline(in, header);

@@ -1,5 +1,6 @@
+#include "VisibilityGraph.h"
+
 #include "ompl_ext/LocalPursuit.h"
-#include "ompl_ext/collision/VisibilityGraph.h"
 #include "ompl_ext/environment/EnvironmentLoader.h"
 
 #include <gtest/gtest.h>
@@ -132,7 +133,7 @@ namespace
                                                 const Eigen::Vector2d &start, const Eigen::Vector2d &goal,
                                                 double margin, ompl::RNG &rng)
     {
-        const oc::VisibilityGraph loose(obstacles, low, high, 0.02, margin);
+        const ompl_ext::reference::VisibilityGraph loose(obstacles, low, high, 0.02, margin);
         const auto corners = loose.shortestPath(start, goal);
         og::PathGeometric path(si);
         ob::ScopedState<> s(si->getStateSpace());
@@ -161,8 +162,9 @@ namespace
         the margin, above it by at most 1e-5 relative on these worlds. */
     double visibilityGraphOptimum(const oe::Environment &env)
     {
-        return oc::VisibilityGraph::length(oc::VisibilityGraph(env.obstacles, env.low, env.high, 1e-9, env.clearance)
-                                               .shortestPath({env.start[0], env.start[1]}, {env.goal[0], env.goal[1]}));
+        return ompl_ext::reference::VisibilityGraph::length(
+            ompl_ext::reference::VisibilityGraph(env.obstacles, env.low, env.high, 1e-9, env.clearance)
+                .shortestPath({env.start[0], env.start[1]}, {env.goal[0], env.goal[1]}));
     }
 
     /** Pursues a valid path in the optimal homotopy class of \e env (drawn from \e rng) with \e options: it must
@@ -232,7 +234,7 @@ TEST(LocalPursuitAmongObstacles, ATautPathCostsATripFewChecksPerMotion)
         const oe::Environment env = seed > 0 ? randomBoxWorld(base, rng) : base;
         auto setup = env.makeSimpleSetup();
         const ob::SpaceInformationPtr &si = setup->getSpaceInformation();
-        const auto corners = oc::VisibilityGraph(env.obstacles, env.low, env.high, 1e-6, env.clearance)
+        const auto corners = ompl_ext::reference::VisibilityGraph(env.obstacles, env.low, env.high, 1e-6, env.clearance)
                                  .shortestPath({env.start[0], env.start[1]}, {env.goal[0], env.goal[1]});
         og::PathGeometric path(si);
         ob::ScopedState<> s(si->getStateSpace());

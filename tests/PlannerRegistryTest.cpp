@@ -62,7 +62,8 @@ TEST(PlannerRegistry, UnknownNamesAreErrorsListingTheKnownOnes)
     const ob::SpaceInformationPtr si = plane();
     const std::string unknown = errorOf([&] { ompl_ext::makePlanner("astar", si); });
     EXPECT_NE(unknown.find("unknown planner 'astar'"), std::string::npos) << unknown;
-    EXPECT_NE(unknown.find(ompl_ext::joinNames(ompl_ext::plannerNames())), std::string::npos) << unknown;
+    for (const std::string &name : ompl_ext::plannerNames())
+        EXPECT_NE(unknown.find(name), std::string::npos) << unknown;
 
     ompl_ext::LocalPursuitPlanner planner(si);
     for (const ompl_ext::RegisteredPlanner &entry : ompl_ext::registeredPlanners())

@@ -30,13 +30,18 @@ namespace ompl_ext
     class AORRTC : public ompl::base::Planner
     {
     public:
+        /** \brief The planner on \e si, with its parameters and progress properties declared. */
         explicit AORRTC(const ompl::base::SpaceInformationPtr &si);
         ~AORRTC() override;
 
+        /** \brief Searches until \e ptc (above); resumes where the previous call stopped. */
         ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition &ptc) override;
+        /** \brief Forgets the trees, the best path and its cost. */
         void clear() override;
+        /** \brief Sets the default range and the objective (path length unless the problem names one). */
         void setup() override;
 
+        ///@{
         /** \brief The longest motion one extension adds (0 until setup(): then the default). */
         void setRange(double range)
         {
@@ -46,6 +51,7 @@ namespace ompl_ext
         {
             return range_;
         }
+        ///@}
 
         /** \brief The best solution cost so far (infinite before the first). */
         double bestCost() const

@@ -177,6 +177,7 @@ namespace ompl_ext
             unsigned long walk{0};          ///< walking along the trail, and stepping back, when nothing is in sight
             unsigned long cleanup{0};       ///< dropping redundant states from each new trail
 
+            /** \brief All of them: Summary::motionChecks. */
             unsigned long total() const
             {
                 return input + leader + sightSearch + cornerSearch + move + walk + cleanup;
@@ -209,22 +210,22 @@ namespace ompl_ext
         /** \brief What a run did, in the spirit of ceres::Solver::Summary. */
         struct Summary
         {
-            Termination termination{Termination::INVALID_INPUT};
-            std::string message;        ///< human-readable reason for termination
-            double initialLength{0.0};  ///< NaN after VALIDATION_INTERRUPTED: past the deadline the path is not
-                                        ///< measured
-            double finalLength{0.0};    ///< NaN after VALIDATION_INTERRUPTED (the path is the input, unchanged)
-            std::size_t initialStates{0};
-            std::size_t finalStates{0};
-            std::vector<IterationSummary> iterations;
-            unsigned long motionChecks{0};         ///< calls to SpaceInformation::checkMotion
-            MotionCheckCounts motionChecksByStep;  ///< the same calls, by the step that made them
-            FinalRecheck finalRecheck;             ///< under a refined discrete check: the returned path's recheck
-            double interpolationExcess{0.0};       ///< the largest midpoint detour of the input's first four motions
-                                                   ///< (kMaxInterpolationExcess)
-            double inputCheckSeconds{0.0};         ///< time spent validating the input up front (its states, and its
-                                                   ///< motions with Options::checkAllInputMotions)
-            double totalSeconds{0.0};
+            Termination termination{Termination::INVALID_INPUT};  ///< why the run stopped
+            std::string message;                                  ///< human-readable reason for termination
+            double initialLength{0.0};     ///< NaN after VALIDATION_INTERRUPTED: past the deadline the path is not
+                                           ///< measured
+            double finalLength{0.0};       ///< NaN after VALIDATION_INTERRUPTED (the path is the input, unchanged)
+            std::size_t initialStates{0};  ///< states of the input
+            std::size_t finalStates{0};    ///< states of the result
+            std::vector<IterationSummary> iterations;  ///< one per iteration, accepted or not
+            unsigned long motionChecks{0};             ///< calls to SpaceInformation::checkMotion
+            MotionCheckCounts motionChecksByStep;      ///< the same calls, by the step that made them
+            FinalRecheck finalRecheck;                 ///< under a refined discrete check: the returned path's recheck
+            double interpolationExcess{0.0};  ///< the largest midpoint detour of the input's first four motions
+                                              ///< (kMaxInterpolationExcess)
+            double inputCheckSeconds{0.0};    ///< time spent validating the input up front (its states, and its
+                                              ///< motions with Options::checkAllInputMotions)
+            double totalSeconds{0.0};         ///< wall time of the whole run
 
             /** \brief One paragraph: termination, lengths, iterations, checks, time. */
             std::string briefReport() const;
@@ -248,6 +249,7 @@ namespace ompl_ext
         /** \brief Shorten \e path in place with no time limit. */
         Summary optimize(ompl::geometric::PathGeometric &path) const;
 
+        /** \brief The options it runs with. */
         const Options &options() const
         {
             return options_;
@@ -264,6 +266,7 @@ namespace ompl_ext
             return params_;
         }
 
+        /** \brief The space information whose distance, interpolate and checkMotion it uses. */
         const ompl::base::SpaceInformationPtr &getSpaceInformation() const
         {
             return si_;

@@ -47,13 +47,18 @@ namespace ompl_ext
     class LocalPursuitPlanner : public ompl::base::Planner
     {
     public:
+        /** \brief The planner on \e si, with its parameters declared (ompl::base::ParamSet). */
         explicit LocalPursuitPlanner(const ompl::base::SpaceInformationPtr &si);
         ~LocalPursuitPlanner() override;
 
+        /** \brief Seeds and pursues until \e ptc (above); an exact solution once a path is found. */
         ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition &ptc) override;
+        /** \brief Forgets the seed planner's search and the best path. */
         void clear() override;
+        /** \brief The best path's states, as a chain of vertices from the start. */
         void getPlannerData(ompl::base::PlannerData &data) const override;
 
+        ///@{
         /** \brief The planner that proposes paths, by name: rrtconnect, rrt, prm, lazyprm, est, kpiece, or one of the
             asymptotically optimal informedrrtstar (default), rrtstar, bitstar, abitstar, aitstar. Throws
             std::invalid_argument, naming the valid values, for another name. */
@@ -62,7 +67,9 @@ namespace ompl_ext
         {
             return seedPlanner_;
         }
+        ///@}
 
+        ///@{
         /** \brief Seconds an asymptotically optimal seed planner runs between pursuits (default 0.1). Throws
             std::invalid_argument unless finite and positive. */
         void setSeedSlice(double seconds);
@@ -70,7 +77,9 @@ namespace ompl_ext
         {
             return seedSlice_;
         }
+        ///@}
 
+        ///@{
         /** \brief With an asymptotically optimal seed planner: take the first path from RRTConnect, pursued at once,
             before the global search starts (default true), so a first solution comes as soon as RRTConnect's. */
         void setQuickFirstSeed(bool quick)
@@ -81,7 +90,9 @@ namespace ompl_ext
         {
             return quickFirstSeed_;
         }
+        ///@}
 
+        ///@{
         /** \brief Stop pursuing a seed predicted not to beat the best path (default true): when the path length is
             the objective and, from the seed's third accepted pursuit iteration on, its length less the gains its
             last two iterations predict (continued as a geometric series) is still no shorter than the best path of
@@ -95,7 +106,9 @@ namespace ompl_ext
         {
             return abandonHopelessSeeds_;
         }
+        ///@}
 
+        ///@{
         /** \brief Run PathSimplifier::simplifyMax on each seed path before pursuit (default false). */
         void setSimplifySeed(bool simplify)
         {
@@ -105,6 +118,7 @@ namespace ompl_ext
         {
             return simplifySeed_;
         }
+        ///@}
 
         /** \brief The optimiser used on every seed path. */
         LocalPursuit &pursuit()
@@ -140,11 +154,12 @@ namespace ompl_ext
         /** True if the seed planner is asymptotically optimal (resumed in slices, not replaced). */
         bool globalSeeds() const;
 
-        /** Simplifies \e path if asked, pursues it and offers the result; true if the objective is then satisfied.
-            \e satisfied is set by the pursuit's iteration callback. */
-        bool pursueSeed(ompl::geometric::PathGeometric path, const LocalPursuit &pursuit,
-                        const ompl::base::OptimizationObjectivePtr &objective,
-                        const ompl::base::PlannerTerminationCondition &ptc, const bool &satisfied);
+        /** What one solve() call's seeds share: its termination condition, the objective, the seed planners' problem,
+            the pursuit that offers each accepted iteration, and whether the objective is satisfied. */
+        struct SolveContext;
+
+        /** Simplifies \e path if asked, pursues it and offers the result; true if the objective is then satisfied. */
+        bool pursueSeed(ompl::geometric::PathGeometric path, SolveContext &context);
 
         /** What pursueFreshSeed() did. */
         enum class FreshSeed
@@ -154,25 +169,18 @@ namespace ompl_ext
             SATISFIED   ///< pursued, and the objective is satisfied
         };
 
-        /** Plans one path with a fresh \e seedPlanner on \e seedProblem and pursues it (pursueSeed()). */
-        FreshSeed pursueFreshSeed(const std::string &seedPlanner, const ompl::base::ProblemDefinitionPtr &seedProblem,
-                                  const LocalPursuit &pursuit, const ompl::base::OptimizationObjectivePtr &objective,
-                                  const ompl::base::PlannerTerminationCondition &ptc, const bool &satisfied);
+        /** Plans one path with a fresh \e seedPlanner on the seed problem and pursues it (pursueSeed()). */
+        FreshSeed pursueFreshSeed(const std::string &seedPlanner, SolveContext &context);
 
         /** Records an accepted pursuit iteration of \e length on the current seed; true if the seed is predicted
             not to beat the best path of the seeds before it (setAbandonHopelessSeeds()). */
         bool seedIsHopeless(double length);
 
         /** The first kind of seed planner: a fresh \e seedPlanner per seed path. */
-        void solveWithFreshSeeds(const ompl::base::ProblemDefinitionPtr &seedProblem, const LocalPursuit &pursuit,
-                                 const ompl::base::OptimizationObjectivePtr &objective,
-                                 const ompl::base::PlannerTerminationCondition &ptc, const bool &satisfied,
-                                 const std::string &seedPlanner);
+        void solveWithFreshSeeds(SolveContext &context, const std::string &seedPlanner);
 
         /** The second kind: one seed planner resumed in slices, its improved solutions pursued. */
-        void solveWithGlobalSeeds(const ompl::base::ProblemDefinitionPtr &seedProblem, const LocalPursuit &pursuit,
-                                  const ompl::base::OptimizationObjectivePtr &objective,
-                                  const ompl::base::PlannerTerminationCondition &ptc, const bool &satisfied);
+        void solveWithGlobalSeeds(SolveContext &context);
 
         /** Keeps \e path if it beats the best so far and reports it to the ProblemDefinition; true if the
             objective is then satisfied. */

@@ -13,10 +13,10 @@ namespace ompl_ext
         LocalPursuitPlanner's seed_planner parameter name it. */
     struct RegisteredPlanner
     {
-        std::string name;         ///< short name, e.g. "rrtconnect"
-        std::string displayName;  ///< the planner's own name, as in OMPL's logs, e.g. "RRTConnect"
-        bool asymptoticallyOptimal{false};
-        std::function<ompl::base::PlannerPtr(const ompl::base::SpaceInformationPtr &)> make;
+        std::string name;                   ///< short name, e.g. "rrtconnect"
+        std::string displayName;            ///< the planner's own name, as in OMPL's logs, e.g. "RRTConnect"
+        bool asymptoticallyOptimal{false};  ///< true for RRT*, BIT*, AORRTC, ...: its cost converges to the optimum
+        std::function<ompl::base::PlannerPtr(const ompl::base::SpaceInformationPtr &)> make;  ///< a new instance
     };
 
     /** \brief Every registered planner, in a fixed order: RRTConnect, RRT, RRT*, Informed RRT*, BIT*, ABIT*,
@@ -31,9 +31,6 @@ namespace ompl_ext
 
     /** \brief The short names of the registered planners \e include accepts (all by default), in registry order. */
     std::vector<std::string> plannerNames(const std::function<bool(const RegisteredPlanner &)> &include = {});
-
-    /** \brief \e names comma-separated, for messages. */
-    std::string joinNames(const std::vector<std::string> &names);
 }  // namespace ompl_ext
 
 #endif

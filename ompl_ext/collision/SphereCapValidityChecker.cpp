@@ -17,13 +17,17 @@ namespace ompl_ext::collision
     namespace ob = ompl::base;
 
     SphereCapValidityChecker::SphereCapValidityChecker(const ob::SpaceInformationPtr &si,
-                                                       std::vector<SphericalCap> caps, double bodyRadius,
-                                                       std::vector<std::shared_ptr<fcl::CollisionObjectd>> fclObstacles,
-                                                       double margin)
-      : MarginValidityChecker(si, margin)
+                                                       std::vector<SphericalCap> caps)
+      : SphereCapValidityChecker(si, std::move(caps), Options())
+    {
+    }
+
+    SphereCapValidityChecker::SphereCapValidityChecker(const ob::SpaceInformationPtr &si,
+                                                       std::vector<SphericalCap> caps, Options options)
+      : MarginValidityChecker(si, options.margin)
       , caps_(std::move(caps))
-      , bodyRadius_(bodyRadius)
-      , fclObstacles_(std::move(fclObstacles))
+      , bodyRadius_(options.bodyRadius)
+      , fclObstacles_(std::move(options.fclObstacles))
     {
         if (dynamic_cast<const spaces::SphereStateSpace *>(si->getStateSpace().get()) == nullptr)
             throw std::invalid_argument("SphereCapValidityChecker needs ompl_ext::spaces::SphereStateSpace");

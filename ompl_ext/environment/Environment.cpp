@@ -1,7 +1,7 @@
 #include "ompl_ext/environment/Environment.h"
 
+#include "../detail/JoinNames.h"
 #include "FileSupport.h"
-#include "ompl_ext/PlannerRegistry.h"
 
 #include "ompl_ext/collision/CertifiedMotionValidator.h"
 #include "ompl_ext/collision/ExactPlanarMotionValidator.h"
@@ -227,7 +227,7 @@ namespace ompl_ext::environment
         std::vector<std::string> names;
         for (const auto &entry : Names<Enum>::table)
             names.emplace_back(entry.second);
-        return joinNames(names);
+        return ompl_ext::detail::joinNames(names);
     }
     template std::string allNames<SpaceType>();
     template std::string allNames<SurfaceType>();
@@ -290,7 +290,8 @@ namespace ompl_ext::environment
     {
         const auto &choices = motionCheckChoices();
         if (std::find(choices.begin(), choices.end(), choice) == choices.end())
-            throw std::invalid_argument("unknown motion check '" + choice + "' (" + joinNames(choices) + ")");
+            throw std::invalid_argument("unknown motion check '" + choice + "' (" +
+                                        ompl_ext::detail::joinNames(choices) + ")");
         if (choice == "strict")
             env.motionCheck = strictestMotionCheck(env);
         else if (choice == "omplapp")
@@ -460,9 +461,13 @@ namespace ompl_ext::environment
                 throw EnvironmentError(env.file, lineOf(env, "clearance"), "clearance",
                                        "must be finite and >= 0, got " + std::to_string(env.clearance));
             if (env.spaceType == SpaceType::S2)
-                si->setStateValidityChecker(std::make_shared<collision::SphereCapValidityChecker>(
-                    si, env.caps, env.bodyRadius, std::vector<std::shared_ptr<fcl::CollisionObjectd>>{},
-                    env.clearance));
+            {
+                collision::SphereCapValidityChecker::Options options;
+                options.bodyRadius = env.bodyRadius;
+                options.margin = env.clearance;
+                si->setStateValidityChecker(
+                    std::make_shared<collision::SphereCapValidityChecker>(si, env.caps, std::move(options)));
+            }
             else if (env.spaceType == SpaceType::SE3)
                 si->setStateValidityChecker(std::make_shared<collision::SpatialValidityChecker>(
                     si, makeSpatialWorld(env), env.spatial.robot, env.clearance));

@@ -1,7 +1,7 @@
 #include "ompl_ext/environment/EnvironmentLoader.h"
 
+#include "../detail/JoinNames.h"
 #include "FileSupport.h"
-#include "ompl_ext/PlannerRegistry.h"
 #include "ompl_ext/collision/Geometry2D.h"
 #include "ompl_ext/collision/MeshLoader.h"
 
@@ -56,7 +56,8 @@ namespace ompl_ext::environment
                     {
                         fail(entry.first, join(context, key),
                              "unknown key (allowed: " +
-                                 joinNames(std::vector<std::string>(allowed.begin(), allowed.end())) + ")");
+                                 ompl_ext::detail::joinNames(std::vector<std::string>(allowed.begin(), allowed.end())) +
+                                 ")");
                     }
                 }
             }

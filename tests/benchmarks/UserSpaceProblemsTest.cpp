@@ -1,4 +1,4 @@
-// The user-space problems of ompl_ext_compare (benchmarks/Problems.h): worlds whose direct motion is blocked, an
+// The user-space problems of ompl_ext_compare (experiments/Problems.h): worlds whose direct motion is blocked, an
 // independent check that rejects paths through an obstacle and accepts what the discrete check proves free, and
 // LocalPursuit's guarantees there under the user's own check, on several seeds.
 

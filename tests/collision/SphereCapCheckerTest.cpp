@@ -53,8 +53,10 @@ TEST(SphereCapValidityChecker, NeverAboveTheExactGreatCircleGapNearContact)
                                              {Vector3d(-0.2, 0.5, -1.0).normalized(), 0.5}};
     constexpr double kBody = 0.02, kMarginHere = 0.01;
     auto si = sphereInformation();
-    const auto checker = std::make_shared<oc::SphereCapValidityChecker>(
-        si, caps, kBody, std::vector<std::shared_ptr<fcl::CollisionObjectd>>{}, kMarginHere);
+    oc::SphereCapValidityChecker::Options options;
+    options.bodyRadius = kBody;
+    options.margin = kMarginHere;
+    const auto checker = std::make_shared<oc::SphereCapValidityChecker>(si, caps, options);
     si->setStateValidityChecker(checker);
     si->setup();
     ob::ScopedState<> s(si->getStateSpace());
@@ -93,9 +95,10 @@ TEST(SphereCapValidityChecker, CertifiedMotionsNeverCrossATinyCap)
     constexpr double kCapRadius = 5e-5, kMarginHere = 0.02;
     const Vector3d center = Vector3d(0.3, -0.4, 0.8).normalized();
     auto si = sphereInformation();
+    oc::SphereCapValidityChecker::Options options;
+    options.margin = kMarginHere;
     si->setStateValidityChecker(std::make_shared<oc::SphereCapValidityChecker>(
-        si, std::vector<oc::SphericalCap>{{center, kCapRadius}}, 0.0,
-        std::vector<std::shared_ptr<fcl::CollisionObjectd>>{}, kMarginHere));
+        si, std::vector<oc::SphericalCap>{{center, kCapRadius}}, options));
     const auto validator =
         std::make_shared<oc::CertifiedMotionValidator>(si, oc::CertifiedMotionValidator::sphereSweepBound(si));
     si->setMotionValidator(validator);

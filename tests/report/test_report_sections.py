@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""ctest: each section of benchmarks/make_report.py (load → compute → render) on the small fixtures in
+"""ctest: each section of report/make_report.py (load → compute → render) on the small fixtures in
 tests/data/report, whose figures are chosen so that the expected numbers can be worked out by hand (see the
 comments in each test). The settings files there differ from the programs' defaults on purpose: the rendered
 prose must show the fixture's values, so a section that restates a setting instead of reading it fails.
@@ -15,9 +15,11 @@ import tempfile
 import unittest
 
 SOURCE = sys.argv.pop(1) if len(sys.argv) > 1 else os.path.join(os.path.dirname(__file__), "..", "..")
-sys.path.insert(0, os.path.join(SOURCE, "benchmarks"))
+sys.path.insert(0, os.path.join(SOURCE, "report"))
 import make_report  # noqa: E402
-from report import compute, load, render  # noqa: E402
+import compute  # noqa: E402
+import load  # noqa: E402
+import render  # noqa: E402
 
 FIXTURES = os.path.join(SOURCE, "tests", "data", "report")
 
@@ -382,7 +384,7 @@ class Fuzz(Section):
 
 class WholeReport(Section):
     def test_every_section_renders(self):
-        subprocess.run(["/usr/bin/python3", os.path.join(SOURCE, "benchmarks", "make_report.py"), self.results,
+        subprocess.run(["/usr/bin/python3", os.path.join(SOURCE, "report", "make_report.py"), self.results,
                         "test"], check=True, capture_output=True)
         with open(os.path.join(self.results, "REPORT.md")) as f:
             report = f.read()

@@ -1,6 +1,7 @@
+#include "GridGeodesic.h"
+
 #include "ompl_ext/LocalPursuit.h"
 #include "ompl_ext/spaces/TerrainStateSpace.h"
-#include "ompl_ext/terrain/GridGeodesic.h"
 #include "ompl_ext/terrain/GridHeightMap.h"
 
 #include <gtest/gtest.h>
@@ -117,7 +118,7 @@ TEST_P(TerrainSeeds, GridReferenceMatchesTheExactCorrugatedLength)
     for (int i = 0; i < 3; ++i)
     {
         const Eigen::Vector2d p = randomPoint(rng_), q = randomPoint(rng_);
-        const terrain::GridGeodesic reference = terrain::gridGeodesic(*surface, p, q, 0.1);
+        const ompl_ext::reference::GridGeodesic reference = ompl_ext::reference::gridGeodesic(*surface, p, q, 0.1);
         const double exact = surface->exactLength(p, q);
         EXPECT_NEAR(reference.length, exact, 1e-4 * exact);
         EXPECT_GT(reference.gridLength, reference.length - 1e-9) << "refinement never lengthens";
@@ -251,7 +252,7 @@ TEST_P(TerrainSeeds, PursuitOverHillsReachesTheGridReferenceAndNeverLengthens)
             EXPECT_LE(it.length, previous + 1e-12);
             previous = it.length;
         }
-    const double reference = terrain::gridGeodesic(*surface, a, b, 0.05).length;
+    const double reference = ompl_ext::reference::gridGeodesic(*surface, a, b, 0.05).length;
     EXPECT_LT(path.length(), 1.01 * reference) << summary.fullReport();
     EXPECT_GT(path.length(), reference * (1.0 - 1e-3)) << "shorter than the global reference is impossible";
 }

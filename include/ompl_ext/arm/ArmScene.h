@@ -18,18 +18,19 @@ namespace ompl_ext::arm
         along its local z axis, or a sphere, at a pose in the world. */
     struct ScenePrimitive
     {
+        /** \brief shape_msgs/SolidPrimitive's type. */
         enum class Shape
         {
             BOX,       ///< dimensions: x, y, z side lengths
             CYLINDER,  ///< dimensions: height, radius
             SPHERE     ///< dimensions: radius
         };
-        std::string id;
-        Shape shape{Shape::BOX};
-        Eigen::Isometry3d pose{Eigen::Isometry3d::Identity()};
-        Eigen::Vector3d halfExtents{Eigen::Vector3d::Zero()};  ///< box: half the sides
-        double radius{0.0};                                    ///< cylinder and sphere
-        double halfHeight{0.0};                                ///< cylinder: half its height
+        std::string id;                                         ///< the collision object's id
+        Shape shape{Shape::BOX};                                ///< which of the fields below size it
+        Eigen::Isometry3d pose{Eigen::Isometry3d::Identity()};  ///< in the world (object pose ∘ primitive pose)
+        Eigen::Vector3d halfExtents{Eigen::Vector3d::Zero()};   ///< box: half the sides
+        double radius{0.0};                                     ///< cylinder and sphere
+        double halfHeight{0.0};                                 ///< cylinder: half its height
 
         /** \brief The exact signed distance from \e point to the primitive: positive outside, negative inside. */
         double signedDistance(const Eigen::Vector3d &point) const;
@@ -46,8 +47,10 @@ namespace ompl_ext::arm
             non-unit quaternion. */
         static std::shared_ptr<ArmScene> fromMoveItScene(const std::string &file);
 
+        /** \brief A scene of \e primitives. */
         explicit ArmScene(std::vector<ScenePrimitive> primitives);
 
+        /** \brief Its primitives. */
         const std::vector<ScenePrimitive> &primitives() const
         {
             return primitives_;

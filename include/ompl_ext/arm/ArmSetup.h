@@ -23,8 +23,8 @@ namespace ompl_ext::arm
     /** \brief Options of makeArmSpaceInformation(). */
     struct ArmSetupOptions
     {
-        double margin{0.0};  ///< clearance margin δ [m]
-        ArmMotionCheck motionCheck{ArmMotionCheck::CERTIFIED};
+        double margin{0.0};                                     ///< clearance margin δ [m]
+        ArmMotionCheck motionCheck{ArmMotionCheck::CERTIFIED};  ///< certified (sound) or discrete
         double samplesPerUnit{32.0};  ///< discrete check: samples per unit of joint-space (L2) distance, VAMP's 32
     };
 

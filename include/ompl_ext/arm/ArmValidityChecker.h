@@ -31,6 +31,7 @@ namespace ompl_ext::arm
         ArmValidityChecker(const ompl::base::SpaceInformationPtr &si, std::shared_ptr<const SphereArm> arm,
                            std::shared_ptr<const ArmScene> scene, double margin);
 
+        /** \brief True if the state is in the joint limits and its sphere clearance is at least the margin. */
         bool isValid(const ompl::base::State *state) const override;
         double contactDistance(const ompl::base::State *state) const override;
 
@@ -38,10 +39,12 @@ namespace ompl_ext::arm
             negative where spheres penetrate (joint limits not considered). */
         double sphereClearance(const double *q) const;
 
+        /** \brief The arm. */
         const SphereArm &arm() const
         {
             return *arm_;
         }
+        /** \brief Its world. */
         const ArmScene &scene() const
         {
             return *scene_;

@@ -17,11 +17,11 @@ namespace ompl_ext::arm
         name in the arm's joint order. */
     struct MotionBenchMakerProblem
     {
-        std::string requestFile;
-        std::string sceneFile;
-        std::vector<double> start;
-        std::vector<double> goal;
-        std::shared_ptr<ArmScene> scene;
+        std::string requestFile;          ///< requestNNNN.yaml
+        std::string sceneFile;            ///< sceneNNNN.yaml beside it
+        std::vector<double> start;        ///< joint angles in the arm's joint order
+        std::vector<double> goal;         ///< joint angles in the arm's joint order
+        std::shared_ptr<ArmScene> scene;  ///< the scene's obstacles
 
         /** \brief Reads \e requestFile and its scene for \e arm. Throws environment::EnvironmentError naming the file,
             the line and the key for a file that cannot be read or parsed, a request file not named requestNNNN.yaml,

@@ -17,18 +17,18 @@ namespace ompl_ext::arm
     {
         std::string urdf;  ///< the spherised arm; empty: panda_spherized.urdf in the folder above the request's
         std::string srdf;  ///< its SRDF; empty: panda.srdf there
-        ArmMotionCheck motionCheck{ArmMotionCheck::CERTIFIED};
-        std::optional<double> margin;  ///< δ [m]; unset: armProblemMargin() of the request
+        ArmMotionCheck motionCheck{ArmMotionCheck::CERTIFIED};  ///< certified (sound) or discrete
+        std::optional<double> margin;                           ///< δ [m]; unset: armProblemMargin() of the request
     };
 
     /** \brief A MotionBenchMaker request read and checked, ready to be set up for planning. */
     struct MotionBenchMakerSetup
     {
-        std::shared_ptr<const SphereArm> arm;
-        MotionBenchMakerProblem problem;
-        std::string name;  ///< scene folder and number, e.g. "box_0003"
-        double margin{0.0};
-        ArmMotionCheck motionCheck{ArmMotionCheck::CERTIFIED};
+        std::shared_ptr<const SphereArm> arm;                   ///< the spherised arm
+        MotionBenchMakerProblem problem;                        ///< the request and its scene
+        std::string name;                                       ///< scene folder and number, e.g. "box_0003"
+        double margin{0.0};                                     ///< δ [m]
+        ArmMotionCheck motionCheck{ArmMotionCheck::CERTIFIED};  ///< certified (sound) or discrete
 
         /** \brief A SimpleSetup with makeArmSpaceInformation() at the margin and check, and the start and goal.
             Nothing before it draws OMPL's random seeds (setting up a SpaceInformation does), so that a process can

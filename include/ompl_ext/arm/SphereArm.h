@@ -14,7 +14,9 @@ namespace ompl_ext::arm
         distance computations over all spheres vectorise. */
     struct SphereCenters
     {
-        Eigen::ArrayXd x, y, z;
+        Eigen::ArrayXd x;  ///< of every sphere centre
+        Eigen::ArrayXd y;  ///< of every sphere centre
+        Eigen::ArrayXd z;  ///< of every sphere centre
     };
 
     /** \brief A serial or tree-shaped arm of revolute joints whose collision geometry is a set of spheres on its
@@ -33,7 +35,7 @@ namespace ompl_ext::arm
         /** \brief One revolute joint of the configuration. */
         struct Joint
         {
-            std::string name;
+            std::string name;   ///< the URDF's joint name
             double lower{0.0};  ///< the URDF's lower limit [rad]
             double upper{0.0};  ///< the URDF's upper limit [rad]
         };
@@ -49,6 +51,7 @@ namespace ompl_ext::arm
         {
             return static_cast<unsigned int>(joints_.size());
         }
+        /** \brief The revolute joints, in configuration order. */
         const std::vector<Joint> &joints() const
         {
             return joints_;
@@ -56,6 +59,7 @@ namespace ompl_ext::arm
         /** \brief The index of the revolute joint named \e name, or -1. */
         int jointIndex(const std::string &name) const;
 
+        /** \brief The number of collision spheres. */
         std::size_t sphereCount() const
         {
             return sphereLink_.size();
@@ -70,6 +74,7 @@ namespace ompl_ext::arm
         {
             return sphereLink_;
         }
+        /** \brief The URDF's link names. */
         const std::vector<std::string> &linkNames() const
         {
             return linkNames_;
@@ -84,11 +89,11 @@ namespace ompl_ext::arm
             frame that encloses them all (for culling). */
         struct LinkSpheres
         {
-            int link{0};
-            int first{0};
-            int count{0};
-            Eigen::Vector3d center{Eigen::Vector3d::Zero()};
-            double radius{0.0};
+            int link{0};                                      ///< an index into linkNames()
+            int first{0};                                     ///< its first sphere
+            int count{0};                                     ///< its number of spheres
+            Eigen::Vector3d center{Eigen::Vector3d::Zero()};  ///< of the enclosing sphere, in the link's frame
+            double radius{0.0};                               ///< of the enclosing sphere
         };
         /** \brief The links that have spheres. */
         const std::vector<LinkSpheres> &linkSpheres() const

@@ -15,6 +15,7 @@ namespace ompl_ext::collision
     /** \brief The outcome of certifying one motion, in the style of FCL's result structs. */
     struct MotionCertificate
     {
+        /** \brief How certification ended. */
         enum class Status
         {
             CERTIFIED,    ///< collision-free over the whole motion, and its end state is valid
@@ -22,10 +23,11 @@ namespace ompl_ext::collision
             CONTACT,      ///< a sample along the motion is in contact or closer than δ/2
             BUDGET        ///< not certified within the query budget (the motion passes very close to contact)
         };
-        Status status{Status::BUDGET};
+        Status status{Status::BUDGET};  ///< how it ended
         double certifiedFraction{0.0};  ///< the motion is certified collision-free on [0, certifiedFraction]
         unsigned int queries{0};        ///< contact distances used (the budget counts these; cached ends included)
 
+        /** \brief True if the motion is certified collision-free. */
         bool certified() const
         {
             return status == Status::CERTIFIED;
@@ -56,10 +58,10 @@ namespace ompl_ext::collision
         /** \brief The smallest t with s(t) = \e sweep (in [0, total()]). */
         double parameterAt(double sweep) const;
 
-        static constexpr std::size_t kMaxKnots = 4;
-        std::array<double, kMaxKnots> t{};
-        std::array<double, kMaxKnots> s{};
-        std::size_t knots{0};
+        static constexpr std::size_t kMaxKnots = 4;  ///< a Dubins curve's three pieces need four knots
+        std::array<double, kMaxKnots> t{};           ///< the knots' motion parameters, from 0 to 1
+        std::array<double, kMaxKnots> s{};           ///< the knots' sweeps, from 0 to total()
+        std::size_t knots{0};                        ///< knots in use
     };
 
     OMPL_CLASS_FORWARD(CertifiedMotionValidator);
@@ -101,8 +103,11 @@ namespace ompl_ext::collision
         CertifiedMotionValidator(const ompl::base::SpaceInformationPtr &si, MarginValidityCheckerPtr checker,
                                  SweepBound sweepBound, unsigned int budgetFactor = 4);
 
+        /** \brief True if certify(s1, s2) certifies the motion. */
         bool checkMotion(const ompl::base::State *s1, const ompl::base::State *s2) const override;
 
+        /** \brief As above, certifying from the start: on failure \e lastValid gets the end of the certified prefix
+            (its fraction and, if the pointer is not null, its state). */
         bool checkMotion(const ompl::base::State *s1, const ompl::base::State *s2,
                          std::pair<ompl::base::State *, double> &lastValid) const override;
 

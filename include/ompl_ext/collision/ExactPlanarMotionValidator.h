@@ -17,8 +17,10 @@ namespace ompl_ext::collision
     class ExactPlanarMotionValidator : public ompl::base::MotionValidator
     {
     public:
+        /** \brief Checks motions exactly against \e checker's world, robot and margin. */
         ExactPlanarMotionValidator(const ompl::base::SpaceInformationPtr &si, PlanarValidityCheckerPtr checker);
 
+        /** \brief True if the end state is valid and the robot keeps the margin all along the segment. */
         bool checkMotion(const ompl::base::State *s1, const ompl::base::State *s2) const override;
 
         /** \brief As above; on failure \e lastValid gets the last valid fraction (to 1e-9) and its state. */

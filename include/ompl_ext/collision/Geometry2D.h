@@ -22,8 +22,8 @@ namespace ompl_ext::collision
         (one vertex: a disc or a point; two: a capsule). Vertices counter-clockwise when there are three or more. */
     struct ConvexPiece
     {
-        std::vector<Eigen::Vector2d> vertices;
-        double radius{0.0};
+        std::vector<Eigen::Vector2d> vertices;  ///< of the convex polygon
+        double radius{0.0};                     ///< of the dilating disc
 
         /** \brief The piece moved by the planar pose (x, y, yaw): rotated by yaw about the origin, then shifted. */
         ConvexPiece transformed(double x, double y, double yaw) const;

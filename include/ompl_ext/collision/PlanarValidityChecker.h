@@ -22,6 +22,8 @@ namespace ompl_ext::collision
         PlanarValidityChecker(const ompl::base::SpaceInformationPtr &si, PlanarWorldPtr world, PlanarRobot robot,
                               double margin = 0.0);
 
+        /** \brief True if the state is in the bounds and the robot is out of contact and at least the margin from every
+            obstacle. */
         bool isValid(const ompl::base::State *state) const override;
 
         double contactDistance(const ompl::base::State *state) const override;
@@ -29,11 +31,13 @@ namespace ompl_ext::collision
         /** \brief (x, y, yaw) of \e state (yaw 0 on R²). */
         Eigen::Vector3d pose(const ompl::base::State *state) const;
 
+        /** \brief The obstacles. */
         const PlanarWorldPtr &world() const
         {
             return world_;
         }
 
+        /** \brief The robot's body. */
         const PlanarRobot &robot() const
         {
             return robot_;

@@ -22,8 +22,8 @@ namespace ompl_ext::collision
         a box or a circumscribed 32-gon prism for a disc, the mesh itself for a mesh robot). */
     struct PlanarBody
     {
-        ConvexPiece footprint;
-        std::shared_ptr<fcl::CollisionGeometryd> geometry;
+        ConvexPiece footprint;                              ///< in the robot's frame
+        std::shared_ptr<fcl::CollisionGeometryd> geometry;  ///< for FCL queries against mesh obstacles
     };
 
     /** \brief Obstacles in the plane. Boxes, circles and polygons (cut into convex pieces) are checked with exact

@@ -14,31 +14,31 @@ namespace ompl_ext::collision
     /** \brief A rectangle of side lengths \e size (along its own x, y), centred at \e center, rotated by \e yaw. */
     struct Box
     {
-        Eigen::Vector2d center{0.0, 0.0};
-        Eigen::Vector2d size{1.0, 1.0};
-        double yaw{0.0};
+        Eigen::Vector2d center{0.0, 0.0};  ///< centre
+        Eigen::Vector2d size{1.0, 1.0};    ///< side lengths along the box's own x and y
+        double yaw{0.0};                   ///< rotation [rad], counter-clockwise
     };
 
     /** \brief A disc (in the plane) or a vertical cylinder (for FCL), centred at \e center. */
     struct Circle
     {
-        Eigen::Vector2d center{0.0, 0.0};
-        double radius{1.0};
+        Eigen::Vector2d center{0.0, 0.0};  ///< centre
+        double radius{1.0};                ///< > 0
     };
 
     /** \brief A simple polygon (not self-intersecting, either orientation), solid inside. */
     struct Polygon
     {
-        std::vector<Eigen::Vector2d> vertices;
+        std::vector<Eigen::Vector2d> vertices;  ///< its corners in order, at least 3
     };
 
     /** \brief A triangle mesh (e.g. loaded with Assimp). FCL tests meshes by their surface: a robot entirely
         inside a mesh is not in contact with it, as in OMPL.app. */
     struct TriangleMesh
     {
-        std::vector<Eigen::Vector3d> vertices;
-        std::vector<std::array<int, 3>> triangles;
-        std::string source;  ///< file it was loaded from, for messages
+        std::vector<Eigen::Vector3d> vertices;      ///< points
+        std::vector<std::array<int, 3>> triangles;  ///< indices into vertices
+        std::string source;                         ///< file it was loaded from, for messages
     };
 
     /** \brief An obstacle of a planar world (extruded vertically for 3D collision checking). */
@@ -47,22 +47,26 @@ namespace ompl_ext::collision
     /** \brief The robot's body in its own frame (x forward), at the origin of SE(2) states. */
     struct PlanarRobot
     {
+        /** \brief The body's shape. */
         enum class Type
         {
-            POINT,
-            DISC,
-            BOX,
-            MESH
+            POINT,  ///< a point at the origin
+            DISC,   ///< a disc of radius \e radius
+            BOX,    ///< a rectangle of \e size
+            MESH    ///< \e mesh, extruded
         };
-        Type type{Type::POINT};
+        Type type{Type::POINT};          ///< which of the fields below is the body
         double radius{0.0};              ///< DISC
         Eigen::Vector2d size{0.0, 0.0};  ///< BOX: length along x, width along y, centred at the origin
         TriangleMesh mesh;               ///< MESH
 
+        /** \brief Factories of each type. */
+        ///@{
         static PlanarRobot point();
         static PlanarRobot disc(double radius);
         static PlanarRobot box(double length, double width);
         static PlanarRobot fromMesh(TriangleMesh mesh);
+        ///@}
 
         /** \brief Largest distance of a point of the body from the body origin (bounds how far any point moves
             when the body rotates). */
@@ -77,16 +81,16 @@ namespace ompl_ext::collision
         \e orientation: a solid obstacle of an SE(3) world. */
     struct Cuboid
     {
-        Eigen::Vector3d center{0.0, 0.0, 0.0};
-        Eigen::Vector3d size{1.0, 1.0, 1.0};
-        Eigen::Quaterniond orientation{Eigen::Quaterniond::Identity()};
+        Eigen::Vector3d center{0.0, 0.0, 0.0};                           ///< centre
+        Eigen::Vector3d size{1.0, 1.0, 1.0};                             ///< side lengths along its own axes
+        Eigen::Quaterniond orientation{Eigen::Quaterniond::Identity()};  ///< rotation
     };
 
     /** \brief A solid ball: an obstacle of an SE(3) world. */
     struct Sphere
     {
-        Eigen::Vector3d center{0.0, 0.0, 0.0};
-        double radius{1.0};
+        Eigen::Vector3d center{0.0, 0.0, 0.0};  ///< centre
+        double radius{1.0};                     ///< > 0
     };
 
     /** \brief An obstacle of an SE(3) world. Cuboids and spheres are solid; meshes are tested by their surface, as
@@ -96,22 +100,26 @@ namespace ompl_ext::collision
     /** \brief A rigid body in its own frame, at the origin of SE(3) states. */
     struct SpatialRobot
     {
+        /** \brief The body's shape. */
         enum class Type
         {
-            POINT,
-            SPHERE,
-            BOX,
-            MESH
+            POINT,   ///< a point at the origin
+            SPHERE,  ///< a ball of radius \e radius
+            BOX,     ///< a cuboid of \e size
+            MESH     ///< \e mesh
         };
-        Type type{Type::POINT};
+        Type type{Type::POINT};               ///< which of the fields below is the body
         double radius{0.0};                   ///< SPHERE
         Eigen::Vector3d size{0.0, 0.0, 0.0};  ///< BOX: side lengths along x, y, z, centred at the origin
         TriangleMesh mesh;                    ///< MESH
 
+        /** \brief Factories of each type. */
+        ///@{
         static SpatialRobot point();
         static SpatialRobot sphere(double radius);
         static SpatialRobot box(const Eigen::Vector3d &size);
         static SpatialRobot fromMesh(TriangleMesh mesh);
+        ///@}
 
         /** \brief Largest distance of a point of the body from its origin (bounds how far any point moves when the
             body rotates). */

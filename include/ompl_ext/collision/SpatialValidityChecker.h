@@ -22,6 +22,8 @@ namespace ompl_ext::collision
         SpatialValidityChecker(const ompl::base::SpaceInformationPtr &si, SpatialWorldPtr world, SpatialRobot robot,
                                double margin = 0.0);
 
+        /** \brief True if the state is in the bounds and the robot is out of contact and at least the margin from every
+            obstacle. */
         bool isValid(const ompl::base::State *state) const override;
 
         double contactDistance(const ompl::base::State *state) const override;
@@ -29,11 +31,13 @@ namespace ompl_ext::collision
         /** \brief The rigid-body transform of \e state (its quaternion normalised). */
         static Eigen::Isometry3d pose(const ompl::base::State *state);
 
+        /** \brief The obstacles. */
         const SpatialWorldPtr &world() const
         {
             return world_;
         }
 
+        /** \brief The robot's body. */
         const SpatialRobot &robot() const
         {
             return robot_;

@@ -20,10 +20,10 @@ namespace ompl_ext::collision
         closed surface mesh of a box, the mesh itself) and the solid it encloses, for the containment test. */
     struct SpatialBody
     {
-        std::shared_ptr<fcl::CollisionGeometryd> geometry;
-        SpatialRobot::Type type{SpatialRobot::Type::POINT};
-        double radius{0.0};                   ///< SPHERE
-        Eigen::Vector3d size{0.0, 0.0, 0.0};  ///< BOX
+        std::shared_ptr<fcl::CollisionGeometryd> geometry;   ///< for FCL queries
+        SpatialRobot::Type type{SpatialRobot::Type::POINT};  ///< the robot's shape
+        double radius{0.0};                                  ///< SPHERE
+        Eigen::Vector3d size{0.0, 0.0, 0.0};                 ///< BOX
     };
 
     /** \brief Obstacles in 3D for a rigid body on SE(3). Every surface is an FCL BVH of triangles (cuboids as their

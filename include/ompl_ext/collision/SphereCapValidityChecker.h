@@ -15,8 +15,8 @@ namespace ompl_ext::collision
     /** \brief The points of the unit sphere within angle \e angularRadius of the unit vector \e center. */
     struct SphericalCap
     {
-        Eigen::Vector3d center{0.0, 0.0, 1.0};
-        double angularRadius{0.1};
+        Eigen::Vector3d center{0.0, 0.0, 1.0};  ///< unit vector
+        double angularRadius{0.1};              ///< [rad]
     };
 
     OMPL_CLASS_FORWARD(SphereCapValidityChecker);
@@ -30,15 +30,29 @@ namespace ompl_ext::collision
     class SphereCapValidityChecker : public MarginValidityChecker
     {
     public:
-        SphereCapValidityChecker(const ompl::base::SpaceInformationPtr &si, std::vector<SphericalCap> caps,
-                                 double bodyRadius = 0.0,
-                                 std::vector<std::shared_ptr<fcl::CollisionObjectd>> fclObstacles = {},
-                                 double margin = 0.0);
+        /** \brief The body and what else it must keep out of, besides the caps. */
+        struct Options
+        {
+            double bodyRadius{0.0};  ///< geodesic radius of the body [rad], >= 0 (0: a point)
+            std::vector<std::shared_ptr<fcl::CollisionObjectd>> fclObstacles;  ///< arbitrary 3D obstacles
+            double margin{0.0};  ///< clearance margin δ [rad]: valid at least this far from every obstacle
+        };
 
+        /** \brief The body of \e options among \e caps. Throws std::invalid_argument if the space is not
+            spaces::SphereStateSpace, the body radius is negative or not finite, or a cap has a zero centre or an
+            angular radius outside (0, π). */
+        SphereCapValidityChecker(const ompl::base::SpaceInformationPtr &si, std::vector<SphericalCap> caps,
+                                 Options options);
+
+        /** \brief A point among \e caps, at no margin. */
+        SphereCapValidityChecker(const ompl::base::SpaceInformationPtr &si, std::vector<SphericalCap> caps);
+
+        /** \brief True if the state is in the bounds and its contactDistance() is positive and at least the margin. */
         bool isValid(const ompl::base::State *state) const override;
 
         double contactDistance(const ompl::base::State *state) const override;
 
+        /** \brief The caps. */
         const std::vector<SphericalCap> &caps() const
         {
             return caps_;

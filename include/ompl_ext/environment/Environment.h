@@ -22,16 +22,20 @@ namespace ompl_ext::environment
     class EnvironmentError : public std::runtime_error
     {
     public:
+        /** \brief The error \e problem at \e key, on \e line of \e file. */
         EnvironmentError(const std::string &file, int line, const std::string &key, const std::string &problem);
 
+        /** \brief The file. */
         const std::string &file() const
         {
             return file_;
         }
+        /** \brief Its line, 1-based (0 if unknown). */
         int line() const
         {
             return line_;
         }
+        /** \brief The key at fault, e.g. "space.type". */
         const std::string &key() const
         {
             return key_;
@@ -108,11 +112,13 @@ namespace ompl_ext::environment
     /** \brief The surface of a terrain environment, as written in the file. */
     struct TerrainSurface
     {
-        SurfaceType type{SurfaceType::CORRUGATED};
-        double amplitude{0.0}, frequency{0.0};              ///< corrugated: h = amplitude · sin(frequency · x)
+        SurfaceType type{SurfaceType::CORRUGATED};          ///< corrugated, gaussians or heightmap
+        double amplitude{0.0};                              ///< corrugated: h = amplitude · sin(frequency · x)
+        double frequency{0.0};                              ///< corrugated
         std::vector<terrain::GaussianSurface::Hill> hills;  ///< gaussians
         std::string file;                                   ///< heightmap: .csv or .pgm, resolved to a full path
-        double metresPerPixel{1.0}, heightScale{1.0};       ///< heightmap; its origin is the bounds' low corner
+        double metresPerPixel{1.0};                         ///< heightmap; its origin is the bounds' low corner
+        double heightScale{1.0};                            ///< heightmap: height = value × heightScale
 
         /** \brief The height field over [low, high]. Throws std::runtime_error for an unreadable height map. */
         terrain::HeightFieldPtr make(const Eigen::Vector2d &low, const Eigen::Vector2d &high) const;
@@ -121,18 +127,18 @@ namespace ompl_ext::environment
     /** \brief The 3D part of an SE(3) environment: position bounds, robot and obstacles. */
     struct SpatialScene
     {
-        Eigen::Vector3d low{0.0, 0.0, 0.0};
-        Eigen::Vector3d high{1.0, 1.0, 1.0};
-        collision::SpatialRobot robot;
-        std::vector<collision::SpatialObstacle> obstacles;
+        Eigen::Vector3d low{0.0, 0.0, 0.0};                 ///< position bounds
+        Eigen::Vector3d high{1.0, 1.0, 1.0};                ///< position bounds
+        collision::SpatialRobot robot;                      ///< the rigid body
+        std::vector<collision::SpatialObstacle> obstacles;  ///< fixed obstacles
     };
 
     /** \brief Benchmark settings a problem file may carry (OMPL.app's `[benchmark]` section). */
     struct BenchmarkDefaults
     {
-        std::optional<double> timeLimit;    ///< seconds per run
-        std::optional<double> memoryLimit;  ///< MB
-        std::optional<unsigned int> runCount;
+        std::optional<double> timeLimit;       ///< seconds per run
+        std::optional<double> memoryLimit;     ///< MB
+        std::optional<unsigned int> runCount;  ///< runs per planner
     };
 
     /** \brief A planning problem (docs/environments.md): space, robot, obstacles, start, goal and optional known
@@ -140,25 +146,25 @@ namespace ompl_ext::environment
        ompl::geometric::SimpleSetup. */
     struct Environment
     {
-        std::string name;
-        std::string file;  ///< where it was loaded from (for messages)
-        SpaceType spaceType{SpaceType::R2};
-        Eigen::Vector2d low{0.0, 0.0};  ///< planar bounds
-        Eigen::Vector2d high{1.0, 1.0};
-        double turningRadius{1.0};     ///< dubins, reedsshepp
-        TerrainSurface surface;        ///< terrain
-        collision::PlanarRobot robot;  ///< planar spaces
-        double bodyRadius{0.0};        ///< s2: geodesic radius of the body
-        std::vector<collision::PlanarObstacle> obstacles;
-        std::vector<collision::SphericalCap> caps;
-        SpatialScene spatial;       ///< se3: bounds, robot and obstacles
-        std::vector<double> start;  ///< r2 [x, y]; se2-like [x, y, yaw]; s2 [longitude, colatitude]; se3
-                                    ///< (poseDimension)
-        std::vector<double> goal;
+        std::string name;                                  ///< the problem's name (the file's stem unless it names one)
+        std::string file;                                  ///< where it was loaded from (for messages)
+        SpaceType spaceType{SpaceType::R2};                ///< `space.type`
+        Eigen::Vector2d low{0.0, 0.0};                     ///< planar bounds
+        Eigen::Vector2d high{1.0, 1.0};                    ///< planar bounds
+        double turningRadius{1.0};                         ///< dubins, reedsshepp
+        TerrainSurface surface;                            ///< terrain
+        collision::PlanarRobot robot;                      ///< planar spaces
+        double bodyRadius{0.0};                            ///< s2: geodesic radius of the body
+        std::vector<collision::PlanarObstacle> obstacles;  ///< planar spaces and terrain
+        std::vector<collision::SphericalCap> caps;         ///< s2: the obstacles
+        SpatialScene spatial;                              ///< se3: bounds, robot and obstacles
+        std::vector<double> start;        ///< r2 [x, y]; se2-like [x, y, yaw]; s2 [longitude, colatitude]; se3
+                                          ///< (poseDimension)
+        std::vector<double> goal;         ///< as start
         std::optional<double> optimum;    ///< exact shortest length, if known
         std::optional<double> bestKnown;  ///< best length found so far, if recorded
         std::string initialPath;          ///< optional path file (OMPL printAsMatrix), resolved to a full path
-        MotionCheck motionCheck{MotionCheck::DISCRETE};
+        MotionCheck motionCheck{MotionCheck::DISCRETE};  ///< how motions are checked (`motion_check`)
         double resolution{0.0};       ///< state validity checking resolution; 0 = automatic (see makeSimpleSetup)
         double clearance{0.0};        ///< clearance margin δ: a state is valid iff the robot is >= δ from obstacles
         bool defaultMargin{false};    ///< clearance is omplAppDefaultMargin() (an OMPL.app problem's), which

@@ -40,12 +40,13 @@ namespace ompl_ext::formation
     class FormationSimulator
     {
     public:
+        /** \brief The formation and its robots. */
         struct Options
         {
-            unsigned int robots{3};  ///< N >= 1 (1: the leader alone)
-            double separation{0.5};  ///< Δ > 0: departure spacing
-            double timeStep{0.01};   ///< dt > 0
-            Kinematics kinematics{Kinematics::HOLONOMIC};
+            unsigned int robots{3};                                        ///< N >= 1 (1: the leader alone)
+            double separation{0.5};                                        ///< Δ > 0: departure spacing
+            double timeStep{0.01};                                         ///< dt > 0
+            Kinematics kinematics{Kinematics::HOLONOMIC};                  ///< holonomic points or unicycles
             double maxTurnRate{std::numeric_limits<double>::infinity()};   ///< ω_max > 0 [rad/s], unicycles
             double sensingRange{std::numeric_limits<double>::infinity()};  ///< > 0
             unsigned int trips{7};                                         ///< one-way traversals >= 1
@@ -57,12 +58,15 @@ namespace ompl_ext::formation
         /** \brief A robot's pose at a time (θ is the heading for unicycles, else the direction of motion). */
         struct Sample
         {
-            double time;
-            unsigned int robot;
-            unsigned int trip;
-            double x, y, theta;
+            double time;         ///< simulated time [s]
+            unsigned int robot;  ///< the robot's index (0 is the first leader)
+            unsigned int trip;   ///< 1-based
+            double x;            ///< position
+            double y;            ///< position
+            double theta;        ///< heading [rad]
         };
 
+        /** \brief What happened during one trip. */
         struct TripSummary
         {
             unsigned int trip{0};              ///< 1-based
@@ -72,9 +76,10 @@ namespace ompl_ext::formation
             unsigned int lostSight{0};         ///< time steps a robot followed the trail instead of the robot
         };
 
+        /** \brief What a run did, trip by trip. */
         struct Summary
         {
-            std::vector<TripSummary> trips;
+            std::vector<TripSummary> trips;  ///< one per trip, in order
             /** \brief The initial trail, then every new trail in the order laid (trip 1's followers, trip 2's...). */
             std::vector<ompl::geometric::PathGeometric> trails;
             std::vector<Sample> trajectory;  ///< every robot at every time step
@@ -90,6 +95,7 @@ namespace ompl_ext::formation
             std::invalid_argument if the trail has fewer than 2 states or its start or target is invalid. */
         Summary run(const ompl::geometric::PathGeometric &initialTrail) const;
 
+        /** \brief The options it runs with. */
         const Options &options() const
         {
             return options_;

@@ -21,6 +21,7 @@ namespace ompl_ext::spaces
             ompl_ext::spaces::ReedsSheppStateSpace, or \e inner is null. */
         CurveBoundsMotionValidator(const ompl::base::SpaceInformationPtr &si, ompl::base::MotionValidatorPtr inner);
 
+        /** \brief True if \e inner accepts the motion and its curve stays in the bounds. */
         bool checkMotion(const ompl::base::State *s1, const ompl::base::State *s2) const override;
 
         /** \brief On a motion \e inner accepts whose curve leaves the bounds, \e lastValid is the last point before

@@ -26,11 +26,15 @@ namespace ompl_ext::spaces
         /** \brief Turning radius \e turningRadius (> 0); \e isSymmetric as in OMPL (min of both directions). */
         explicit DubinsStateSpace(double turningRadius = 1.0, bool isSymmetric = false);
 
+        /** \brief The length of curve(state1, state2), the shortest Dubins curve: ρ times its length in turning radii.
+         */
         double distance(const ompl::base::State *state1, const ompl::base::State *state2) const override;
 
+        /** \brief The pose at fraction \e t of the length of curve(from, to). */
         void interpolate(const ompl::base::State *from, const ompl::base::State *to, double t,
                          ompl::base::State *state) const override;
 
+        /** \brief As the overload above; the curve is solved once when \e firstTime is true and kept in \e path. */
         void interpolate(const ompl::base::State *from, const ompl::base::State *to, double t, bool &firstTime,
                          DubinsPath &path, ompl::base::State *state) const override;
 
@@ -53,8 +57,8 @@ namespace ompl_ext::spaces
         /** \brief One piece of a Dubins curve: its length, in the units of distance(), and whether it is an arc. */
         struct CurvePiece
         {
-            double length{0.0};
-            bool turns{false};
+            double length{0.0};  ///< in the units of distance()
+            bool turns{false};   ///< true for an arc, false for a straight line
         };
 
         /** \brief The three pieces of the curve interpolate() follows from \e from to \e to, in the order it follows
@@ -88,6 +92,7 @@ namespace ompl_ext::spaces
     public:
         using ompl::base::ReedsSheppStateSpace::ReedsSheppStateSpace;
 
+        /** \brief The curve's own length over the longest valid segment length. */
         unsigned int validSegmentCount(const ompl::base::State *state1, const ompl::base::State *state2) const override;
 
         /** \brief As DubinsStateSpace::curveSatisfiesBounds. */

@@ -59,14 +59,20 @@ namespace ompl_ext::spaces
         /** With default Options. */
         explicit TerrainStateSpace(terrain::HeightFieldPtr surface);
 
+        /** \brief The surface length of the discrete geodesic from \e a to \e b (above). */
         double distance(const ompl::base::State *a, const ompl::base::State *b) const override;
+        /** \brief The point at surface arc length t · distance(from, to) along that geodesic. */
         void interpolate(const ompl::base::State *from, const ompl::base::State *to, double t,
                          ompl::base::State *state) const override;
+        /** \brief The chart rectangle's diagonal times sqrt(1 + s²), s the surface's largest slope: no geodesic is
+            longer. */
         double getMaximumExtent() const override;
+        /** \brief True: the curve is solved from the lexicographically smaller end. */
         bool hasSymmetricDistance() const override
         {
             return true;
         }
+        /** \brief True: interpolate(b, a, t) traces the curve of interpolate(a, b, 1 − t). */
         bool hasSymmetricInterpolate() const override
         {
             return true;
@@ -77,6 +83,7 @@ namespace ompl_ext::spaces
         {
             return false;
         }
+        /** \brief OMPL's checks at 1e-3 of the maximum extent, without STATESPACE_INTERPOLATION (above). */
         void sanityChecks() const override;
 
         /** \brief The chart nodes of the curve from a to b (first a, last b). */
@@ -85,10 +92,12 @@ namespace ompl_ext::spaces
         /** \brief Surface height at a state. */
         double height(const ompl::base::State *state) const;
 
+        /** \brief The height field. */
         const terrain::HeightFieldPtr &surface() const
         {
             return surface_;
         }
+        /** \brief The solver's discretisation. */
         const Options &options() const
         {
             return options_;

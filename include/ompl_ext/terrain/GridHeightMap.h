@@ -32,10 +32,12 @@ namespace ompl_ext::terrain
         double maxSlope() const override;
         double featureLength() const override;
 
+        /** \brief Rows of the grid of heights. */
         int rows() const
         {
             return rows_;
         }
+        /** \brief Columns of the grid of heights (values per row). */
         int cols() const
         {
             return cols_;

@@ -18,6 +18,7 @@ namespace ompl_ext::terrain
     class HeightField
     {
     public:
+        /** \brief A surface over the chart rectangle [low, high]. */
         HeightField(Eigen::Vector2d low, Eigen::Vector2d high);
         virtual ~HeightField() = default;
 
@@ -34,10 +35,12 @@ namespace ompl_ext::terrain
             geodesic curves are discretised finer than it. */
         virtual double featureLength() const = 0;
 
+        /** \brief The chart rectangle's lower corner. */
         const Eigen::Vector2d &low() const
         {
             return low_;
         }
+        /** \brief The chart rectangle's upper corner. */
         const Eigen::Vector2d &high() const
         {
             return high_;
@@ -78,11 +81,12 @@ namespace ompl_ext::terrain
     class GaussianSurface : public HeightField
     {
     public:
+        /** \brief One hill (or pit): a Gaussian of height \e height and width σ centred at \e center. */
         struct Hill
         {
-            Eigen::Vector2d center;
-            double sigma;
-            double height;
+            Eigen::Vector2d center;  ///< cᵢ, in the chart
+            double sigma;            ///< σᵢ > 0
+            double height;           ///< aᵢ, negative for a pit
         };
 
         /** Throws std::invalid_argument if a hill has σ <= 0 or a non-finite value, or low >= high. */
@@ -93,6 +97,7 @@ namespace ompl_ext::terrain
         double maxSlope() const override;
         double featureLength() const override;
 
+        /** \brief The hills and pits. */
         const std::vector<Hill> &hills() const
         {
             return hills_;
@@ -106,8 +111,8 @@ namespace ompl_ext::terrain
     class FunctionSurface : public HeightField
     {
     public:
-        using Height = std::function<double(const Eigen::Vector2d &)>;
-        using Gradient = std::function<Eigen::Vector2d(const Eigen::Vector2d &)>;
+        using Height = std::function<double(const Eigen::Vector2d &)>;             ///< h(p)
+        using Gradient = std::function<Eigen::Vector2d(const Eigen::Vector2d &)>;  ///< ∇h(p)
 
         /** \e maxSlope bounds |∇h|; \e featureLength is the scale on which h changes. Throws
             std::invalid_argument on empty functions or non-positive maxSlope/featureLength. */

@@ -15,7 +15,9 @@ import sys
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from report import compute, load, render  # noqa: E402
+import compute  # noqa: E402
+import load  # noqa: E402
+import render  # noqa: E402
 
 
 def paper_section(results, out):
@@ -121,14 +123,15 @@ def scaling_section(results, out):
 
 
 def terrain_section(results, out):
-    if not load.exists(results, "terrain_iterations.csv"):
-        return
-    trips = compute.terrain_trips(load.rows(results, "terrain_iterations.csv"))
-    paths = collections.defaultdict(lambda: collections.defaultdict(list))
-    for r in load.rows(results, "terrain_paths.csv"):
-        paths[(r["problem"], r["initial"])][int(r["trip"])].append((float(r["x"]), float(r["y"])))
-    heights = {p: np.loadtxt(os.path.join(results, f"terrain_heights_{p}.csv"), delimiter=",") for p, _ in trips}
-    render.terrain_trips(out, results, trips, load.settings(results, "terrain_iterations.csv"), paths, heights)
+    """Each part where its files are (a campaign of the terrain planners alone has their database only)."""
+    if load.exists(results, "terrain_iterations.csv"):
+        trips = compute.terrain_trips(load.rows(results, "terrain_iterations.csv"))
+        paths = collections.defaultdict(lambda: collections.defaultdict(list))
+        for r in load.rows(results, "terrain_paths.csv"):
+            paths[(r["problem"], r["initial"])][int(r["trip"])].append((float(r["x"]), float(r["y"])))
+        heights = {p: np.loadtxt(os.path.join(results, f"terrain_heights_{p}.csv"), delimiter=",")
+                   for p, _ in trips}
+        render.terrain_trips(out, results, trips, load.settings(results, "terrain_iterations.csv"), paths, heights)
     reference = lambda problem: load.environment_value(problem, ("optimum:", "best_known:"))
     if load.exists(results, "terrain_comparison.csv"):
         rows = load.rows(results, "terrain_comparison.csv")
@@ -137,6 +140,8 @@ def terrain_section(results, out):
                                   load.settings(results, "terrain_comparison.csv"))
     db = os.path.join(results, "terrain_benchmark.db")
     if os.path.exists(db):
+        if not load.exists(results, "terrain_iterations.csv") and not load.exists(results, "terrain_comparison.csv"):
+            out.append("## Planners on uneven terrain\n")
         curves, limits = load.cost_curves(db)
         references = {p: reference(p) for p in curves}
         render.terrain_planners(out, compute.terrain_planners(curves, limits, references), db)

@@ -2,11 +2,12 @@
 // initial paths, and a small OMPL.app-style .cfg with its meshes for testing the loader. Every world is seeded, so
 // running this again reproduces the same geometry (the Collada files also carry a time stamp). The boxes_r2
 // optimum comes from the visibility graph.
+#include "GridGeodesic.h"
+#include "VisibilityGraph.h"
+
 #include "ompl_ext/collision/MeshLoader.h"
-#include "ompl_ext/collision/VisibilityGraph.h"
 #include "ompl_ext/environment/EnvironmentLoader.h"
 #include "ompl_ext/spaces/SphereStateSpace.h"
-#include "ompl_ext/terrain/GridGeodesic.h"
 
 #include <CLI/CLI.hpp>
 #include <ompl/base/ScopedState.h>
@@ -198,8 +199,8 @@ namespace
             if (clearOfEnds)
                 env.obstacles.emplace_back(box);
         }
-        const oc::VisibilityGraph graph(env.obstacles, env.low, env.high, 1e-9, defaultClearance(env));
-        env.optimum = oc::VisibilityGraph::length(graph.shortestPath({0.5, 0.5}, {9.5, 9.5}));
+        const ompl_ext::reference::VisibilityGraph graph(env.obstacles, env.low, env.high, 1e-9, defaultClearance(env));
+        env.optimum = ompl_ext::reference::VisibilityGraph::length(graph.shortestPath({0.5, 0.5}, {9.5, 9.5}));
         env.motionCheck = oe::MotionCheck::EXACT;
         save(env, dir);
     }
@@ -299,7 +300,7 @@ namespace
             if (const auto corrugated = std::dynamic_pointer_cast<ompl_ext::terrain::CorrugatedSurface>(field))
                 env.optimum = corrugated->exactLength(start, goal);
             else
-                env.bestKnown = ompl_ext::terrain::gridGeodesic(*field, start, goal, 0.05).length;
+                env.bestKnown = ompl_ext::reference::gridGeodesic(*field, start, goal, 0.05).length;
             // The trail wanders across the chart line: three lateral swings of a fifth of its length.
             std::vector<std::vector<double>> rows;
             const Vector2d along = goal - start, across = Vector2d(-along.y(), along.x()).normalized();

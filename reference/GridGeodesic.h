@@ -1,11 +1,11 @@
-#ifndef OMPL_EXT_TERRAIN_GRID_GEODESIC_
-#define OMPL_EXT_TERRAIN_GRID_GEODESIC_
+#ifndef OMPL_EXT_REFERENCE_GRID_GEODESIC_
+#define OMPL_EXT_REFERENCE_GRID_GEODESIC_
 
 #include "ompl_ext/terrain/HeightField.h"
 
 #include <vector>
 
-namespace ompl_ext::terrain
+namespace ompl_ext::reference
 {
     /** \brief A reference shortest path on a surface, independent of TerrainStateSpace's local solver. */
     struct GridGeodesic
@@ -20,8 +20,8 @@ namespace ompl_ext::terrain
         grid path is resampled into pieces of about \e cell / 2 and relaxed by relaxGeodesic, which removes the
         grid's direction bias (up to 2.7% for 16 neighbours) and leaves the local geodesic in the grid path's
         class. Throws std::invalid_argument if a or b is outside the surface's rectangle or cell <= 0. */
-    GridGeodesic gridGeodesic(const HeightField &surface, const Eigen::Vector2d &a, const Eigen::Vector2d &b,
+    GridGeodesic gridGeodesic(const terrain::HeightField &surface, const Eigen::Vector2d &a, const Eigen::Vector2d &b,
                               double cell);
-}  // namespace ompl_ext::terrain
+}  // namespace ompl_ext::reference
 
 #endif

@@ -10,9 +10,9 @@
 #include "CountingMotionValidator.h"
 #include "FineCollisionCheck.h"
 #include "RunSettings.h"
+#include "VisibilityGraph.h"
 
 #include "ompl_ext/LocalPursuit.h"
-#include "ompl_ext/collision/VisibilityGraph.h"
 #include "ompl_ext/environment/EnvironmentLoader.h"
 
 #include <CLI/CLI.hpp>
@@ -84,9 +84,10 @@ namespace
     {
         for (const double factor : kClearanceCostFactors)
         {
-            const oc::VisibilityGraph graph(env.obstacles, env.low, env.high, 1e-9, factor * env.clearance);
+            const ompl_ext::reference::VisibilityGraph graph(env.obstacles, env.low, env.high, 1e-9,
+                                                             factor * env.clearance);
             cost << env.name << ',' << factor * env.clearance << ','
-                 << oc::VisibilityGraph::length(
+                 << ompl_ext::reference::VisibilityGraph::length(
                         graph.shortestPath({env.start[0], env.start[1]}, {env.goal[0], env.goal[1]}))
                  << '\n';
         }

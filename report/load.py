@@ -8,7 +8,7 @@ import platform
 import sqlite3
 import subprocess
 
-ENVIRONMENTS = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "environments")
+ENVIRONMENTS = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "environments")
 
 
 def exists(results, name):
@@ -22,7 +22,7 @@ def rows(results, name):
 
 
 def settings(results, name):
-    """What the program that wrote results/NAME ran with: NAME's stem + .settings.json (benchmarks/RunSettings.h),
+    """What the program that wrote results/NAME ran with: NAME's stem + .settings.json (experiments/RunSettings.h),
     merged into one dict of its options (with the leading dashes dropped and '-' read as '_') and fixed settings.
     Raises FileNotFoundError if the program wrote none: the report does not guess settings."""
     stem = os.path.splitext(name)[0]

@@ -360,7 +360,7 @@ namespace
 
     // ---- a compound space: a disc robot with an arm ----
 
-    /** The benchmarks' R² × SO(2) × R arm among discs (benchmarks/Problems.h) with its checker at no margin (valid
+    /** The benchmarks' R² × SO(2) × R arm among discs (experiments/Problems.h) with its checker at no margin (valid
         where the robot touches a disc at most, as OMPL's Circles2D), OMPL's discrete check at its step. Re-checked
         at kDenseFactor times the check's samples by the exact disc and arm distances; depth: the deepest sample. */
     UserProblem compoundArm(std::uint_fast32_t seed)
@@ -549,7 +549,7 @@ int main(int argc, char **argv)
     CLI::App app{"The optimisers on problems set up as OMPL's tests and demos set them up (the user's checker, OMPL's "
                  "discrete motion check, no margin), every output re-checked independently"};
     app.option_defaults()->always_capture_default();
-    std::string out = "results/user_checker_comparison.csv", data = "benchmarks/data";
+    std::string out = "results/user_checker_comparison.csv", data = "experiments/data";
     unsigned int runs = 10, seed = 1;
     std::vector<std::string> only;
     app.add_option("--out", out, "CSV to write");

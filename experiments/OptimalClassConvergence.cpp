@@ -6,9 +6,9 @@
 // Writes optimal_class.csv: each output's length against the optimum.
 #include "FineCollisionCheck.h"
 #include "RunSettings.h"
+#include "VisibilityGraph.h"
 
 #include "ompl_ext/LocalPursuit.h"
-#include "ompl_ext/collision/VisibilityGraph.h"
 #include "ompl_ext/environment/EnvironmentLoader.h"
 
 #include <CLI/CLI.hpp>
@@ -65,8 +65,9 @@ namespace
     /** A path in the optimal homotopy class of \e env, or an empty one if the world has no path. */
     og::PathGeometric optimalClassPath(const oe::Environment &env, const ob::SpaceInformationPtr &si, ompl::RNG &rng)
     {
-        const auto corners = oc::VisibilityGraph(env.obstacles, env.low, env.high, kLooseInflation, env.clearance)
-                                 .shortestPath({env.start[0], env.start[1]}, {env.goal[0], env.goal[1]});
+        const auto corners =
+            ompl_ext::reference::VisibilityGraph(env.obstacles, env.low, env.high, kLooseInflation, env.clearance)
+                .shortestPath({env.start[0], env.start[1]}, {env.goal[0], env.goal[1]});
         og::PathGeometric path(si);
         ob::ScopedState<> s(si->getStateSpace()), end(si->getStateSpace());
         for (std::size_t i = 0; i < corners.size(); ++i)
@@ -132,7 +133,7 @@ int main(int argc, char **argv)
     for (unsigned int world = 0; world < worlds;)
     {
         const oe::Environment env = world == 0 ? base : randomBoxWorld(base, rng);
-        const auto optimal = oc::VisibilityGraph(env.obstacles, env.low, env.high, 1e-9, env.clearance)
+        const auto optimal = ompl_ext::reference::VisibilityGraph(env.obstacles, env.low, env.high, 1e-9, env.clearance)
                                  .shortestPath({env.start[0], env.start[1]}, {env.goal[0], env.goal[1]});
         const og::SimpleSetupPtr setup = env.makeSimpleSetup();
         const ob::SpaceInformationPtr &si = setup->getSpaceInformation();
@@ -163,9 +164,9 @@ int main(int argc, char **argv)
                 (method == "LocalPursuit" ? pursuit : tightPursuit).optimize(path);
             const double seconds = ompl::time::seconds(ompl::time::now() - start);
             csv << world << ',' << method << ',' << oe::toString(env.motionCheck) << ',' << env.clearance << ','
-                << oc::VisibilityGraph::length(optimal) << ',' << input.length() << ',' << path.length() << ','
-                << path.getStateCount() << ',' << seconds << ',' << path.check() << ',' << fine.pathIsFree(path)
-                << '\n';
+                << ompl_ext::reference::VisibilityGraph::length(optimal) << ',' << input.length() << ','
+                << path.length() << ',' << path.getStateCount() << ',' << seconds << ',' << path.check() << ','
+                << fine.pathIsFree(path) << '\n';
         }
         ++world;
     }

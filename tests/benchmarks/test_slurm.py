@@ -16,7 +16,7 @@ import tempfile
 import time
 
 SKIP = 77
-HERE = os.path.dirname(os.path.abspath(__file__))
+SLURM_SCRIPTS = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "benchmarks", "slurm")
 
 
 def skip(reason):
@@ -116,8 +116,8 @@ def main():
         # RRTConnect stops at its first solution, so its runs depend on the seed only, not on timing.
         args = [environment, "--planners", "rrtconnect", "rrtstar", "--runs", "3", "--time", "0.5", "--seed", "7"]
         sharded = os.path.join(tmp, "sharded")
-        r = subprocess.run([os.path.join(HERE, "submit.sh"), "2", sharded, harness, *args], capture_output=True,
-                           text=True, env=env, cwd=tmp)
+        r = subprocess.run([os.path.join(SLURM_SCRIPTS, "submit.sh"), "2", sharded, harness, *args],
+                           capture_output=True, text=True, env=env, cwd=tmp)
         if r.returncode != 0:
             print(f"submit.sh failed: {r.stdout}{r.stderr}")
             return 1

@@ -1,4 +1,4 @@
-#include "ompl_ext/terrain/GridGeodesic.h"
+#include "GridGeodesic.h"
 
 #include "ompl_ext/terrain/Geodesic.h"
 
@@ -9,8 +9,10 @@
 #include <queue>
 #include <stdexcept>
 
-namespace ompl_ext::terrain
+namespace ompl_ext::reference
 {
+    using namespace terrain;
+
     GridGeodesic gridGeodesic(const HeightField &surface, const Eigen::Vector2d &a, const Eigen::Vector2d &b,
                               double cell)
     {
@@ -114,4 +116,4 @@ namespace ompl_ext::terrain
         result.length = relaxGeodesic(surface, result.nodes, options);
         return result;
     }
-}  // namespace ompl_ext::terrain
+}  // namespace ompl_ext::reference

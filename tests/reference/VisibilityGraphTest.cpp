@@ -1,7 +1,7 @@
 // The visibility-graph optimum the tests and the report use as ground truth, against optima worked out by hand: one
 // box (the path over its two top corners), two boxes side by side (one straight run along their tops) and one box
 // with a margin δ (tangents to the arcs of radius δ round its corners).
-#include "ompl_ext/collision/VisibilityGraph.h"
+#include "VisibilityGraph.h"
 
 #include <gtest/gtest.h>
 
@@ -22,8 +22,8 @@ namespace
     double optimum(const std::vector<oc::PlanarObstacle> &obstacles, const Eigen::Vector2d &a, const Eigen::Vector2d &b,
                    double margin = 0.0)
     {
-        return oc::VisibilityGraph::length(
-            oc::VisibilityGraph(obstacles, kLow, kHigh, 1e-9, margin).shortestPath(a, b));
+        return ompl_ext::reference::VisibilityGraph::length(
+            ompl_ext::reference::VisibilityGraph(obstacles, kLow, kHigh, 1e-9, margin).shortestPath(a, b));
     }
 }  // namespace
 

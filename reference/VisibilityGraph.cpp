@@ -1,4 +1,4 @@
-#include "ompl_ext/collision/VisibilityGraph.h"
+#include "VisibilityGraph.h"
 
 #include "ompl_ext/collision/Geometry2D.h"
 
@@ -7,8 +7,10 @@
 #include <queue>
 #include <stdexcept>
 
-namespace ompl_ext::collision
+namespace ompl_ext::reference
 {
+    using namespace collision;
+
     VisibilityGraph::VisibilityGraph(std::vector<PlanarObstacle> obstacles, Eigen::Vector2d low, Eigen::Vector2d high,
                                      double inflation, double margin)
       : low_(std::move(low)), high_(std::move(high))
@@ -110,4 +112,4 @@ namespace ompl_ext::collision
             total += (path[i] - path[i - 1]).norm();
         return total;
     }
-}  // namespace ompl_ext::collision
+}  // namespace ompl_ext::reference
