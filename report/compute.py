@@ -268,6 +268,9 @@ def headline(curves, limits, optima):
     and whether the configuration best at 1 s has solved at least as many runs by then as RRTConnect. None if the
     database lacks LocalPursuitPlanner or every rival."""
     budgets = [b for b in HEADLINE_BUDGETS if all(b <= limit + 1e-9 for limit in limits.values())]
+    shortest_run = min(limits.values(), default=0.0)
+    if budgets and shortest_run > budgets[-1] + 1e-9:
+        budgets.append(shortest_run)  # the runs' whole budget (5 s on terrain) is the last one compared
     names = {p for planners in curves.values() for p in planners}
     if not any(is_ours(p) for p in names) or not names.intersection(COMPETITORS) or not budgets:
         return None

@@ -89,9 +89,9 @@ def headline(out, head):
         cells = []
         for ours, ours_name, best, name in row["cells"]:
             cells += [f"{fmt(ours)} ({short_name(ours_name)})", f"{fmt(best)} ({name})"]
-        cells.append(fmt(row["ratio"]))
+        cells.append(fmt(row["ratio"], ".6f"))  # six places: an "at or below" by 1e-5 shows
         if aorrtc:
-            cells.append(fmt(row.get("aorrtc_ratio")))
+            cells.append(fmt(row.get("aorrtc_ratio"), ".6f"))
         cells.append("yes" if row["at_or_below"] else "no")
         cells.append("yes" if row["lowest_at_last"] else "no")
         solved, runs, rrtc_solved, rrtc_runs = row["solved_1s"]
