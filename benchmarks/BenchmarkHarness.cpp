@@ -37,15 +37,6 @@
 
 namespace
 {
-    /** \e names comma-separated, for messages. */
-    std::string joinNames(const std::vector<std::string> &names)
-    {
-        std::string text;
-        for (const std::string &name : names)
-            text += (text.empty() ? "" : ", ") + name;
-        return text;
-    }
-
     namespace fs = std::filesystem;
     namespace ob = ompl::base;
     namespace og = ompl::geometric;
@@ -194,7 +185,8 @@ namespace
                 usageError("--param must be planner.name=value, got '" + text + "'");
             const std::string planner = text.substr(0, dot);
             if (std::find(known.begin(), known.end(), planner) == known.end())
-                usageError("--param " + text + ": unknown planner '" + planner + "' (known: " + joinNames(known) + ")");
+                usageError("--param " + text + ": unknown planner '" + planner +
+                           "' (known: " + CLI::detail::join(known, ", ") + ")");
             params[planner].emplace_back(text.substr(dot + 1, equals - dot - 1), text.substr(equals + 1));
         }
         return params;
@@ -256,7 +248,8 @@ namespace
                         std::cerr << "ompl_ext_benchmark: --param " << planner << "." << name << "=" << value << ": "
                                   << (probe->params().hasParam(name) ?
                                           planner + " rejects value '" + value + "' for '" + name + "'" :
-                                          planner + " has no parameter '" + name + "'; it has: " + joinNames(known))
+                                          planner + " has no parameter '" + name +
+                                              "'; it has: " + CLI::detail::join(known, ", "))
                                   << "\n";
                         _exit(2);
                     }

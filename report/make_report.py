@@ -30,18 +30,18 @@ def paper_section(results, out):
                  load.settings(results, "paper_iterations.csv"), paths)
 
 
+def csv_section(results, out, name, figures, section):
+    """The common section: if RESULTS/NAME exists, section(out, figures(its rows), its settings)."""
+    if load.exists(results, name):
+        section(out, figures(load.rows(results, name)), load.settings(results, name))
+
+
 def open_space_section(results, out):
-    if not load.exists(results, "optimizer_comparison.csv"):
-        return
-    render.open_space_comparison(out, compute.open_space_comparison(load.rows(results, "optimizer_comparison.csv")),
-                                 load.settings(results, "optimizer_comparison.csv"))
+    csv_section(results, out, "optimizer_comparison.csv", compute.open_space_comparison, render.open_space_comparison)
 
 
 def spaces_section(results, out):
-    if not load.exists(results, "spaces_comparison.csv"):
-        return
-    render.spaces_comparison(out, compute.spaces_comparison(load.rows(results, "spaces_comparison.csv")),
-                             load.settings(results, "spaces_comparison.csv"))
+    csv_section(results, out, "spaces_comparison.csv", compute.spaces_comparison, render.spaces_comparison)
 
 
 def user_checker_section(results, out):
@@ -179,17 +179,11 @@ def stress_section(results, out):
 
 
 def deadlines_section(results, out):
-    if not load.exists(results, "deadlines.csv"):
-        return
-    render.deadlines(out, compute.deadlines(load.rows(results, "deadlines.csv")),
-                     load.settings(results, "deadlines.csv"))
+    csv_section(results, out, "deadlines.csv", compute.deadlines, render.deadlines)
 
 
 def throughput_section(results, out):
-    if not load.exists(results, "throughput.csv"):
-        return
-    render.throughput(out, compute.throughput(load.rows(results, "throughput.csv")),
-                      load.settings(results, "throughput.csv"))
+    csv_section(results, out, "throughput.csv", compute.throughput, render.throughput)
 
 
 def fuzz_section(results, out):

@@ -12,8 +12,3 @@ from .paper import paper  # noqa: E402
 from .planners import headline, path_picture, planners, spatial_path_picture  # noqa: E402
 from .reliability import deadlines, fuzz, stress, throughput  # noqa: E402
 from .terrain import terrain_distance, terrain_optimisers, terrain_planners, terrain_trips  # noqa: E402
-
-__all__ = ["animation", "arm_comparison", "deadlines", "formation", "formation_obstacles", "fuzz", "headline",
-           "obstacle_comparison", "open_space_comparison", "paper", "path_picture", "planners", "scaling",
-           "spaces_comparison", "spatial_path_picture", "stress", "terrain_distance", "terrain_optimisers",
-           "terrain_planners", "terrain_trips", "throughput", "user_checker_comparison"]
